@@ -1,0 +1,338 @@
+"""Tests of vibelib.lagrange against the report's section 2 (equations 2.1-2.8) and vibelib.chain."""
+
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from vibelib import lagrange
+from vibelib.systems import chain
+
+t = lagrange.t
+REPORT_MASSES = [10, 20, 30, 20, 40, 60]
+REPORT_SPRINGS = [200, 200, 300, 300, 300, 400, 400]
+
+# The report's printed numeric stiffness matrix (2.8), typed in from the report.
+REPORT_K_28 = np.array([
+    [400, -200, 0, 0, 0, 0],
+    [-200, 500, -300, 0, 0, 0],
+    [0, -300, 600, -300, 0, 0],
+    [0, 0, -300, 600, -300, 0],
+    [0, 0, 0, -300, 700, -400],
+    [0, 0, 0, 0, -400, 800],
+], dtype=float)
+
+
+def sym(name):
+    return sp.Symbol(name, positive=True)
+
+
+def x(i):
+    return sp.Function(f"x{i}")(t)
+
+
+@pytest.fixture(scope="module")
+def six():
+    return lagrange.derive(6)
+
+
+# --- energies (2.2)-(2.4) -------------------------------------------------------------------
+
+def test_energies_of_the_report_chain():
+    T, V, D, q = lagrange.chain_energies(6)
+    assert q == [x(i) for i in range(1, 7)]
+    xd = [x(i).diff(t) for i in range(1, 7)]
+    T_expected = sum(sym(f"m{i}") * xd[i - 1] ** 2 / 2 for i in range(1, 7))
+    V_expected = (sym("k1") * x(1) ** 2 / 2
+                  + sum(sym(f"k{i}") * (x(i) - x(i - 1)) ** 2 / 2 for i in range(2, 7))
+                  + sym("k7") * x(6) ** 2 / 2)
+    D_expected = (sym("c1") * xd[0] ** 2 / 2
+                  + sum(sym(f"c{i}") * (xd[i - 1] - xd[i - 2]) ** 2 / 2 for i in range(2, 7))
+                  + sym("c7") * xd[5] ** 2 / 2)
+    assert sp.expand(T - T_expected) == 0
+    assert sp.expand(V - V_expected) == 0
+    assert sp.expand(D - D_expected) == 0
+
+
+def test_undamped_energies_have_no_dissipation():
+    T, V, D, q = lagrange.chain_energies(3, damped=False)
+    assert D == 0
+    assert not any(s.name.startswith("c") for s in (T + V).free_symbols)
+
+
+def test_symbols_are_positive_and_numbered_like_chain():
+    s = lagrange.symbols(4, left="free", right="fixed")
+    assert [k.name for k in s.k] == ["k1", "k2", "k3", "k4"]
+    assert all(k.is_positive for k in s.k + s.m + s.c)
+    assert lagrange.symbols(4, left="free", right="free").k[-1].name == "k3"
+
+
+# --- equations of motion (2.1), (2.5), (2.6) -------------------------------------------------
+
+def test_equation_1_matches_report_2_5(six):
+    m1, k1, k2, c1, c2 = sym("m1"), sym("k1"), sym("k2"), sym("c1"), sym("c2")
+    # (2.5), with velocities in the damping terms (the report prints x1, x2 there by mistake).
+    expected = (m1 * x(1).diff(t, 2) + (k1 + k2) * x(1) - k2 * x(2)
+                + (c1 + c2) * x(1).diff(t) - c2 * x(2).diff(t))
+    assert sp.expand(six.eom[0] - expected) == 0
+
+
+def test_equation_2_matches_report_2_6(six):
+    m2, k2, k3, c2, c3 = sym("m2"), sym("k2"), sym("k3"), sym("c2"), sym("c3")
+    expected = (m2 * x(2).diff(t, 2) - k2 * x(1) + (k2 + k3) * x(2) - k3 * x(3)
+                - c2 * x(1).diff(t) + (c2 + c3) * x(2).diff(t) - c3 * x(3).diff(t))
+    assert sp.expand(six.eom[1] - expected) == 0
+
+
+def test_last_equation_contains_the_wall_spring(six):
+    m6, k6, k7, c6, c7 = sym("m6"), sym("k6"), sym("k7"), sym("c6"), sym("c7")
+    expected = (m6 * x(6).diff(t, 2) - k6 * x(5) + (k6 + k7) * x(6)
+                - c6 * x(5).diff(t) + (c6 + c7) * x(6).diff(t))
+    assert sp.expand(six.eom[5] - expected) == 0
+
+
+def test_generalised_forces_enter_with_minus_sign():
+    T, V, D, q = lagrange.chain_energies(2)
+    F = sp.Function("F")(t)
+    free = lagrange.equations_of_motion(T, V, D, q)
+    forced = lagrange.equations_of_motion(T, V, D, q, forces=[F, 3])
+    assert sp.expand(forced[0] - free[0]) == -F
+    assert sp.expand(forced[1] - free[1]) == -3
+    # The forcing does not change the matrices.
+    assert lagrange.matrices(forced, q) == lagrange.matrices(free, q)
+
+
+def test_equations_of_a_pendulum_like_system_are_general():
+    # Not a chain: T = m l^2 th'^2 / 2, V = -m g l cos(th) gives m l^2 th'' + m g l sin(th) = 0.
+    m, g, l = sp.symbols("m g l", positive=True)
+    th = sp.Function("theta")(t)
+    T = m * l**2 * th.diff(t) ** 2 / 2
+    V = -m * g * l * sp.cos(th)
+    (e,) = lagrange.equations_of_motion(T, V, 0, [th])
+    assert sp.simplify(e - (m * l**2 * th.diff(t, 2) + m * g * l * sp.sin(th))) == 0
+
+
+def test_time_dependent_mass_uses_total_derivative():
+    # d/dt (m(t) x') = m' x' + m x''; the explicit time derivative must not be dropped.
+    m = sp.Function("m")(t)
+    xx = x(1)
+    (e,) = lagrange.equations_of_motion(m * xx.diff(t) ** 2 / 2, 0, 0, [xx])
+    expected = m.diff(t) * xx.diff(t) + m * xx.diff(t, 2)      # dT/dx = 0: T has no x in it
+    assert sp.simplify(e - expected) == 0
+
+
+def test_forces_length_is_checked():
+    T, V, D, q = lagrange.chain_energies(2)
+    with pytest.raises(ValueError, match="forces"):
+        lagrange.equations_of_motion(T, V, D, q, forces=[1])
+
+
+# --- matrices (2.7) --------------------------------------------------------------------------
+
+def test_mass_matrix_is_diagonal_masses(six):
+    expected = sp.diag(*[sym(f"m{i}") for i in range(1, 7)])
+    assert six.M == expected
+
+
+@pytest.mark.parametrize("letter, name", [("k", "K"), ("c", "C")])
+def test_stiffness_and_damping_match_report_2_7(six, letter, name):
+    A = getattr(six, name)
+    s = {i: sym(f"{letter}{i}") for i in range(1, 8)}
+    # Written out as printed in (2.7).
+    expected = sp.Matrix([
+        [s[1] + s[2], -s[2], 0, 0, 0, 0],
+        [-s[2], s[2] + s[3], -s[3], 0, 0, 0],
+        [0, -s[3], s[3] + s[4], -s[4], 0, 0],
+        [0, 0, -s[4], s[4] + s[5], -s[5], 0],
+        [0, 0, 0, -s[5], s[5] + s[6], -s[6]],
+        [0, 0, 0, 0, -s[6], s[6] + s[7]],
+    ])
+    assert A.shape == (6, 6)
+    for i in range(6):
+        for j in range(6):
+            assert sp.expand(A[i, j] - expected[i, j]) == 0, (name, i, j, A[i, j])
+
+
+def test_spot_entries_of_K(six):
+    k1, k2, k6, k7 = sym("k1"), sym("k2"), sym("k6"), sym("k7")
+    assert six.K[0, 0] == k1 + k2
+    assert six.K[0, 1] == -k2
+    assert six.K[1, 0] == -k2
+    assert six.K[5, 5] == k6 + k7
+    assert six.K[0, 2] == 0
+
+
+def test_undamped_derivation_has_zero_C():
+    d = lagrange.derive(4, damped=False)
+    assert d.C == sp.zeros(4, 4)
+    assert d.D == 0
+
+
+def test_matrices_rejects_nonlinear_equations():
+    q = [x(1), x(2)]
+    with pytest.raises(ValueError, match="not linear"):
+        lagrange.matrices([x(1).diff(t, 2) + sp.sin(x(1)), x(2)], q)
+    with pytest.raises(ValueError, match="not linear"):
+        lagrange.matrices([x(1).diff(t, 2) + x(1) * x(2), x(2)], q)
+    with pytest.raises(ValueError, match="not linear"):
+        lagrange.matrices([x(1).diff(t) ** 2, x(2)], q)
+
+
+def test_matrices_rejects_time_varying_and_higher_derivatives():
+    q = [x(1)]
+    with pytest.raises(ValueError, match="time-varying"):
+        lagrange.matrices([x(1).diff(t, 2) + t * x(1)], q)
+    with pytest.raises(ValueError, match="derivatives of q"):
+        lagrange.matrices([x(1).diff(t, 3) + x(1)], q)
+    with pytest.raises(ValueError, match="eom"):
+        lagrange.matrices([x(1)], [x(1), x(2)])
+    with pytest.raises(ValueError, match="q"):
+        lagrange.matrices([x(1)], [sp.Symbol("y")])
+
+
+def test_matrices_ignores_pure_forcing_terms():
+    q = [x(1)]
+    M, C, K = lagrange.matrices([2 * x(1).diff(t, 2) + 3 * x(1).diff(t) + 5 * x(1) - sp.cos(t)], q)
+    assert (M[0, 0], C[0, 0], K[0, 0]) == (2, 3, 5)
+
+
+# --- numbers: (2.8) and the one source of truth with vibelib.chain ---------------------------
+
+def test_numeric_matrices_match_report_2_8_and_chain(six):
+    M, C, K = lagrange.numeric_matrices(six.M, six.C, six.K, REPORT_MASSES, REPORT_SPRINGS)
+    s = chain(REPORT_MASSES, REPORT_SPRINGS)
+    np.testing.assert_array_equal(K, REPORT_K_28)
+    np.testing.assert_array_equal(M, np.diag(REPORT_MASSES).astype(float))
+    np.testing.assert_array_equal(M, s.M)
+    np.testing.assert_array_equal(K, s.K)
+    np.testing.assert_array_equal(C, s.C)
+    assert C.dtype == float and not C.any()
+
+
+def test_numeric_damping_matches_chain(six):
+    dampers = [1.5, 2.0, 0.5, 3.0, 1.0, 2.5, 4.0]
+    _, C, _ = lagrange.numeric_matrices(six.M, six.C, six.K, REPORT_MASSES, REPORT_SPRINGS,
+                                        dampers)
+    np.testing.assert_array_equal(C, chain(REPORT_MASSES, REPORT_SPRINGS, dampers).C)
+    assert C[5, 5] == 6.5 and C[0, 1] == -2.0
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 4, 5])
+@pytest.mark.parametrize("left, right", [("free", "free"), ("fixed", "free"),
+                                         ("free", "fixed"), ("fixed", "fixed")])
+def test_end_conditions_match_chain(n, left, right):
+    d = lagrange.derive(n, left, right)
+    ne = n - 1 + (left == "fixed") + (right == "fixed")
+    masses = [1.0 + 0.5 * i for i in range(n)]
+    springs = [100.0 + 37.0 * j for j in range(ne)]
+    dampers = [0.3 + 0.2 * j for j in range(ne)]
+    M, C, K = lagrange.numeric_matrices(d.M, d.C, d.K, masses, springs, dampers)
+    s = chain(masses, springs, dampers, left=left, right=right)
+    np.testing.assert_array_equal(M, s.M)
+    np.testing.assert_array_equal(K, s.K)
+    np.testing.assert_array_equal(C, s.C)
+    if left == right == "free":
+        # No wall: the rigid-body translation stores no energy (every row of K sums to 0).
+        np.testing.assert_allclose(K.sum(axis=1), 0.0, atol=1e-12)
+
+
+def test_free_free_single_mass_has_no_stiffness():
+    d = lagrange.derive(1, "free", "free")
+    assert d.V == 0 and d.K == sp.zeros(1, 1)
+    M, C, K = lagrange.numeric_matrices(d.M, d.C, d.K, [2.0], [])
+    assert M.tolist() == [[2.0]] and K.tolist() == [[0.0]] and C.tolist() == [[0.0]]
+
+
+def test_numeric_matrices_checks_values(six):
+    with pytest.raises(ValueError, match="springs"):
+        lagrange.numeric_matrices(six.M, six.C, six.K, REPORT_MASSES, REPORT_SPRINGS[:6])
+    with pytest.raises(ValueError, match="masses"):
+        lagrange.numeric_matrices(six.M, six.C, six.K, REPORT_MASSES[:5], REPORT_SPRINGS)
+    with pytest.raises(ValueError, match="masses"):
+        lagrange.numeric_matrices(six.M, six.C, six.K, [0, 20, 30, 20, 40, 60], REPORT_SPRINGS)
+    with pytest.raises(ValueError, match="dampers"):
+        lagrange.numeric_matrices(six.M, six.C, six.K, REPORT_MASSES, REPORT_SPRINGS, [1, 2])
+    with pytest.raises(ValueError, match="no value"):
+        lagrange.numeric_matrices(six.M, six.C, six.K + sp.eye(6) * sp.Symbol("z"),
+                                  REPORT_MASSES, REPORT_SPRINGS)
+
+
+# --- the report's V (2.3) and D (2.4) as printed ---------------------------------------------
+
+def test_report_potential_energy_lacks_exactly_the_k7_term(six):
+    V_report = lagrange.report_potential_energy()
+    assert len(sp.Add.make_args(V_report)) == 6
+    assert not V_report.has(sym("k7"))
+    diff = lagrange.missing_terms(V_report, six.V)
+    assert sp.simplify(diff - sym("k7") * x(6) ** 2 / 2) == 0
+    # From the printed V alone, K[5, 5] would be k6 instead of the k6 + k7 printed in (2.7).
+    q = list(six.q)
+    K_report = lagrange.matrices(lagrange.equations_of_motion(0, V_report, 0, q), q)[2]
+    assert K_report[5, 5] == sym("k6")
+    assert (six.K - K_report) == sp.diag(0, 0, 0, 0, 0, sym("k7"))
+
+
+def test_report_dissipation_lacks_exactly_the_c7_term(six):
+    diff = lagrange.missing_terms(lagrange.report_dissipation(), six.D)
+    assert sp.simplify(diff - sym("c7") * x(6).diff(t) ** 2 / 2) == 0
+
+
+def test_missing_terms_is_zero_when_equal(six):
+    assert lagrange.missing_terms(six.V, sp.expand(six.V)) == 0
+
+
+# --- derive and LaTeX ------------------------------------------------------------------------
+
+def test_derive_returns_all_stages_consistently(six):
+    assert set(lagrange.Derivation._fields) == {"T", "V", "D", "q", "eom", "M", "C", "K"}
+    assert len(six.eom) == 6 and len(six.q) == 6
+    assert lagrange.derive(6) is six            # cached for the widget
+    for A in (six.M, six.C, six.K):
+        assert A == A.T
+
+
+def test_derive_8_fixed_free_ends_with_k8():
+    # The uncached pipeline (the widget re-derives when n or the ends change); its speed is
+    # measured in tests/benchmarks, not asserted here.
+    d = lagrange._derive.__wrapped__(8, "fixed", "free", True)
+    assert d.K[7, 7] == sym("k8")
+    assert d.K[0, 0] == sym("k1") + sym("k2")
+
+
+def test_matrix_equation_latex(six):
+    s = lagrange.matrix_equation_latex(six.M, six.C, six.K, six.q)
+    assert s.endswith(r"= \mathbf{0}")
+    assert s.count(r"\begin{Bmatrix}") == 3
+    assert r"\ddot{x}_{1}" in s and r"\dot{x}_{6}" in s and r"k_{6} + k_{7}" in s
+    undamped = lagrange.derive(2, damped=False)
+    s2 = lagrange.matrix_equation_latex(undamped.M, undamped.C, undamped.K, undamped.q,
+                                        rhs=r"\{f(t)\}")
+    assert s2.count(r"\begin{Bmatrix}") == 2 and r"\dot{x}" not in s2.replace(r"\ddot", "")
+    assert s2.endswith(r"= \{f(t)\}")
+    num = lagrange.numeric_matrices(six.M, six.C, six.K, REPORT_MASSES, REPORT_SPRINGS)
+    s3 = lagrange.matrix_equation_latex(*num, six.q)
+    assert "-400.0" in s3 and "800.0" in s3
+
+
+# --- input checks ----------------------------------------------------------------------------
+
+@pytest.mark.parametrize("n", [0, -1, 2.0, "3", True, None])
+def test_bad_n(n):
+    with pytest.raises(ValueError, match=r"\bn\b"):
+        lagrange.chain_energies(n)
+    with pytest.raises(ValueError, match=r"\bn\b"):
+        lagrange.derive(n)
+
+
+@pytest.mark.parametrize("kw", ["left", "right"])
+@pytest.mark.parametrize("value", ["pinned", "Fixed", None])
+def test_bad_ends(kw, value):
+    with pytest.raises(ValueError, match=kw):
+        lagrange.chain_energies(3, **{kw: value})
+    with pytest.raises(ValueError, match=kw):
+        lagrange.derive(3, **{kw: value})
+
+
+def test_bad_damped():
+    with pytest.raises(ValueError, match="damped"):
+        lagrange.chain_energies(3, damped="yes")

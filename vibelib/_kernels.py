@@ -1,0 +1,83 @@
+"""Closed-form convolution integrals used by the exact modal response.
+
+For a first-order mode ``y' = s y + g`` and a force piece ``g = (c0 + c1 tau) e^(lam tau)``,
+every response needed is a combination of
+
+    K_mj(s, lam, T) = int_0^T (T - tau)^m tau^j e^(s (T - tau)) e^(lam tau) d tau,  m, j in {0, 1},
+
+which, with ``u = tau / T``, is ``T^(m+j+1)`` times ``int_0^1 (1-u)^m u^j e^(sT(1-u) + lam T u) du``.
+Factoring out whichever of ``e^(sT)``, ``e^(lam T)`` is larger leaves an integral
+``F_mj(z) = int_0^1 (1-u)^m u^j e^(z u) du`` with ``Re z <= 0``, evaluated by its power series
+near 0 and in closed form elsewhere: nothing overflows and nothing cancels catastrophically,
+for under-, critically and over-damped modes alike.
+"""
+
+import math
+
+import numpy as np
+
+_SERIES_RADIUS = 2.0
+_SERIES_TERMS = 32
+_FACT = np.array([math.factorial(k) for k in range(_SERIES_TERMS)], dtype=float)
+
+
+def _series_coeffs(m, j):
+    k = np.arange(_SERIES_TERMS)
+    p = j + k
+    denom = (p + 1.0) if m == 0 else (p + 1.0) * (p + 2.0)
+    return 1.0 / (_FACT * denom)
+
+
+_COEFFS = {(m, j): _series_coeffs(m, j)[::-1] for m in (0, 1) for j in (0, 1)}
+
+
+def F(m, j, z):
+    """``int_0^1 (1-u)^m u^j e^(z u) du`` for complex ``z`` with ``Re z <= 0`` (any shape)."""
+    z = np.asarray(z, dtype=complex)
+    out = np.empty(z.shape, dtype=complex)
+    small = np.abs(z) < _SERIES_RADIUS
+    if small.any():
+        zs = z[small]
+        acc = np.zeros(zs.shape, dtype=complex)
+        for c in _COEFFS[(m, j)]:  # Horner
+            acc = acc * zs + c
+        out[small] = acc
+    big = ~small
+    if big.any():
+        zb = z[big]
+        ez = np.exp(zb)
+        if (m, j) == (0, 0):
+            val = (ez - 1) / zb
+        elif (m, j) == (0, 1):
+            val = (ez * (zb - 1) + 1) / zb ** 2
+        elif (m, j) == (1, 0):
+            val = (ez - 1 - zb) / zb ** 2
+        else:
+            val = (ez * (zb - 2) + zb + 2) / zb ** 3
+        out[big] = val
+    return out
+
+
+def K(m, j, s, lam, T):
+    """``int_0^T (T-tau)^m tau^j e^(s(T-tau)) e^(lam tau) d tau`` (broadcasting, T >= 0)."""
+    A = s * T
+    B = lam * T
+    first = A.real >= B.real
+    z = np.where(first, B - A, A - B)
+    pref = np.exp(np.where(first, A, B))
+    if m == j:
+        val = F(m, j, z)
+    else:
+        val = np.where(first, F(m, j, z), F(j, m, z))
+    return T ** (m + j + 1) * pref * val
+
+
+def impulse_pair(s1, s2, T):
+    """``h(T) = (e^(s1 T) - e^(s2 T)) / (s1 - s2)`` and its derivative, stable as s1 -> s2.
+
+    ``Re s1 >= Re s2`` is assumed; then ``h = T e^(s1 T) F_00(-(s1 - s2) T)``.
+    """
+    d = s1 - s2
+    h = T * np.exp(s1 * T) * F(0, 0, -d * T)
+    hd = s1 * h + np.exp(s2 * T)
+    return h, hd

@@ -1,0 +1,135 @@
+"""Proportional (Rayleigh) damping ``C = alpha M + beta K`` (report, sections 4 and 7.1).
+
+In modal coordinates each mode gets ``2 zeta_i omega_i = alpha + beta omega_i^2`` (7.1), so
+
+    zeta(omega) = alpha / (2 omega) + beta omega / 2.
+
+The alpha term damps slow modes, the beta term fast ones; ``fit_rayleigh`` inverts this to hit
+chosen damping ratios.
+"""
+
+import numpy as np
+
+from . import _checks
+from .modal import is_proportional
+from .systems import Chain, System
+
+__all__ = ["rayleigh", "fit_rayleigh", "rayleigh_zeta", "is_proportional"]
+
+
+def rayleigh(system, alpha, beta):
+    """A copy of ``system`` with proportional damping ``C = alpha M + beta K`` (section 4).
+
+    Parameters
+    ----------
+    system : System
+    alpha : float
+        Mass-proportional coefficient (1/s), >= 0.
+    beta : float
+        Stiffness-proportional coefficient (s), >= 0.
+
+    Returns
+    -------
+    System
+        A new system (a :class:`~vibelib.systems.Chain` stays a chain; its ``dampers`` are
+        then None, because alpha M is not made of dampers between masses).
+
+    Examples
+    --------
+    The report's damping matrix (4.1) printed C[4,4] (1-based) as 126; it is 122:
+
+    >>> import vibelib as vl
+    >>> C = rayleigh(vl.report_system(), 0.1, 0.2).C
+    >>> C[3, 3]
+    np.float64(122.0)
+    """
+    if not isinstance(system, System):
+        raise ValueError("system must be a vibelib System")
+    alpha = _checks.real_number("alpha", alpha, minimum=0.0)
+    beta = _checks.real_number("beta", beta, minimum=0.0)
+    C = alpha * system.M + beta * system.K
+    if isinstance(system, Chain):
+        out = Chain(system.masses, system.springs, None, system.left, system.right)
+        out._set(system.M, system.K, C)
+    else:
+        out = System(system.M, system.K, C)
+    out.alpha, out.beta = alpha, beta
+    return out
+
+
+def rayleigh_zeta(omega, alpha, beta):
+    """Damping ratio of a mode at ``omega`` (rad/s) under Rayleigh damping (dimensionless).
+
+    ``zeta = alpha / (2 omega) + beta omega / 2`` (from 7.1). ``inf`` at omega = 0 if alpha > 0.
+
+    >>> float(rayleigh_zeta(7.1167, 0.1, 0.2).round(4))
+    0.7187
+    """
+    omega = _checks.finite_array("omega", omega)
+    if np.any(omega < 0):
+        raise ValueError("omega must be non-negative (rad/s)")
+    with np.errstate(divide="ignore", invalid="ignore"):
+        z = np.where(omega > 0, alpha / (2 * omega) + beta * omega / 2,
+                     np.where(alpha > 0, np.inf, 0.0))
+    return z
+
+
+def fit_rayleigh(omega, zeta):
+    """Choose alpha and beta so that modes at ``omega`` get damping ratios ``zeta`` (7.1).
+
+    Two modes give two linear equations ``alpha/(2 w_i) + beta w_i/2 = zeta_i``, solved exactly;
+    more modes are fitted in least squares (relative to each target, so small zetas count as
+    much as large ones).
+
+    Parameters
+    ----------
+    omega : sequence of float
+        Natural frequencies (rad/s), positive and distinct, at least two.
+    zeta : sequence of float
+        Target damping ratios (dimensionless), same length, non-negative.
+
+    Returns
+    -------
+    alpha : float
+        (1/s)
+    beta : float
+        (s)
+
+    Raises
+    ------
+    ValueError
+        If the best fit needs a negative alpha or beta (no Rayleigh damping gives those ratios).
+
+    Examples
+    --------
+    Recover the report's alpha = 0.1, beta = 0.2 from its first and last modes:
+
+    >>> a, b = fit_rayleigh([1.4514, 7.1167], [0.179592, 0.718684])
+    >>> round(a, 3), round(b, 3)
+    (0.1, 0.2)
+    """
+    omega = _checks.finite_array("omega", omega, ndim=1)
+    zeta = _checks.finite_array("zeta", zeta, ndim=1)
+    if omega.size < 2:
+        raise ValueError("omega must hold at least two frequencies to fix alpha and beta")
+    if zeta.size != omega.size:
+        raise ValueError(f"zeta must have one value per frequency ({omega.size}), got {zeta.size}")
+    if np.any(omega <= 0):
+        raise ValueError("omega must be positive (rad/s)")
+    if np.unique(omega).size != omega.size:
+        raise ValueError("omega must be distinct frequencies")
+    if np.any(zeta < 0):
+        raise ValueError("zeta must be non-negative")
+    A = np.column_stack([1 / (2 * omega), omega / 2])
+    weights = 1 / np.where(zeta > 0, zeta, 1.0)
+    if omega.size == 2:
+        alpha, beta = np.linalg.solve(A, zeta)
+    else:
+        (alpha, beta), *_ = np.linalg.lstsq(A * weights[:, None], zeta * weights, rcond=None)
+    tol = 1e-12 * max(abs(alpha), abs(beta), 1.0)
+    if alpha < -tol or beta < -tol:
+        raise ValueError(
+            f"zeta cannot be reached with Rayleigh damping: it needs alpha = {alpha:.4g} 1/s and "
+            f"beta = {beta:.4g} s, and both must be >= 0 (zeta must not fall faster than 1/omega "
+            "nor rise faster than omega)")
+    return float(max(alpha, 0.0)), float(max(beta, 0.0))

@@ -1,0 +1,262 @@
+"""Forces ``f(t)`` (N) applied to the masses (report, sections 5 and 6).
+
+Every analytic force here is a sum of *pieces*: on ``start <= t < stop``,
+
+    f(t) = Re[(c0 + c1 (t - start)) exp(lam (t - start))],
+
+plus Dirac impulses and sampled values. That one form covers constants (steps, rectangular
+pulses), sines (half-sine pulses, harmonic forcing, ``e^-at sin(wt)`` of 6.1) and linear pieces,
+and it is what lets :func:`vibelib.response` give the exact modal solution in closed form.
+"""
+
+import dataclasses
+
+import numpy as np
+
+from . import _checks
+
+__all__ = ["Force", "rectangular_pulse", "half_sine_pulse", "step", "impulse",
+           "decaying_sine", "harmonic", "sampled", "report_time", "report_force_1",
+           "report_force_2", "report_force_2_continuous"]
+
+
+@dataclasses.dataclass(frozen=True)
+class Piece:
+    """``Re[(c0 + c1 tau) exp(lam tau)]`` with ``tau = t - start`` on ``start <= t < stop``."""
+    start: float
+    stop: float
+    c0: complex
+    c1: complex = 0j
+    lam: complex = 0j
+
+    def __call__(self, t):
+        tau = t - self.start
+        inside = (t >= self.start) & (t < self.stop)
+        tau = np.where(inside, tau, 0.0)
+        val = ((self.c0 + self.c1 * tau) * np.exp(self.lam * tau)).real
+        return np.where(inside, val, 0.0)
+
+
+@dataclasses.dataclass(frozen=True)
+class Samples:
+    """Values at strictly increasing times, held between them ("zero" or "linear")."""
+    t: np.ndarray
+    values: np.ndarray
+    hold: str
+
+    def __call__(self, t):
+        if self.hold == "linear":
+            out = np.interp(t, self.t, self.values, left=0.0, right=self.values[-1])
+        else:
+            k = np.searchsorted(self.t, t, side="right") - 1
+            out = np.where(k >= 0, self.values[np.clip(k, 0, None)], 0.0)
+        return np.where(t < self.t[0], 0.0, out)
+
+
+class Force:
+    """A force history f(t) in newtons; build one with the functions of this module.
+
+    Forces add (``f1 + f2``) and scale (``2 * f``). Calling ``f(t)`` evaluates it; Dirac
+    impulses are not shown by the call (they have no finite value) but are in ``impulses``.
+
+    Attributes
+    ----------
+    pieces : tuple of Piece
+    impulses : tuple of (time, magnitude)
+        Dirac impulses, magnitude in N s.
+    samples : tuple of Samples
+    label : str
+    """
+
+    def __init__(self, pieces=(), impulses=(), samples=(), label="force"):
+        self.pieces = tuple(pieces)
+        self.impulses = tuple(impulses)
+        self.samples = tuple(samples)
+        self.label = label
+
+    def __call__(self, t):
+        t = np.asarray(t, dtype=float)
+        out = np.zeros(t.shape)
+        for p in self.pieces:
+            out = out + p(t)
+        for s in self.samples:
+            out = out + s(t)
+        return out
+
+    @property
+    def breakpoints(self):
+        """Sorted finite times where f or its derivative may jump (for ODE solvers)."""
+        pts = {p.start for p in self.pieces} | {p.stop for p in self.pieces}
+        pts |= {t0 for t0, _ in self.impulses}
+        for s in self.samples:
+            pts |= set(s.t.tolist())
+        return np.array(sorted(x for x in pts if np.isfinite(x)))
+
+    def __add__(self, other):
+        if not isinstance(other, Force):
+            return NotImplemented
+        return Force(self.pieces + other.pieces, self.impulses + other.impulses,
+                     self.samples + other.samples, f"{self.label} + {other.label}")
+
+    def __mul__(self, k):
+        k = _checks.real_number("factor", k)
+        return Force([dataclasses.replace(p, c0=k * p.c0, c1=k * p.c1) for p in self.pieces],
+                     [(t0, k * a) for t0, a in self.impulses],
+                     [Samples(s.t, k * s.values, s.hold) for s in self.samples],
+                     f"{k:g} x ({self.label})")
+
+    __rmul__ = __mul__
+
+    def __repr__(self):
+        return f"<Force {self.label}>"
+
+
+def _amp(amplitude):
+    return _checks.real_number("amplitude", amplitude)
+
+
+def rectangular_pulse(amplitude=1.0, start=0.0, stop=1.0):
+    """``F0`` for ``start <= t < stop``, else 0 (the report's Force_1, 5.1).
+
+    Parameters
+    ----------
+    amplitude : float
+        F0 (N).
+    start, stop : float
+        Times (s), ``stop > start``.
+
+    >>> f = rectangular_pulse(1.0, start=5.0, stop=15.0)
+    >>> f([4.9, 5.0, 14.9, 15.0]).tolist()
+    [0.0, 1.0, 1.0, 0.0]
+    """
+    a = _amp(amplitude)
+    start = _checks.real_number("start", start)
+    stop = _checks.real_number("stop", stop)
+    if not stop > start:
+        raise ValueError(f"stop must be after start (got start={start}, stop={stop})")
+    return Force([Piece(start, stop, complex(a))],
+                 label=f"rectangular pulse {a:g} N, {start:g}-{stop:g} s")
+
+
+def half_sine_pulse(amplitude=1.0, start=0.0, duration=1.0):
+    """``F0 sin(pi (t - start) / duration)`` for one half period, else 0 (5.2).
+
+    >>> f = half_sine_pulse(2.0, start=1.0, duration=2.0)
+    >>> f([0.5, 2.0, 3.0]).round(12).tolist()
+    [0.0, 2.0, 0.0]
+    """
+    a = _amp(amplitude)
+    start = _checks.real_number("start", start)
+    duration = _checks.real_number("duration", duration, minimum=0.0, strict=True)
+    return Force([Piece(start, start + duration, -1j * a, 0j, 1j * np.pi / duration)],
+                 label=f"half-sine pulse {a:g} N, {start:g}-{start + duration:g} s")
+
+
+def step(amplitude=1.0, start=0.0):
+    """``F0`` for ``t >= start`` (the sum of two steps makes a rectangular pulse, 5.4-5.6)."""
+    a = _amp(amplitude)
+    start = _checks.real_number("start", start)
+    return Force([Piece(start, np.inf, complex(a))], label=f"step {a:g} N at {start:g} s")
+
+
+def impulse(magnitude=1.0, time=0.0):
+    """A Dirac impulse ``F_hat delta(t - time)`` of ``magnitude`` N s (5.1, 5.2)."""
+    a = _checks.real_number("magnitude", magnitude)
+    time = _checks.real_number("time", time)
+    return Force(impulses=[(time, a)], label=f"impulse {a:g} N s at {time:g} s")
+
+
+def decaying_sine(amplitude=1.0, decay=1.0, omega=5.0, start=0.0):
+    """``F0 exp(-decay tau) sin(omega tau)``, ``tau = t - start >= 0`` (6.1: F0 = decay = 1).
+
+    Parameters
+    ----------
+    amplitude : float
+        F0 (N).
+    decay : float
+        Decay rate a (1/s), >= 0.
+    omega : float
+        Angular frequency (rad/s), >= 0.
+    start : float
+        Time the force starts (s).
+
+    >>> f = decaying_sine(omega=5.0)
+    >>> bool(np.isclose(f(0.3), np.exp(-0.3) * np.sin(1.5)))
+    True
+    """
+    a = _amp(amplitude)
+    decay = _checks.real_number("decay", decay, minimum=0.0)
+    omega = _checks.real_number("omega", omega, minimum=0.0)
+    start = _checks.real_number("start", start)
+    return Force([Piece(start, np.inf, -1j * a, 0j, complex(-decay, omega))],
+                 label=f"{a:g} e^-{decay:g}t sin({omega:g} t) N")
+
+
+def harmonic(amplitude=1.0, omega=1.0, phase=0.0, start=0.0):
+    """``F0 sin(omega t + phase)`` for ``t >= start`` (absolute time in the phase)."""
+    a = _amp(amplitude)
+    omega = _checks.real_number("omega", omega, minimum=0.0)
+    phase = _checks.real_number("phase", phase)
+    start = _checks.real_number("start", start)
+    c0 = -1j * a * np.exp(1j * (omega * start + phase))
+    return Force([Piece(start, np.inf, c0, 0j, 1j * omega)],
+                 label=f"{a:g} sin({omega:g} t) N")
+
+
+def sampled(t, values, hold="linear"):
+    """A force known at sample times, held between them.
+
+    Parameters
+    ----------
+    t : sequence of float
+        Sample times (s), strictly increasing.
+    values : sequence of float
+        Force at those times (N). Zero before ``t[0]``, held at the last value after ``t[-1]``.
+    hold : {"linear", "zero"}
+        "linear": straight lines between samples (first-order hold, what MATLAB's and Octave's
+        ``lsim`` do for smooth inputs and scipy's ``lsim`` by default); "zero": each value held
+        until the next sample.
+    """
+    _checks.choice("hold", hold, ("linear", "zero"))
+    t = _checks.time_vector(t)
+    values = _checks.finite_array("values", values, ndim=1)
+    if values.size != t.size:
+        raise ValueError(f"values must have one entry per time ({t.size}), got {values.size}")
+    return Force(samples=[Samples(t.copy(), values.copy(), hold)],
+                 label=f"sampled force ({hold} hold)")
+
+
+def report_time():
+    """``t = 0:0.1:50`` of Force_1.m and Force_2.m (501 samples, s)."""
+    return np.arange(501) * 0.1
+
+
+def report_force_1(hold="linear"):
+    """Force_1.m exactly as written: ``f = [zeros(50,1); ones(100,1); zeros(...)]`` on t.
+
+    The ones fill samples 51..150 (MATLAB's 1-based numbering): t = 5.0 ... 14.9 s. Held with
+    zero order this is exactly a 1 N rectangular pulse on [5, 15) s.
+    """
+    t = report_time()
+    f = np.zeros(t.size)
+    f[50:150] = 1.0
+    return sampled(t, f, hold)
+
+
+def report_force_2(hold="linear"):
+    """Force_2.m exactly as written: ``f = (sin(t).*t + 0.1).*(t < 8.1)`` on t = 0:0.1:50.
+
+    It is *not* a half-sine pulse (the report calls it one): it is ``t sin t + 0.1`` for
+    ``t < 8.1`` s, a growing oscillation with three sign changes. In floating point
+    ``81*0.1 > 8.1``, so the last nonzero sample is at t = 8.0 s.
+    """
+    t = report_time()
+    f = (np.sin(t) * t + 0.1) * (t < 8.1)
+    return sampled(t, f, hold)
+
+
+def report_force_2_continuous():
+    """The continuous function Force_2.m samples: ``t sin t + 0.1`` for ``0 <= t < 8.1`` s."""
+    # t sin t = Re[-i t e^{it}]
+    return Force([Piece(0.0, 8.1, 0.1 + 0j), Piece(0.0, 8.1, 0j, -1j, 1j)],
+                 label="t sin t + 0.1 N for t < 8.1 s")

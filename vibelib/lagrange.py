@@ -1,0 +1,602 @@
+"""Lagrange's equations for a chain of masses, done symbolically (report, section 2).
+
+The report derives the equations of motion of its six-mass chain (Figure 1) by hand: it writes the
+kinetic energy T (2.2), the potential energy V (2.3) and Rayleigh's dissipation function D (2.4),
+puts them into Lagrange's equation (2.1), works out the rows for i = 1 (2.5) and i = 2 (2.6) and
+then states the matrices M, C, K (2.7) "by the same pattern". This module does the same steps with
+sympy for any number of masses and either end condition, so that every matrix in the suite can be
+traced back to the energies:
+
+>>> from vibelib import lagrange
+>>> T, V, D, q = lagrange.chain_energies(6)
+>>> eom = lagrange.equations_of_motion(T, V, D, q)
+>>> M, C, K = lagrange.matrices(eom, q)
+>>> K[5, 5]
+k6 + k7
+
+Two things in the report are corrected here, and the functions below let a notebook show them:
+
+* V (2.3) and D (2.4) stop at k6 and c6. The spring k7 and damper c7 that tie mass 6 to the right
+  wall are missing, although the matrices (2.7) contain them (``K[5, 5] = k6 + k7``). The true V has
+  the extra term ``k7*x6**2/2`` (see :func:`report_potential_energy` and :func:`missing_terms`).
+* The damping terms of (2.5) and (2.6) are printed with displacements ``x1, x2`` where the
+  velocities ``x1', x2'`` belong (``dD/dq'`` is a function of velocities only).
+"""
+
+import functools
+import re
+from collections import namedtuple
+
+import numpy as np
+import sympy as sp
+
+from . import _checks
+
+__all__ = ["t", "Symbols", "Derivation", "symbols", "chain_energies", "equations_of_motion",
+           "matrices", "numeric_matrices", "report_potential_energy", "report_dissipation",
+           "missing_terms", "derive", "matrix_equation_latex"]
+
+#: The time symbol that every coordinate ``x_i(t)`` depends on.
+t = sp.Symbol("t")
+
+_ENDS = ("fixed", "free")
+
+Symbols = namedtuple("Symbols", "t q m k c")
+Symbols.__doc__ = """The symbols of a chain: time, coordinates x_i(t), masses, springs, dampers."""
+
+Derivation = namedtuple("Derivation", "T V D q eom M C K")
+Derivation.__doc__ = """Every stage of the derivation returned by :func:`derive`."""
+
+
+def _check_n(n):
+    # bool is an int subclass; derive(True) is a slip, not "one mass".
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
+        raise ValueError(f"n (the number of masses) must be an integer >= 1, got {n!r}")
+    return int(n)
+
+
+def _n_elements(n, left, right):
+    # n-1 springs between neighbours plus one to each wall, as in vibelib.chain.
+    return n - 1 + (left == "fixed") + (right == "fixed")
+
+
+def symbols(n, left="fixed", right="fixed"):
+    """The sympy symbols of an ``n``-mass chain, numbered from the left as in Figure 1.
+
+    Parameters
+    ----------
+    n : int
+        Number of masses (>= 1).
+    left, right : {"fixed", "free"}
+        End conditions; each fixed end adds one spring and one damper.
+
+    Returns
+    -------
+    Symbols
+        ``(t, q, m, k, c)``: the time symbol, the coordinates ``x1(t)..xn(t)`` (sympy functions of
+        ``t``) and tuples of the positive symbols ``m1..mn``, ``k1..``, ``c1..``.
+
+    Examples
+    --------
+    The report's chain has six masses and seven springs (Figure 1):
+
+    >>> s = symbols(6)
+    >>> s.q[0], s.m[-1], s.k[-1], len(s.c)
+    (x1(t), m6, k7, 7)
+
+    A chain free at its right end loses the last spring:
+
+    >>> symbols(6, right="free").k[-1]
+    k6
+    """
+    n = _check_n(n)
+    _checks.choice("left", left, _ENDS)
+    _checks.choice("right", right, _ENDS)
+    ne = _n_elements(n, left, right)
+    # positive=True lets sympy simplify sqrt(k/m) and decide signs, as a reader would.
+    m = tuple(sp.Symbol(f"m{i}", positive=True) for i in range(1, n + 1))
+    k = tuple(sp.Symbol(f"k{i}", positive=True) for i in range(1, ne + 1))
+    c = tuple(sp.Symbol(f"c{i}", positive=True) for i in range(1, ne + 1))
+    q = tuple(sp.Function(f"x{i}")(t) for i in range(1, n + 1))
+    return Symbols(t, list(q), m, k, c)
+
+
+def _elongations(x, left, right):
+    """The stretch of each element, numbered from the left: x_{j+1} - x_j, a wall counting as 0."""
+    # Padding a fixed end with the wall's zero displacement makes every element the difference of
+    # two neighbours, so k1*x1**2 and k7*(0 - x6)**2 come out of the same rule as the inner springs.
+    nodes = ([sp.Integer(0)] if left == "fixed" else []) + list(x) + \
+            ([sp.Integer(0)] if right == "fixed" else [])
+    return [nodes[j + 1] - nodes[j] for j in range(len(nodes) - 1)]
+
+
+def chain_energies(n, left="fixed", right="fixed", damped=True):
+    """Kinetic energy, potential energy and dissipation function of a chain (report, 2.2-2.4).
+
+    .. math::
+
+        T = \\tfrac12 \\sum_i m_i \\dot x_i^2, \\qquad
+        V = \\tfrac12 \\sum_j k_j (x_{j} - x_{j-1})^2, \\qquad
+        D = \\tfrac12 \\sum_j c_j (\\dot x_{j} - \\dot x_{j-1})^2
+
+    where a wall counts as a "mass" that does not move (x = 0). Unlike the report's (2.3) and
+    (2.4), the sums include the right-hand wall spring k7 and damper c7 of a fixed-fixed chain.
+
+    Parameters
+    ----------
+    n : int
+        Number of masses (>= 1).
+    left, right : {"fixed", "free"}
+        "fixed": the end mass is tied to a wall by a spring (and a damper).
+    damped : bool
+        If False, D is 0 and no damper symbols appear.
+
+    Returns
+    -------
+    T, V, D : sympy.Expr
+        Energies in J (D in W, with the factor 1/2 of Rayleigh's definition).
+    q : list of sympy.Function
+        The coordinates ``x1(t)..xn(t)``.
+
+    Examples
+    --------
+    Two masses between walls; the last spring ``k3`` joins mass 2 to the right wall:
+
+    >>> T, V, D, q = chain_energies(2)
+    >>> T
+    m1*Derivative(x1(t), t)**2/2 + m2*Derivative(x2(t), t)**2/2
+    >>> V
+    k1*x1(t)**2/2 + k2*(-x1(t) + x2(t))**2/2 + k3*x2(t)**2/2
+
+    A single mass with free ends has no springs at all, so it stores no potential energy:
+
+    >>> chain_energies(1, left="free", right="free")[1]
+    0
+    """
+    if not isinstance(damped, (bool, np.bool_)):
+        raise ValueError(f"damped must be True or False, got {damped!r}")
+    s = symbols(n, left, right)
+    v = [xi.diff(s.t) for xi in s.q]
+    T = sum((mi * vi**2 / 2 for mi, vi in zip(s.m, v)), sp.Integer(0))
+    V = sum((kj * e**2 / 2 for kj, e in zip(s.k, _elongations(s.q, left, right))), sp.Integer(0))
+    D = sp.Integer(0)
+    if damped:
+        # The dampers sit beside the springs, so they see the same relative motion, differentiated.
+        D = sum((cj * e**2 / 2 for cj, e in zip(s.c, _elongations(v, left, right))), sp.Integer(0))
+    return T, V, D, s.q
+
+
+def _check_coordinates(q):
+    try:
+        q = list(q)
+    except TypeError:
+        raise ValueError("q must be a list of coordinates x_i(t)") from None
+    if not q:
+        raise ValueError("q must hold at least one coordinate")
+    for qi in q:
+        if not (isinstance(qi, sp.core.function.AppliedUndef) and len(qi.args) == 1
+                and qi.args[0].is_Symbol):
+            raise ValueError(f"q must hold functions of time such as x1(t), got {qi!r}")
+    tt = q[0].args[0]
+    if any(qi.args[0] != tt for qi in q):
+        raise ValueError("q must all be functions of the same time symbol")
+    if len(set(q)) != len(q):
+        raise ValueError("q must not repeat a coordinate")
+    return q, tt
+
+
+def equations_of_motion(T, V, D, q, forces=None):
+    """Lagrange's equations with Rayleigh damping, one per coordinate (report, 2.1, 2.5, 2.6).
+
+    .. math::
+
+        \\frac{d}{dt}\\frac{\\partial T}{\\partial \\dot q_i} - \\frac{\\partial T}{\\partial q_i}
+        + \\frac{\\partial V}{\\partial q_i} + \\frac{\\partial D}{\\partial \\dot q_i} - Q_i = 0
+
+    Parameters
+    ----------
+    T, V, D : sympy.Expr
+        Kinetic energy, potential energy and dissipation function in terms of ``q`` and their
+        time derivatives (for example from :func:`chain_energies`). D may be 0.
+    q : list of sympy.Function
+        The generalised coordinates, functions of one time symbol.
+    forces : list, optional
+        Generalised forces Q_i (N for a displacement coordinate), numbers or sympy expressions;
+        None means free vibration (all Q_i = 0), as in the report.
+
+    Returns
+    -------
+    list of sympy.Expr
+        The left-hand sides; each equation reads ``expr = 0``. Terms are grouped by
+        acceleration, velocity and displacement so that they read like (2.5).
+
+    Examples
+    --------
+    The report's first equation (2.5), with velocities in the damping terms where the report
+    prints displacements:
+
+    >>> T, V, D, q = chain_energies(6)
+    >>> eom = equations_of_motion(T, V, D, q)
+    >>> eom[0]
+    -c2*Derivative(x2(t), t) - k2*x2(t) + m1*Derivative(x1(t), (t, 2)) + (c1 + c2)*Derivative(x1(t), t) + (k1 + k2)*x1(t)
+
+    Mass 6 feels both k6 and the wall spring k7, which the report's (2.3) leaves out:
+
+    >>> eom[5].coeff(q[5])
+    k6 + k7
+
+    A force F(t) on mass 1 appears with a minus sign, since the equation is written ``= 0``:
+
+    >>> F = sp.Function("F")(t)
+    >>> equations_of_motion(T, V, D, q, forces=[F, 0, 0, 0, 0, 0])[0].has(-F)
+    True
+    """
+    q, tt = _check_coordinates(q)
+    n = len(q)
+    if forces is None:
+        forces = [0] * n
+    forces = list(forces)
+    if len(forces) != n:
+        raise ValueError(f"forces must hold one generalised force per coordinate ({n}), "
+                         f"got {len(forces)}")
+    qd = [qi.diff(tt) for qi in q]
+    qdd = [qi.diff(tt, 2) for qi in q]
+    # Work on plain stand-in symbols u (q), v (q') and a (q''): sympy differentiates with respect
+    # to a symbol far faster than with respect to Derivative(x1(t), t), and treating q and q' as
+    # independent variables is exactly what the partial derivatives of Lagrange's equation mean.
+    # Dummy symbols cannot clash with any symbol a user's T, V or D already contains.
+    u, v, a = (tuple(sp.Dummy(f"{s}{i}") for i in range(n)) for s in "uva")
+    swap = dict(zip(qdd + qd + q, a + v + u))     # xreplace: whole q'' before its inner q
+    back = dict(zip(a + v + u, qdd + qd + q))
+    T, V, D = (sp.sympify(e).xreplace(swap) for e in (T, V, D))
+    eom = []
+    for i, Qi in enumerate(forces):
+        p = T.diff(v[i])                            # generalised momentum dT/dq_i'
+        # Total time derivative by the chain rule: d/dt p(t, q, q') = p_t + p_q q' + p_q' q''.
+        # Only the variables p contains can contribute (for a chain p_i = m_i v_i alone), which
+        # keeps the derivation of long chains fast.
+        rate = {**{uj: vj for uj, vj in zip(u, v)}, **{vj: aj for vj, aj in zip(v, a)}, tt: 1}
+        dp = sum((p.diff(w) * rate[w] for w in p.free_symbols if w in rate), sp.Integer(0))
+        e = dp - T.diff(u[i]) + V.diff(u[i]) + D.diff(v[i])
+        # Grouping by q'', q', q gives the coefficient form of (2.5): (k1 + k2)*x1 - k2*x2 ...
+        e = sp.collect(sp.expand(e), a + v + u).xreplace(back)
+        eom.append(e - sp.sympify(Qi))
+    return eom
+
+
+def matrices(eom, q):
+    """The mass, damping and stiffness matrices of linear equations of motion (report, 2.7).
+
+    Writes the equations as :math:`M \\ddot q + C \\dot q + K q - Q(t) = 0` and returns the
+    coefficients: ``M[i, j] = d eom_i / d q_j''`` and likewise for C (velocities) and K
+    (displacements). Forcing terms that do not contain q are left out.
+
+    Parameters
+    ----------
+    eom : list of sympy.Expr
+        Equations ``expr = 0``, one per coordinate (for example from
+        :func:`equations_of_motion`).
+    q : list of sympy.Function
+        The coordinates, in the order of the matrix rows and columns.
+
+    Returns
+    -------
+    M, C, K : sympy.Matrix
+        ``n x n`` matrices.
+
+    Raises
+    ------
+    ValueError
+        If an equation is not linear in q, q', q'' with constant coefficients, or contains a
+        third or higher derivative.
+
+    Examples
+    --------
+    >>> T, V, D, q = chain_energies(2)
+    >>> M, C, K = matrices(equations_of_motion(T, V, D, q), q)
+    >>> M
+    Matrix([
+    [m1,  0],
+    [ 0, m2]])
+    >>> K
+    Matrix([
+    [k1 + k2,     -k2],
+    [    -k2, k2 + k3]])
+
+    A pendulum's ``sin(x1)`` has no stiffness matrix until it is linearised:
+
+    >>> x1 = q[0]
+    >>> matrices([x1.diff(t, 2) + sp.sin(x1), 0], q)
+    Traceback (most recent call last):
+    ...
+    ValueError: eom[0] is not linear: the coefficient of x1(t) is cos(x1(t)), which depends on the motion; linearise it first
+    """
+    q, tt = _check_coordinates(q)
+    n = len(q)
+    eom = [sp.sympify(e) for e in eom]
+    if len(eom) != n:
+        raise ValueError(f"eom must hold one equation per coordinate ({n}), got {len(eom)}")
+    qd = [qi.diff(tt) for qi in q]
+    qdd = [qi.diff(tt, 2) for qi in q]
+    allowed = set(qd + qdd)
+    for i, e in enumerate(eom):
+        for d in e.atoms(sp.Derivative):
+            if d.expr in q and d not in allowed:
+                raise ValueError(f"eom[{i}] contains {d}; only first and second time "
+                                 "derivatives of q have a matrix (M, C or K)")
+    # Stand-in symbols: xreplace swaps whole subtrees top-down, so x1'' is replaced before its
+    # inner x1(t) could be, and the derivatives are never mistaken for the displacement.
+    u, v, a = (tuple(sp.Dummy(f"{s}{i}") for i in range(n)) for s in "uva")
+    back = dict(zip(a + v + u, qdd + qd + q))
+    swap = dict(zip(qdd + qd + q, a + v + u))
+    E = sp.Matrix([e.xreplace(swap) for e in eom])
+    J = E.jacobian(list(a + v + u))
+    # Linear with constant coefficients <=> every partial derivative is free of the state and t.
+    for (i, j) in np.ndindex(J.shape):
+        coeff = J[i, j]
+        if coeff.free_symbols & set(a + v + u):
+            raise ValueError(f"eom[{i}] is not linear: the coefficient of {(qdd + qd + q)[j]} is "
+                             f"{coeff.xreplace(back)}, which depends on the motion; "
+                             "linearise it first")
+        if tt in coeff.free_symbols:
+            raise ValueError(f"eom[{i}] has a time-varying coefficient {coeff.xreplace(back)}; "
+                             "M, C and K must be constant")
+    M, C, K = J[:, :n], J[:, n:2 * n], J[:, 2 * n:]
+    return M, C, K
+
+
+def _indexed(symbols_, letter):
+    """{index: symbol} for the symbols named letter1, letter2, ..."""
+    out = {}
+    for s in symbols_:
+        mt = re.fullmatch(fr"{letter}(\d+)", s.name)
+        if mt:
+            out[int(mt.group(1))] = s
+    return out
+
+
+def numeric_matrices(M, C, K, masses, springs, dampers=None):
+    """Numbers for the symbolic matrices: substitute m_i, k_i, c_i (report, 2.7 -> 2.8).
+
+    This is the path that ties the symbolic derivation to the numerics: the arrays returned equal
+    ``vibelib.chain(masses, springs, dampers, left, right).M/.C/.K`` for the same ends.
+
+    Parameters
+    ----------
+    M, C, K : sympy.Matrix
+        Matrices in the symbols ``m1..``, ``c1..``, ``k1..`` (for example from :func:`matrices`).
+    masses : sequence of float
+        m1..mn (kg), one per row of M.
+    springs : sequence of float
+        k1.. (N/m), one per spring symbol in K (n+1 for a fixed-fixed chain).
+    dampers : sequence of float, optional
+        c1.. (N s/m), one per damper symbol in C. None sets every c_i to 0.
+
+    Returns
+    -------
+    M, C, K : ndarray of float
+        The matrices in kg, N s/m and N/m.
+
+    Examples
+    --------
+    The report's values turn (2.7) into (2.8):
+
+    >>> d = derive(6)
+    >>> Mn, Cn, Kn = numeric_matrices(d.M, d.C, d.K, [10, 20, 30, 20, 40, 60],
+    ...                               [200, 200, 300, 300, 300, 400, 400])
+    >>> Kn[:2, :3]
+    array([[ 400., -200.,    0.],
+           [-200.,  500., -300.]])
+    >>> bool(Cn.any())       # no dampers given: C = 0
+    False
+    """
+    M, C, K = (sp.Matrix(A) for A in (M, C, K))
+    n = M.shape[0]
+    for name, A in (("M", M), ("C", C), ("K", K)):
+        if A.shape != (n, n):
+            raise ValueError(f"{name} must be {n}x{n} to match M, got {A.shape}")
+    free = M.free_symbols | C.free_symbols | K.free_symbols
+    values = {}
+    for letter, name, given, unit in (("m", "masses", masses, "kg"), ("k", "springs", springs, "N/m"),
+                                      ("c", "dampers", dampers, "N s/m")):
+        found = _indexed(free, letter)
+        if given is None:
+            # Only dampers may be omitted: an undamped chain, every c_i = 0.
+            values.update({s: 0.0 for s in found.values()})
+            continue
+        arr = _checks.finite_array(name, given, ndim=1)
+        need = max(found, default=0)
+        if letter == "m":
+            need = n   # a mass symbol belongs to every row, even where M has been simplified
+        if arr.size != need:
+            raise ValueError(f"{name} must hold {need} values ({letter}1..{letter}{need} in the "
+                             f"matrices), got {arr.size}")
+        if letter == "m" and np.any(arr <= 0):
+            raise ValueError(f"masses must all be positive ({unit})")
+        if np.any(arr < 0):
+            raise ValueError(f"{name} must all be non-negative ({unit})")
+        values.update({s: float(arr[i - 1]) for i, s in found.items()})
+    left_over = free - set(values)
+    if left_over:
+        raise ValueError("M, C, K contain symbols with no value given: "
+                         + ", ".join(sorted(map(str, left_over))))
+    syms = list(values)
+    args = [values[s] for s in syms]
+    # lambdify evaluates in floating point exactly as numpy would (k1 + k2 as doubles), so the
+    # result can be compared with vibelib.chain without a tolerance.
+    return tuple(np.array(sp.lambdify(syms, A, modules="numpy")(*args), dtype=float).reshape(n, n)
+                 for A in (M, C, K))
+
+
+def report_potential_energy():
+    """The report's potential energy (2.3), exactly as printed: six terms, no k7.
+
+    .. math::
+
+        V_\\text{report} = \\tfrac12 k_1 x_1^2 + \\tfrac12 \\sum_{i=2}^{6} k_i (x_i - x_{i-1})^2
+
+    The report's K (2.7) nevertheless has ``K[5, 5] = k6 + k7``, which only the full V of
+    :func:`chain_energies` produces. Compare them with :func:`missing_terms`.
+
+    Examples
+    --------
+    >>> V_report = report_potential_energy()
+    >>> V_report.has(sp.Symbol("k7", positive=True))
+    False
+    >>> K = matrices(equations_of_motion(0, V_report, 0, symbols(6).q), symbols(6).q)[2]
+    >>> K[5, 5]         # from (2.3) as printed: the wall spring is lost
+    k6
+    """
+    s = symbols(6)
+    e = _elongations(s.q, "fixed", "free")      # six elements: the wall at the left only
+    return sum((kj * ej**2 / 2 for kj, ej in zip(s.k[:6], e)), sp.Integer(0))
+
+
+def report_dissipation():
+    """The report's dissipation function (2.4), exactly as printed: six terms, no c7.
+
+    Examples
+    --------
+    >>> T, V, D, q = chain_energies(6)
+    >>> missing_terms(report_dissipation(), D)
+    c7*Derivative(x6(t), t)**2/2
+    """
+    s = symbols(6)
+    v = [xi.diff(s.t) for xi in s.q]
+    e = _elongations(v, "fixed", "free")
+    return sum((cj * ej**2 / 2 for cj, ej in zip(s.c[:6], e)), sp.Integer(0))
+
+
+def missing_terms(reported, true):
+    """What an expression lacks compared with the correct one: ``true - reported``, simplified.
+
+    Parameters
+    ----------
+    reported, true : sympy.Expr
+        For example the report's V (2.3) and the V of :func:`chain_energies`.
+
+    Returns
+    -------
+    sympy.Expr
+        0 when the two agree.
+
+    Examples
+    --------
+    The report's V (2.3) lacks the energy of the right-hand wall spring:
+
+    >>> T, V, D, q = chain_energies(6)
+    >>> missing_terms(report_potential_energy(), V)
+    k7*x6(t)**2/2
+    """
+    # Expanding first makes the squares cancel term by term; simplify then tidies what is left.
+    return sp.factor_terms(sp.simplify(sp.expand(sp.sympify(true) - sp.sympify(reported))))
+
+
+@functools.lru_cache(maxsize=64)
+def _derive(n, left, right, damped):
+    T, V, D, q = chain_energies(n, left, right, damped)
+    eom = equations_of_motion(T, V, D, q)
+    M, C, K = matrices(eom, q)
+    # sympy objects are immutable, so cached results are safe to hand out again.
+    return Derivation(T, V, D, tuple(q), tuple(eom), M.as_immutable(), C.as_immutable(),
+                      K.as_immutable())
+
+
+def derive(n, left="fixed", right="fixed", damped=True):
+    """The whole of section 2 for an ``n``-mass chain: energies -> equations -> matrices.
+
+    Results are cached, so a widget that flips between end conditions re-derives instantly.
+    Uncached, n = 8 takes well under a second.
+
+    Parameters
+    ----------
+    n : int
+        Number of masses (>= 1).
+    left, right : {"fixed", "free"}
+        End conditions.
+    damped : bool
+        Include dampers c1.. (D and C); False gives D = 0 and C = 0.
+
+    Returns
+    -------
+    Derivation
+        Named tuple ``(T, V, D, q, eom, M, C, K)``; q and eom are tuples, M, C, K immutable
+        sympy matrices.
+
+    Examples
+    --------
+    A free-free chain has a rigid-body mode: every row of K sums to zero.
+
+    >>> d = derive(3, left="free", right="free")
+    >>> d.K
+    Matrix([
+    [ k1,     -k1,   0],
+    [-k1, k1 + k2, -k2],
+    [  0,     -k2,  k2]])
+    >>> d.K * sp.Matrix([1, 1, 1])
+    Matrix([
+    [0],
+    [0],
+    [0]])
+    """
+    n = _check_n(n)
+    _checks.choice("left", left, _ENDS)
+    _checks.choice("right", right, _ENDS)
+    if not isinstance(damped, (bool, np.bool_)):
+        raise ValueError(f"damped must be True or False, got {damped!r}")
+    return _derive(n, left, right, bool(damped))
+
+
+def _accented(qi, accent):
+    """LaTeX of a coordinate with a dot accent: x1(t) -> \\ddot{x}_{1}."""
+    name = qi.func.__name__
+    mt = re.fullmatch(r"([A-Za-z]+)_?(\d+)", name)
+    base, sub = (mt.group(1), mt.group(2)) if mt else (name, "")
+    # sympy's printer knows the modifiers "dot" and "ddot" in symbol names.
+    sym = sp.Symbol(f"{base}{accent}_{sub}" if sub else f"{base}{accent}")
+    return sp.latex(sym)
+
+
+def matrix_equation_latex(M, C, K, q, rhs=None):
+    r"""LaTeX of the matrix equation ``M x'' + C x' + K x = 0`` (report, 2.7 and 2.8).
+
+    Parameters
+    ----------
+    M, C, K : sympy.Matrix or array_like
+        Symbolic or numeric matrices. A C that is all zeros is left out.
+    q : list of sympy.Function
+        The coordinates, giving the names in the vectors.
+    rhs : str, optional
+        LaTeX for the right-hand side; default ``\mathbf{0}`` (free vibration).
+
+    Returns
+    -------
+    str
+        For ``IPython.display.Math`` or a Markdown cell.
+
+    Examples
+    --------
+    One mass on a spring to the left wall, undamped (so the C term is left out):
+
+    >>> d = derive(1, right="free", damped=False)
+    >>> print(matrix_equation_latex(d.M, d.C, d.K, d.q))
+    \left[\begin{matrix}m_{1}\end{matrix}\right] \begin{Bmatrix} \ddot{x}_{1} \end{Bmatrix} + \left[\begin{matrix}k_{1}\end{matrix}\right] \begin{Bmatrix} x_{1} \end{Bmatrix} = \mathbf{0}
+
+    In a notebook: ``IPython.display.Math(matrix_equation_latex(M, C, K, q))``.
+    """
+    q, _ = _check_coordinates(q)
+
+    def vec(items):
+        return r"\begin{Bmatrix} " + r" \\ ".join(items) + r" \end{Bmatrix}"
+
+    plain = [sp.latex(sp.Symbol(qi.func.__name__)) for qi in q]
+    terms = []
+    for A, accent in ((M, "ddot"), (C, "dot"), (K, "")):
+        A = sp.Matrix(A)
+        if A.shape != (len(q), len(q)):
+            raise ValueError(f"matrices must be {len(q)}x{len(q)} to match q, got {A.shape}")
+        if accent == "dot" and A.is_zero_matrix:
+            continue
+        x = [_accented(qi, accent) for qi in q] if accent else plain
+        terms.append(sp.latex(A) + " " + vec(x))
+    return " + ".join(terms) + " = " + (r"\mathbf{0}" if rhs is None else rhs)

@@ -1,0 +1,544 @@
+"""Forced and free response ``M x'' + C x' + K x = b f(t)`` (report, sections 4-6).
+
+Four methods, so that they can be compared (report, section 5):
+
+``"modal"``
+    Exact modal superposition: each mode ``r'' + 2 zeta omega r' + omega^2 r = g(t)`` is solved
+    in closed form (under-, critically, over-damped and rigid-body modes alike) and ``x = S r``
+    (4.4). With non-proportional damping the complex (state-space) modes are used instead.
+    Sampled forces are exact under their hold.
+``"lsim"``
+    The state-space model discretised on ``t`` (matrix exponential), the force sampled on ``t``
+    and held linearly (as MATLAB/Octave ``lsim``) or with zero order.
+``"convolution"``
+    The report's ``conv(f, h)*dt``: the exact impulse response sampled on ``t`` convolved with the
+    sampled force, a rectangle rule whose error falls like ``dt``.
+``"ode"``
+    ``scipy.integrate.solve_ivp`` (RK45 at rtol 1e-11; DOP853's dense output was seen 1e-8 off), restarted at every discontinuity.
+"""
+
+import dataclasses
+
+import numpy as np
+import scipy.integrate
+import scipy.linalg
+import scipy.signal
+
+from . import _checks, _kernels
+from .excitation import Force, Piece
+from .modal import modal_analysis
+from .systems import System
+
+__all__ = ["Response", "response", "METHODS"]
+
+METHODS = ("modal", "lsim", "convolution", "ode")
+
+# |s1 - s2| below this fraction of |s| counts as a double root (critical damping): the error of
+# either formula is then ~1e-11 relative (rounding ~ eps/x against truncation ~ x^2/24).
+_DOUBLE_ROOT_RTOL = 2e-5
+
+
+@dataclasses.dataclass
+class Response:
+    """A computed response.
+
+    Attributes
+    ----------
+    t : ndarray, shape (nt,)
+        Times (s).
+    x, v : ndarray, shape (n, nt)
+        Displacements (m) and velocities (m/s); ``x[0]`` is mass 1.
+    method : str
+    system : System
+    """
+    t: np.ndarray
+    x: np.ndarray
+    v: np.ndarray
+    method: str
+    system: System
+
+    def of(self, mass):
+        """Displacement history of ``mass`` (1-based, as in the figures)."""
+        return self.x[_mass_index(mass, self.system.n)]
+
+
+def _mass_index(mass, n):
+    if isinstance(mass, bool) or not isinstance(mass, (int, np.integer)):
+        raise ValueError(f"mass must be a whole number from 1 to {n}, got {mass!r}")
+    if not 1 <= mass <= n:
+        raise ValueError(f"mass must be from 1 to {n} (masses are numbered from 1), got {mass}")
+    return int(mass) - 1
+
+
+def _loads(system, force, mass):
+    """[(b, Force)]: load vectors (one entry per mass) and the force history they carry."""
+    n = system.n
+    if force is None:
+        return []
+    if isinstance(mass, str):
+        _checks.choice("mass", mass, ("all",))
+        masses = list(range(1, n + 1))
+    elif isinstance(mass, (list, tuple, np.ndarray)):
+        masses = list(mass)
+        if not masses:
+            raise ValueError("mass must name at least one mass")
+    else:
+        masses = [mass]
+    idx = [_mass_index(m, n) for m in masses]
+    if isinstance(force, Force):
+        b = np.zeros(n)
+        for i in idx:
+            b[i] += 1.0
+        return [(b, force)]
+    forces = list(force) if isinstance(force, (list, tuple)) else None
+    if forces is None or not all(isinstance(f, Force) for f in forces):
+        raise ValueError("force must be a vibelib Force (vl.rectangular_pulse, ...) or a list "
+                         "of them, one per mass")
+    if len(forces) != len(idx):
+        raise ValueError(f"force lists {len(forces)} forces but mass names {len(idx)} masses")
+    out = []
+    for i, f in zip(idx, forces):
+        b = np.zeros(n)
+        b[i] = 1.0
+        out.append((b, f))
+    return out
+
+
+def _initial(name, value, n):
+    if value is None:
+        return np.zeros(n)
+    value = _checks.finite_array(name, value, ndim=1)
+    if value.size != n:
+        raise ValueError(f"{name} must have one entry per mass ({n}), got {value.size}")
+    return value
+
+
+def response(system, force=None, t=None, mass=1, method="modal", x0=None, v0=None,
+             hold="linear"):
+    """Response of ``system`` to ``force`` on ``mass``, and/or free vibration from x0, v0.
+
+    Parameters
+    ----------
+    system : System
+    force : Force or list of Force, optional
+        The force history (N). A single Force applied to every mass named in ``mass``, or a list
+        with one Force per mass. None for free vibration.
+    t : array_like
+        Output times (s), strictly increasing. Initial conditions hold at ``t[0]``.
+    mass : int, list of int or "all"
+        Mass(es) pushed, numbered from 1. "all" is the report's identity B (6.2).
+    method : {"modal", "lsim", "convolution", "ode"}
+    x0, v0 : array_like, optional
+        Initial displacements (m) and velocities (m/s) at ``t[0]``.
+    hold : {"linear", "zero"}
+        How "lsim" and "convolution" hold a continuous force between samples of ``t``.
+
+    Returns
+    -------
+    Response
+
+    Examples
+    --------
+    A 1 kg, 100 N/m oscillator under a 1 N step: the static deflection is F/k = 0.01 m, and an
+    undamped system overshoots to twice that at half a period, t = pi/10 s.
+
+    >>> import numpy as np, vibelib as vl
+    >>> s = vl.System([[1.0]], [[100.0]])
+    >>> r = vl.response(s, vl.step(1.0), np.array([0.0, np.pi / 10]))
+    >>> r.x[0].round(12).tolist()
+    [0.0, 0.02]
+    """
+    if not isinstance(system, System):
+        raise ValueError("system must be a vibelib System (vl.chain or vl.System)")
+    _checks.choice("method", method, METHODS)
+    _checks.choice("hold", hold, ("linear", "zero"))
+    if t is None:
+        raise ValueError("t must be given: the output times (s)")
+    t = _checks.time_vector(t)
+    loads = _loads(system, force, mass)
+    x0 = _initial("x0", x0, system.n)
+    v0 = _initial("v0", v0, system.n)
+    solver = {"modal": _modal, "lsim": _lsim, "convolution": _convolution, "ode": _ode}[method]
+    x, v = solver(system, loads, t, x0, v0, hold)
+    return Response(t, x, v, method, system)
+
+
+# --------------------------------------------------------------------------- modal (exact)
+def _modes(system):
+    # Systems are read-only, so their modes can be kept with them.
+    if system._modal is None:
+        system._modal = modal_analysis(system)
+    if getattr(system, "_modes", None) is None:
+        m = system._modal
+        system._modes = _SecondOrderModes(m) if m.proportional else _FirstOrderModes(system, m)
+    return system._modes
+
+
+class _SecondOrderModes:
+    """Classical modes: states (r, r') of ``r'' + c r' + w^2 r = g`` per mode, shape (2, N, ...)."""
+
+    def __init__(self, m):
+        s1, s2 = m._roots
+        self.S = m.shapes
+        self.M = m.system.M
+        self.s1 = s1[:, None]
+        self.s2 = s2[:, None]
+        self.c = -(s1 + s2).real[:, None]
+        self.w2 = (s1 * s2).real[:, None]
+        # Measured against the system's own rate scale, so that a rigid-body mode whose modal
+        # damping is rounding noise (1e-16) counts as the double root at 0 it really is.
+        scale = max(np.abs(s1).max(), np.abs(s2).max())
+        self.double = (np.abs(s1 - s2)[:, None] <= _DOUBLE_ROOT_RTOL * scale)
+        self.sbar = (self.s1 + self.s2) / 2
+        self.d = np.where(self.double, 1.0, self.s1 - self.s2)
+        self.all_under = bool(np.all(s1.imag > 0))
+        self.wd = s1.imag[:, None]
+        # A unit modal impulse leaves r = 0, r' = 1.
+        self.unit_impulse = np.stack([np.zeros_like(self.c), np.ones_like(self.c)])
+
+    def gain(self, b):
+        return self.S.T @ b
+
+    def initial(self, x0, v0):
+        return np.stack([self.S.T @ self.M @ x0, self.S.T @ self.M @ v0])[:, :, None]
+
+    def _h(self, T):
+        """Impulse response h(T) and h'(T) of every mode (T broadcast against (N, 1))."""
+        if self.all_under:
+            # s2 = conj(s1): h = Im(e^(s1 T)) / omega_d, h' = Im(s1 e^(s1 T)) / omega_d.
+            E = np.exp(self.s1 * T)
+            return E.imag / self.wd, (self.s1 * E).imag / self.wd
+        h, hd = _kernels.impulse_pair(self.s1, self.s2, T)
+        return h.real, hd.real
+
+    def free(self, state, T):
+        """State after free motion for time T (broadcast over the last axis)."""
+        h, hd = self._h(T)
+        r0, v0 = state[0], state[1]
+        return np.stack([v0 * h + r0 * (hd + self.c * h), v0 * hd - self.w2 * h * r0])
+
+    def forced(self, c0, c1, lam, T):
+        """State at T, from rest, under unit modal force Re[(c0 + c1 tau) e^(lam tau)]."""
+        def Y(mm, s):
+            y = c0 * _kernels.K(mm, 0, s, lam, T)
+            if np.any(c1 != 0):
+                y = y + c1 * _kernels.K(mm, 1, s, lam, T)
+            return y
+        y1 = Y(0, self.s1)
+        real_force = not (np.iscomplexobj(c0) and np.any(np.imag(c0) != 0)) and \
+            not (np.iscomplexobj(c1) and np.any(np.imag(c1) != 0)) and np.imag(lam) == 0
+        if self.all_under and real_force:
+            # For a real force the s2 integral is the conjugate of the s1 one.
+            return np.stack([y1.imag / self.wd, (self.s1 * y1).imag / self.wd])
+        y2 = Y(0, self.s2)
+        r = (y1 - y2) / self.d
+        v = (self.s1 * y1 - self.s2 * y2) / self.d
+        if self.double.any():
+            y0 = Y(0, self.sbar)
+            y1b = Y(1, self.sbar)
+            r = np.where(self.double, y1b, r)
+            v = np.where(self.double, y0 + self.sbar * y1b, v)
+        return np.stack([r.real, v.real])
+
+    def scale(self, state, g):
+        return state * g[None, :, None]
+
+    def physical(self, state):
+        return self.S @ state[0], self.S @ state[1]
+
+    def step_matrix(self, h):
+        """Per-mode transition [[a, b], [c, d]] over a step h (arrays shape (N, 1))."""
+        e0 = np.stack([np.ones_like(self.c), np.zeros_like(self.c)])[:, :, :]
+        e1 = np.stack([np.zeros_like(self.c), np.ones_like(self.c)])
+        col0 = self.free(e0, np.asarray([h]))
+        col1 = self.free(e1, np.asarray([h]))
+        return col0[0], col1[0], col0[1], col1[1]
+
+    def recur(self, W, h):
+        """States X_k (2, N, M) with X_0 = 0 and X_{k+1} = Phi X_k + W_k on a uniform step h."""
+        a, b, c, d = self.step_matrix(h)
+        N, M1 = W.shape[1], W.shape[2]
+        X = np.zeros((2, N, M1 + 1))
+        tr = (a + d)[:, 0]
+        det = (a * d - b * c)[:, 0]
+        # Cayley-Hamilton: X_{k+2} = tr X_{k+1} - det X_k + W_{k+1} + (Phi - tr I) W_k.
+        E = np.empty((2, N, M1))
+        E[:, :, 0] = W[:, :, 0]
+        E[0, :, 1:] = W[0, :, 1:] - d * W[0, :, :-1] + b * W[1, :, :-1]
+        E[1, :, 1:] = W[1, :, 1:] + c * W[0, :, :-1] - a * W[1, :, :-1]
+        for i in range(N):
+            den = [1.0, -tr[i], det[i]]
+            X[0, i, 1:] = scipy.signal.lfilter([1.0], den, E[0, i])
+            X[1, i, 1:] = scipy.signal.lfilter([1.0], den, E[1, i])
+        return X
+
+
+class _FirstOrderModes:
+    """Complex modes of the state-space form (non-proportional damping), shape (1, 2n, ...)."""
+
+    def __init__(self, system, m):
+        n = system.n
+        Minv = np.linalg.inv(system.M)
+        A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ system.K, -Minv @ system.C]])
+        lam, X = np.linalg.eig(A)
+        if np.linalg.cond(X) > 1e10:
+            raise ValueError("system has (nearly) repeated complex modes, so modal superposition "
+                             "is ill-conditioned; use method='lsim' or 'ode'")
+        self.n, self.lam, self.X = n, lam[:, None], X
+        self.Y = np.linalg.inv(X)
+        self.Minv = Minv
+        # The gain Y [0; M^-1 b] is already the modal state a unit impulse leaves.
+        self.unit_impulse = np.ones((1, 2 * n, 1), dtype=complex)
+
+    def gain(self, b):
+        return self.Y @ np.concatenate([np.zeros(self.n), self.Minv @ b])
+
+    def initial(self, x0, v0):
+        return (self.Y @ np.concatenate([x0, v0]))[None, :, None]
+
+    def free(self, state, T):
+        return state * np.exp(self.lam * T)[None]
+
+    def forced(self, c0, c1, lam, T):
+        # Re[G] = (G + conj G)/2, and the complex modes are not real systems.
+        def Y(cc0, cc1, ll):
+            y = cc0 * _kernels.K(0, 0, self.lam, ll, T)
+            if np.any(cc1 != 0):
+                y = y + cc1 * _kernels.K(0, 1, self.lam, ll, T)
+            return y
+        y = 0.5 * (Y(c0, c1, lam) + Y(np.conj(c0), np.conj(c1), np.conj(lam)))
+        return y[None]
+
+    def scale(self, state, g):
+        return state * g[None, :, None]
+
+    def physical(self, state):
+        z = (self.X @ state[0]).real
+        return z[:self.n], z[self.n:]
+
+    def recur(self, W, h):
+        N, M1 = W.shape[1], W.shape[2]
+        X = np.zeros((1, N, M1 + 1), dtype=complex)
+        p = np.exp(self.lam[:, 0] * h)
+        for i in range(N):
+            X[0, i, 1:] = scipy.signal.lfilter([1.0], [1.0, -p[i]], W[0, i])
+        return X
+
+
+def _clip(piece, t0):
+    """The part of ``piece`` at t >= t0, re-expressed from t0 (nothing acts before t[0])."""
+    if piece.start >= t0:
+        return piece
+    d = t0 - piece.start
+    e = np.exp(piece.lam * d)
+    return Piece(t0, piece.stop, e * (piece.c0 + piece.c1 * d), e * piece.c1, piece.lam)
+
+
+def _piece_state(modes, piece, t):
+    """Modal state at every t from one force piece (unit modal gain)."""
+    # t is increasing, so "during" and "after" the piece are contiguous slices.
+    i0 = np.searchsorted(t, piece.start, side="left")
+    i1 = np.searchsorted(t, piece.stop, side="left")
+    st = None
+    if i1 > i0:
+        during = modes.forced(piece.c0, piece.c1, piece.lam, t[i0:i1] - piece.start)
+        st = np.zeros(during.shape[:2] + (t.size,), dtype=during.dtype)
+        st[..., i0:i1] = during
+    if i1 < t.size:
+        end = modes.forced(piece.c0, piece.c1, piece.lam, np.array([piece.stop - piece.start]))
+        after = modes.free(end, t[i1:] - piece.stop)
+        if st is None:
+            st = np.zeros(after.shape[:2] + (t.size,), dtype=after.dtype)
+        st[..., i1:] = after
+    if st is None:  # the piece starts after the last output time
+        st = np.zeros(modes.unit_impulse.shape[:2] + (t.size,), dtype=modes.unit_impulse.dtype)
+    return st
+
+
+def _samples_state(modes, samp, t):
+    """Modal state at every t from a sampled force (unit modal gain), exact under its hold."""
+    ts, u = samp.t, samp.values
+    h = np.diff(ts)
+    c0 = u[:-1][None, :]
+    c1 = (np.diff(u) / h)[None, :] if samp.hold == "linear" else np.zeros((1, h.size))
+    W = modes.forced(c0, c1, 0j, h[None, :])
+    uniform = np.allclose(h, h[0], rtol=1e-9, atol=0)
+    if uniform:
+        X = modes.recur(W, h[0])
+    else:
+        X = np.zeros(W.shape[:2] + (ts.size,), dtype=W.dtype)
+        for k in range(h.size):
+            X[..., k + 1] = modes.free(X[..., k:k + 1], np.array([h[k]]))[..., 0] + W[..., k]
+    # Evaluate between samples: X_k carried freely plus the part of piece k so far.
+    k = np.clip(np.searchsorted(ts, t, side="right") - 1, 0, ts.size - 1)
+    T = np.where(t >= ts[0], t - ts[k], 0.0)
+    st = modes.free(X[..., k], T)
+    kk = np.minimum(k, h.size - 1)
+    part = (t >= ts[0]) & (k < h.size)
+    st = st + modes.forced(c0[:, kk], c1[:, kk], 0j, np.where(part, T, 0.0)[None, :]) * part
+    st = st * (t >= ts[0])
+    # After the last sample the last value is held: a step.
+    tail = Piece(ts[-1], np.inf, complex(u[-1]))
+    if u[-1] != 0:
+        st = st + _piece_state(modes, tail, t)
+    return st
+
+
+def _modal(system, loads, t, x0, v0, hold):
+    modes = _modes(system)
+    total = 0
+    for b, f in loads:
+        st = 0
+        for p in f.pieces:
+            if p.stop > t[0]:
+                st = st + _piece_state(modes, _clip(p, t[0]), t)
+        for samp in f.samples:
+            if samp.t[0] < t[0]:
+                raise ValueError("a sampled force must start at or after t[0] (the system is "
+                                 "at rest before t[0])")
+            st = st + _samples_state(modes, samp, t)
+        for t0, mag in f.impulses:
+            if t0 >= t[0]:
+                after = t >= t0
+                st = st + mag * modes.free(modes.unit_impulse, np.where(after, t - t0, 0.0)) * after
+        if not np.isscalar(st):
+            total = total + modes.scale(st, modes.gain(b))
+    if np.any(x0) or np.any(v0):
+        total = total + modes.free(modes.initial(x0, v0), t - t[0])
+    if np.isscalar(total):
+        z = np.zeros((system.n, t.size))
+        return z, z.copy()
+    return modes.physical(total)
+
+
+# --------------------------------------------------------------------------- lsim
+def _state_space(system):
+    n = system.n
+    Minv = np.linalg.inv(system.M)
+    A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ system.K, -Minv @ system.C]])
+    return A, Minv
+
+
+def _sampled_input(loads, t):
+    """Force on each mass sampled on t, shape (nt, n); Dirac impulses left out."""
+    U = 0
+    for b, f in loads:
+        U = U + np.outer(f(t), b)
+    return U
+
+
+def _lsim(system, loads, t, x0, v0, hold):
+    n = system.n
+    A, Minv = _state_space(system)
+    B = np.vstack([np.zeros((n, n)), Minv])
+    U = _sampled_input(loads, t)
+    if np.isscalar(U):
+        U = np.zeros((t.size, n))
+    z = np.zeros((t.size, 2 * n))
+    z[0] = np.concatenate([x0, v0])
+    h = np.diff(t)
+    cache = {}
+    for k in range(t.size - 1):
+        key = round(h[k], 12)
+        if key not in cache:
+            cache[key] = _discretise(A, B, h[k], hold)
+        Ad, B0, B1 = cache[key]
+        z[k + 1] = Ad @ z[k] + B0 @ U[k] + B1 @ U[k + 1]
+    z = z.T
+    z = z + _impulses_exact(system, loads, t, A, Minv)
+    return z[:n], z[n:]
+
+
+def _discretise(A, B, h, hold):
+    """Exact transition of xdot = A x + B u over h for u held (zero) or linear (van Loan)."""
+    ns, ni = A.shape[0], B.shape[1]
+    if hold == "zero":
+        E = scipy.linalg.expm(np.block([[A * h, B * h], [np.zeros((ni, ns + ni))]]))
+        return E[:ns, :ns], E[:ns, ns:], np.zeros((ns, ni))
+    Mx = np.zeros((ns + 2 * ni, ns + 2 * ni))
+    Mx[:ns, :ns] = A * h
+    Mx[:ns, ns:ns + ni] = B * h
+    Mx[ns:ns + ni, ns + ni:] = np.eye(ni)
+    E = scipy.linalg.expm(Mx)
+    B1 = E[:ns, ns + ni:]
+    return E[:ns, :ns], E[:ns, ns:ns + ni] - B1, B1
+
+
+def _impulses_exact(system, loads, t, A, Minv):
+    """State (2n, nt) from Dirac impulses, exact: a velocity jump M^-1 b I at t0."""
+    n = system.n
+    out = np.zeros((2 * n, t.size))
+    for b, f in loads:
+        for t0, mag in f.impulses:
+            z0 = np.concatenate([np.zeros(n), Minv @ b * mag])
+            for i in np.flatnonzero(t >= t0):
+                out[:, i] += scipy.linalg.expm(A * (t[i] - t0)) @ z0
+    return out
+
+
+# --------------------------------------------------------------------------- convolution
+def _convolution(system, loads, t, x0, v0, hold):
+    h = np.diff(t)
+    if not np.allclose(h, h[0], rtol=1e-9, atol=0):
+        raise ValueError("t must be equally spaced for method='convolution' (it uses dt)")
+    dt = h[0]
+    n = system.n
+    zero = np.zeros(n)
+    tau = t - t[0]
+    x = np.zeros((n, t.size))
+    v = np.zeros((n, t.size))
+    unit = Force(impulses=[(0.0, 1.0)])
+    for b, f in loads:
+        # Impulse responses of every mass to this load, sampled on t - t[0] (exact).
+        hx, hv = _modal(system, [(b, unit)], tau, zero, zero, hold)
+        fs = Force(f.pieces, (), f.samples)(t)
+        for i in range(n):
+            x[i] += np.convolve(fs, hx[i])[:t.size] * dt
+            v[i] += np.convolve(fs, hv[i])[:t.size] * dt
+        if f.impulses:
+            xi, vi = _modal(system, [(b, Force(impulses=f.impulses))], t, zero, zero, hold)
+            x, v = x + xi, v + vi
+    if np.any(x0) or np.any(v0):
+        xf, vf = _modal(system, [], t, x0, v0, hold)
+        x, v = x + xf, v + vf
+    return x, v
+
+
+# --------------------------------------------------------------------------- ode
+def _ode(system, loads, t, x0, v0, hold):
+    n = system.n
+    A, Minv = _state_space(system)
+    MinvB = [(Minv @ b, f) for b, f in loads]
+
+    def rhs(tt, z):
+        dz = A @ z
+        for mb, f in MinvB:
+            dz[n:] += mb * f(tt)
+        return dz
+
+    breaks = {t[0], t[-1]}
+    kicks = {}
+    for b, f in loads:
+        breaks.update(bp for bp in f.breakpoints if t[0] < bp < t[-1])
+        for t0, mag in f.impulses:
+            if t[0] <= t0 <= t[-1]:
+                kicks[t0] = kicks.get(t0, 0.0) + Minv @ b * mag
+    breaks = np.array(sorted(breaks))
+    z = np.concatenate([x0, v0]).astype(float)
+    out = np.zeros((2 * n, t.size))
+    for lo, hi in zip(breaks[:-1], breaks[1:]):
+        if lo in kicks:
+            z = z.copy()
+            z[n:] += kicks[lo]
+        mask = (t >= lo) & (t <= hi)
+        t_eval = np.union1d(t[mask], [hi])
+        # Restarting at every break keeps the integrator from stepping across a jump in f.
+        sol = scipy.integrate.solve_ivp(rhs, (lo, hi), z, method="RK45", rtol=1e-11,
+                                        atol=1e-14, t_eval=t_eval)
+        if not sol.success:
+            raise RuntimeError(f"solve_ivp failed: {sol.message}")
+        out[:, mask] = sol.y[:, np.searchsorted(t_eval, t[mask])]
+        z = sol.y[:, -1]
+    if t[-1] in kicks:
+        out[n:, -1] += kicks[t[-1]]
+    return out[:n], out[n:]

@@ -14,7 +14,7 @@ import scipy.sparse
 
 from .systems import System
 
-__all__ = ["ModalAnalysis", "modal_analysis", "is_proportional"]
+__all__ = ["ModalAnalysis", "modal_analysis", "is_proportional", "kinetic_energy_fractions"]
 
 # Relative size of off-diagonal modal damping (or of the commutator C M^-1 K - K M^-1 C) below
 # which damping counts as proportional; rounding in a 3000-mass chain stays far below it.
@@ -277,3 +277,28 @@ def is_proportional(system):
     D = C @ np.linalg.solve(M, K) - K @ np.linalg.solve(M, C)
     ref = np.abs(C).max() * np.abs(K).max() / np.abs(np.linalg.eigvalsh(M)).min()
     return bool(np.abs(D).max() <= PROPORTIONAL_RTOL * max(ref, 1e-300))
+
+
+def kinetic_energy_fractions(modal):
+    """How each mass takes part in each mode: its share of the mode's kinetic energy.
+
+    For diagonal M, mass i holds ``m_i phi_ij^2`` of mode j's kinetic energy
+    ``sum_i m_i phi_ij^2 = 1`` (mass-normalised shapes). The report's Table 1 gives each
+    frequency to a single mass; every mode in fact moves every mass, and this says how much.
+
+    Returns
+    -------
+    ndarray, shape (n, n)
+        Row i = mass i+1, column j = mode j+1; every column sums to 1 (dimensionless).
+
+    Examples
+    --------
+    >>> import vibelib as vl
+    >>> E = kinetic_energy_fractions(vl.modal_analysis(vl.report_system()))
+    >>> E.sum(axis=0).round(12).tolist()
+    [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    """
+    S = modal.shapes
+    M = modal.system.M
+    # For non-diagonal M the symmetric split phi_i (M phi)_i still sums to 1 per mode.
+    return S * (M @ S)

@@ -1,0 +1,718 @@
+"""Figure style and the figures several notebooks share.
+
+Every figure of the suite is made here, so that notebooks hold no plotting boilerplate and all
+figures look alike: one colour-blind-safe palette (Okabe-Ito), a line style and marker per series
+so that curves differ by colour *and* dash pattern (readable in greyscale and on a projector),
+explicit figure sizes, constrained layout, and axes labelled with units.
+
+The functions work with the inline backend and with ``%matplotlib widget`` (ipympl): they only
+create matplotlib artists, and the widget builders in :mod:`vibelib.widgets` update those artists
+in place.
+
+Functions
+---------
+style(i)                      colour, line style and marker of series ``i``
+use_style(scale=1.0)          set the suite's rcParams (``scale`` > 1 enlarges fonts for lectures)
+new_figure(...)               a figure with the suite's defaults
+draw_system(system, ...)      the chain drawing of the report's Figure 1
+plot_mode_shapes(modal, ...)  mode shapes against mass number (the report's Figures 3-9)
+plot_time_response(ax, t, x)  one displacement-against-time line per mass
+animate_mode(system, modal, mode)   the masses moving in one mode
+animation_html(anim)          the animation as a deterministic, self-contained HTML player
+"""
+
+import hashlib
+import itertools
+import re
+
+import numpy as np
+import matplotlib as mpl
+import matplotlib.pyplot as plt
+from matplotlib import animation as _animation
+from matplotlib.lines import Line2D
+from matplotlib.patches import FancyArrowPatch, Rectangle
+from matplotlib.ticker import MaxNLocator
+
+__all__ = ["COLORS", "LINESTYLES", "MARKERS", "style", "use_style", "new_figure",
+           "draw_system", "plot_mode_shapes", "plot_time_response", "animate_mode",
+           "animation_html", "TIME_LABEL", "DISPLACEMENT_LABEL", "SHAPE_LABEL"]
+
+#: Okabe-Ito colour-blind-safe palette, ordered so that the first colours contrast most on white
+#: (the palette's yellow comes last: it is faint on white and is used only for an eighth series).
+COLORS = ("#0072B2",   # blue
+          "#D55E00",   # vermillion
+          "#009E73",   # bluish green
+          "#CC79A7",   # reddish purple
+          "#E69F00",   # orange
+          "#56B4E9",   # sky blue
+          "#000000",   # black
+          "#F0E442")   # yellow
+
+#: Dash patterns, one per colour, all distinguishable at lecture line widths.
+LINESTYLES = ("-", "--", "-.", ":", (0, (8, 2, 1, 2, 1, 2)), (0, (5, 1)),
+              (0, (1, 3)), (0, (10, 3, 3, 3)))
+
+#: Markers, one per colour (used sparsely on long curves).
+MARKERS = ("o", "s", "^", "D", "v", "P", "X", "*")
+
+TIME_LABEL = "time t (s)"
+DISPLACEMENT_LABEL = "displacement x (m)"
+SHAPE_LABEL = "mass-normalised amplitude (kg$^{-1/2}$)"
+
+# Drawing geometry of a chain, in drawing units (the axes have equal aspect).
+_BOX_W, _BOX_H = 2.0, 1.0          # mass box width and height
+_SPRING_L = 1.3                    # rest length of a spring or dashpot
+_WALL_T = 0.35                     # thickness of the hatched wall
+_LABEL_ROOM = 0.85                 # share of the element pitch a spring/damper label may use
+_INK = "#222222"
+_MASS_FACE = "#DCE8F4"
+
+
+def style(i):
+    """Line properties of series ``i`` (0-based): ``dict(color=, linestyle=, marker=)``.
+
+    Colours cycle through :data:`COLORS`; the line style advances one extra step after every
+    full colour cycle, so ``(color, linestyle)`` pairs stay distinct for the first 64 series.
+
+    >>> style(0)["color"], style(1)["linestyle"]
+    ('#0072B2', '--')
+    """
+    i = int(i)
+    if i < 0:
+        raise ValueError(f"style index i must be >= 0, got {i}")
+    nc = len(COLORS)
+    return dict(color=COLORS[i % nc],
+                linestyle=LINESTYLES[(i + i // nc) % len(LINESTYLES)],
+                marker=MARKERS[(i + i // nc) % len(MARKERS)])
+
+
+_style_scale = None
+
+
+def use_style(scale=1.0):
+    """Set the suite's matplotlib defaults (fonts, line widths, colour and dash cycle, grid).
+
+    Called by :func:`new_figure` the first time; call it yourself with ``scale=1.3`` (say) before
+    a lecture to enlarge every font for projection. It changes ``matplotlib.rcParams``.
+    """
+    global _style_scale
+    scale = float(scale)
+    if not np.isfinite(scale) or scale <= 0:
+        raise ValueError(f"scale must be a positive number, got {scale}")
+    from cycler import cycler
+    base = 11.0 * scale
+    mpl.rcParams.update({
+        "font.size": base,
+        "axes.titlesize": base + 1,
+        "axes.labelsize": base + 1,
+        "xtick.labelsize": base - 1,
+        "ytick.labelsize": base - 1,
+        "legend.fontsize": base - 1,
+        "figure.titlesize": base + 2,
+        "lines.linewidth": 2.0,
+        "lines.markersize": 6.0,
+        "axes.grid": True,
+        "grid.alpha": 0.35,
+        "axes.prop_cycle": cycler(color=list(COLORS), linestyle=list(LINESTYLES)),
+        "legend.frameon": True,
+        "legend.framealpha": 0.9,
+        "figure.dpi": 100,
+        "savefig.dpi": 100,
+    })
+    _style_scale = scale
+
+
+def _tidy_canvas(fig):
+    """Hide ipympl's "Figure 1" header; a no-op for backends without it (inline, Agg)."""
+    canvas = fig.canvas
+    if hasattr(canvas, "header_visible"):
+        try:
+            canvas.header_visible = False
+        except Exception:           # a backend that refuses the attribute: keep its default
+            pass
+
+
+def new_figure(nrows=1, ncols=1, figsize=(7, 4), **kw):
+    """A figure and axes with the suite's style: explicit size, constrained layout.
+
+    Parameters
+    ----------
+    nrows, ncols : int
+        Grid of axes, as for :func:`matplotlib.pyplot.subplots`.
+    figsize : (float, float)
+        Width and height in inches (always explicit, so that stored outputs are reproducible).
+    **kw
+        Passed to :func:`matplotlib.pyplot.subplots` (``sharex=True``, ``squeeze=False``...).
+
+    Returns
+    -------
+    fig, axes
+        ``axes`` is one Axes for a 1x1 grid, else an array (as ``plt.subplots`` returns).
+
+    Under ``%matplotlib widget`` create figures for live widgets inside ``with plt.ioff():`` so
+    they are displayed once, by the widget panel.
+    """
+    if _style_scale is None:
+        use_style()
+    kw.setdefault("layout", "constrained")
+    fig, axes = plt.subplots(nrows, ncols, figsize=tuple(figsize), **kw)
+    _tidy_canvas(fig)
+    return fig, axes
+
+
+def _legend_outside(ax, handles=None, labels=None, title=None):
+    """A legend to the right of the axes (constrained layout makes room for it)."""
+    if handles is None:
+        handles, labels = ax.get_legend_handles_labels()
+    ncols = 1 if len(handles) <= 12 else 2
+    return ax.legend(handles, labels, loc="center left", bbox_to_anchor=(1.02, 0.5),
+                     ncols=ncols, title=title, borderaxespad=0.0)
+
+
+# --------------------------------------------------------------------------------------------
+# The chain drawing (report, Figure 1)
+# --------------------------------------------------------------------------------------------
+
+def _fmt(value):
+    """A value as the report writes it: 10, 200, 0.5, 1.25e+04."""
+    return f"{float(value):g}"
+
+
+def _spring_xy(x0, x1, y, amp, coils=6):
+    """Zig-zag from (x0, y) to (x1, y): straight leads, then ``coils`` teeth that stretch."""
+    s = np.concatenate([[0.0, 0.15],
+                        0.15 + 0.7 * (np.arange(2 * coils) + 0.5) / (2 * coils),
+                        [0.85, 1.0]])
+    off = np.zeros_like(s)
+    off[2:-2] = amp * np.where(np.arange(2 * coils) % 2 == 0, 1.0, -1.0)
+    return x0 + s * (x1 - x0), y + off
+
+
+def _dashpot_xy(x0, x1, y, half_h):
+    """A dashpot from (x0, y) to (x1, y): a cylinder on the left node, a piston on the right.
+
+    The cylinder spans 0.15..0.85 of the rest length and the piston plate sits at 0.5 of it, so
+    the plate stays inside for relative displacements up to 0.3 rest lengths.
+    """
+    L = _SPRING_L
+    a, b = x0 + 0.15 * L, x0 + 0.85 * L     # cylinder bottom (closed) and mouth (open)
+    p = x1 - 0.5 * L                         # piston plate
+    ph = 0.7 * half_h
+    nan = np.nan
+    xs = [x0, a, nan, b, a, a, b, nan, x1, p, nan, p, p]
+    ys = [y, y, nan, y + half_h, y + half_h, y - half_h, y - half_h, nan, y, y, nan,
+          y - ph, y + ph]
+    return np.array(xs), np.array(ys)
+
+
+class _ChainDrawing:
+    """The artists of one chain drawing, and how to move them (used by the animation)."""
+
+    def __init__(self, system, ax, show_labels=True, size_figure=False, inch_per_unit=0.45):
+        for attr in ("masses", "springs", "left", "right"):
+            if not hasattr(system, attr):
+                raise ValueError("draw_system needs a chain built by vibelib.chain(...) "
+                                 f"(it has masses, springs and end conditions); got {system!r}")
+        self.system, self.ax = system, ax
+        masses = np.asarray(system.masses, dtype=float)
+        springs = np.asarray(system.springs, dtype=float)
+        dampers = getattr(system, "dampers", None)
+        n = masses.size
+        self.n = n
+        left_fixed, right_fixed = system.left == "fixed", system.right == "fixed"
+
+        # Element j joins node a to node b: -1 is the left wall, n the right wall.
+        ends = []
+        if left_fixed:
+            ends.append((-1, 0))
+        ends += [(i, i + 1) for i in range(n - 1)]
+        if right_fixed:
+            ends.append((n - 1, n))
+        self.ends = ends
+        if dampers is None:
+            self.damper_ids = []
+        else:
+            dampers = np.asarray(dampers, dtype=float)
+            self.damper_ids = [j for j in range(len(ends)) if dampers[j] > 0]
+        damped = bool(self.damper_ids)
+
+        # Rest positions of the box left edges.
+        x = 0.0
+        lefts = []
+        for i in range(n):
+            if i > 0 or left_fixed:
+                x += _SPRING_L
+            lefts.append(x)
+            x += _BOX_W
+        self.rest_left = np.array(lefts)
+        self.x_right_wall = x + _SPRING_L if right_fixed else None
+        self.x_min = -_WALL_T if left_fixed else 0.0
+        self.x_max = self.x_right_wall + _WALL_T if right_fixed else x
+
+        H = _BOX_H
+        self.y_spring = 0.72 * H if damped else 0.5 * H
+        self.y_damper = 0.28 * H
+        self.amp = 0.11 * H if damped else 0.15 * H
+        wall_lo, wall_hi = -0.05 * H, 1.05 * H
+
+        # Walls (hatched) at fixed ends only.
+        self.walls = []
+        for side, face, sign in (("left", 0.0, -1), ("right", self.x_right_wall, 1)):
+            if face is None or (side == "left" and not left_fixed):
+                continue
+            x0 = face if sign > 0 else face - _WALL_T
+            hatch = Rectangle((x0, wall_lo), _WALL_T, wall_hi - wall_lo, fill=False,
+                              hatch="///", linewidth=0, edgecolor="#555555",
+                              gid=f"wall-{side}")
+            ax.add_patch(hatch)
+            line = Line2D([face, face], [wall_lo, wall_hi], color=_INK, linewidth=2.5,
+                          solid_capstyle="butt", gid=f"wall-{side}-face")
+            ax.add_line(line)
+            self.walls.append(hatch)
+
+        # Masses.
+        self.boxes, self.mass_labels = [], []
+        for i in range(n):
+            box = Rectangle((lefts[i], 0.0), _BOX_W, H, facecolor=_MASS_FACE, edgecolor=_INK,
+                            linewidth=1.5, gid=f"mass{i + 1}", zorder=3)
+            ax.add_patch(box)
+            self.boxes.append(box)
+
+        # Springs and dashpots.
+        self.spring_lines, self.damper_lines = [], []
+        for j in range(len(ends)):
+            line = Line2D([], [], color=_INK, linewidth=1.4, gid=f"spring{j + 1}", zorder=2,
+                          solid_joinstyle="miter")
+            ax.add_line(line)
+            self.spring_lines.append(line)
+        for j in self.damper_ids:
+            line = Line2D([], [], color=_INK, linewidth=1.4, gid=f"damper{j + 1}", zorder=2)
+            ax.add_line(line)
+            self.damper_lines.append(line)
+
+        # Coordinate arrows x1..xn above the masses (fixed: they mark the rest positions).
+        self.arrows, self.arrow_labels = [], []
+        y_arrow = H + 0.8
+        for i in range(n):
+            xc = lefts[i] + 0.5 * _BOX_W
+            ax.add_line(Line2D([xc, xc], [y_arrow - 0.15, y_arrow + 0.15], color=_INK,
+                               linewidth=1.2, gid=f"datum{i + 1}"))
+            arrow = FancyArrowPatch((xc, y_arrow), (xc + 0.55 * _BOX_W, y_arrow),
+                                    arrowstyle="-|>", mutation_scale=12, color=_INK,
+                                    linewidth=1.2, shrinkA=0, shrinkB=0, gid=f"arrow{i + 1}")
+            ax.add_patch(arrow)
+            self.arrows.append(arrow)
+
+        # Labels.
+        self.spring_labels, self.damper_labels = [], []
+        self.y_top = y_arrow + 0.3
+        self.y_bottom = wall_lo
+        # show_labels: True (everything), "coordinates" (x1.. only: cheap animation frames).
+        full = bool(show_labels) and show_labels != "coordinates"
+        if show_labels:
+            for i in range(n):
+                self.arrow_labels.append(ax.text(
+                    lefts[i] + 0.5 * _BOX_W + 0.6 * _BOX_W, y_arrow, f"x{i + 1}",
+                    ha="left", va="center", gid=f"arrow{i + 1}-label"))
+        if full:
+            for i in range(n):
+                self.mass_labels.append(ax.text(
+                    lefts[i] + 0.5 * _BOX_W, 0.5 * H, f"m{i + 1} = {_fmt(masses[i])} kg",
+                    ha="center", va="center", zorder=4, gid=f"mass{i + 1}-label"))
+            for j in range(len(ends)):
+                xa, xb = self._node_positions(j, np.zeros(n))
+                self.spring_labels.append(ax.text(
+                    0.5 * (xa + xb), H + 0.08, f"k{j + 1} = {_fmt(springs[j])} N/m",
+                    ha="center", va="bottom", gid=f"spring{j + 1}-label"))
+            for j in self.damper_ids:
+                xa, xb = self._node_positions(j, np.zeros(n))
+                self.damper_labels.append(ax.text(
+                    0.5 * (xa + xb), -0.1 * H,
+                    f"c{j + 1} = {_fmt(dampers[j])} N s/m",
+                    ha="center", va="top", gid=f"damper{j + 1}-label"))
+            if self.damper_labels:
+                self.y_bottom = -0.6 * H
+
+        self.set_displacements(np.zeros(n))
+        # Labels of the end elements stick out past the walls by up to half a label width.
+        over = max(0.0, _LABEL_ROOM * (_SPRING_L + _BOX_W) / 2 - _SPRING_L / 2) + 0.05
+        pad_l = max(0.3, over - _WALL_T) if (full and left_fixed) else 0.3
+        pad_r = max(0.3, over - _WALL_T) if (full and right_fixed) else 0.3
+        self.x_lo, self.x_hi = self.x_min - pad_l, self.x_max + pad_r
+        ax.set_xlim(self.x_lo, self.x_hi)
+        ax.set_ylim(self.y_bottom - 0.1, self.y_top + 0.1)
+        ax.set_aspect("equal", adjustable="box")
+        ax.set_axis_off()
+        if size_figure:
+            ax.figure.set_size_inches(_system_figsize(self.x_hi - self.x_lo,
+                                                      self.y_top - self.y_bottom + 0.2,
+                                                      inch_per_unit))
+        if show_labels:
+            self._fit_fonts()
+
+    def _node_positions(self, j, u):
+        """x of the left and right ends of element j for box displacements u."""
+        a, b = self.ends[j]
+        xa = 0.0 if a < 0 else self.rest_left[a] + u[a] + _BOX_W
+        xb = self.x_right_wall if b >= self.n else self.rest_left[b] + u[b]
+        return xa, xb
+
+    def set_displacements(self, u):
+        """Move box i by u[i] drawing units; springs and dashpots follow."""
+        u = np.asarray(u, dtype=float)
+        for i, box in enumerate(self.boxes):
+            box.set_x(self.rest_left[i] + u[i])
+        for i, label in enumerate(self.mass_labels):
+            label.set_x(self.rest_left[i] + u[i] + 0.5 * _BOX_W)
+        for j, line in enumerate(self.spring_lines):
+            line.set_data(*_spring_xy(*self._node_positions(j, u), self.y_spring, self.amp))
+        for j, line in zip(self.damper_ids, self.damper_lines):
+            line.set_data(*_dashpot_xy(*self._node_positions(j, u), self.y_damper,
+                                       0.13 * _BOX_H))
+
+    def artists(self):
+        return [*self.boxes, *self.mass_labels, *self.spring_lines, *self.damper_lines]
+
+    def _fit_fonts(self):
+        """Shrink the label fonts so that every label fits its slot (readable up to ~10 masses)."""
+        ax = self.ax
+        fig = ax.figure
+        try:
+            fig.draw_without_rendering()      # run the layout engine: the final axes size
+            renderer = fig.canvas.get_renderer()
+        except Exception:
+            ax.apply_aspect()
+            renderer = None
+        p0, p1 = ax.transData.transform([(0.0, 0.0), (1.0, 0.0)])
+        pts_per_unit = (p1[0] - p0[0]) * 72.0 / fig.dpi
+        base = min(mpl.rcParams["font.size"], 12.0)
+        pitch = _SPRING_L + _BOX_W
+        groups = ((self.mass_labels, 0.9 * _BOX_W), (self.spring_labels, _LABEL_ROOM * pitch),
+                  (self.damper_labels, _LABEL_ROOM * pitch), (self.arrow_labels, 0.9 * _SPRING_L))
+        for texts, room in groups:
+            if not texts:
+                continue
+            widest = 0.0
+            for t in texts:
+                t.set_fontsize(base)
+                if renderer is not None:
+                    w = t.get_window_extent(renderer).width * 72.0 / fig.dpi
+                else:
+                    w = 0.6 * base * len(t.get_text())
+                widest = max(widest, w)
+            size = base if widest <= 0 else min(base, base * room * pts_per_unit / widest)
+            for t in texts:
+                t.set_fontsize(max(size, 4.0))
+
+
+def _system_figsize(drawing_width, drawing_height, inch_per_unit=0.45, max_width=14.0):
+    """Figure size (inches) for a drawing: about 0.45 inch per unit, 5 to 14 inches wide."""
+    width = float(np.clip(inch_per_unit * drawing_width, 5.0, max_width))
+    return width, max(1.5, width * drawing_height / drawing_width + 0.15)
+
+
+def _draw(system, ax, show_labels, figsize=None, inch_per_unit=0.45):
+    """A _ChainDrawing on ``ax``, or on a new figure sized to the drawing."""
+    size_figure = None
+    if ax is None:
+        _, ax = new_figure(figsize=figsize or (7, 2))
+        size_figure = figsize is None
+    return _ChainDrawing(system, ax, show_labels, size_figure=bool(size_figure),
+                         inch_per_unit=inch_per_unit)
+
+
+def draw_system(system, ax=None, show_labels=True):
+    """Draw a chain as in the report's Figure 1.
+
+    Hatched walls at fixed ends (nothing at free ends), masses as boxes labelled
+    ``m1 = 10 kg``, zig-zag springs labelled ``k1 = 200 N/m``, dashpots under the springs
+    labelled ``c1 = 5 N s/m`` for every damper with a positive coefficient, and coordinate arrows
+    ``x1``.. above the masses (at the rest positions, pointing in the positive direction).
+
+    Parameters
+    ----------
+    system : Chain
+        Built by :func:`vibelib.chain`.
+    ax : Axes, optional
+        Where to draw; a new figure sized to the chain if omitted.
+    show_labels : bool
+        Write the element names and values.
+
+    Returns
+    -------
+    Axes
+        Axis off, equal aspect. Artists carry ``gid`` names (``"mass1"``, ``"spring1"``,
+        ``"damper1"``, ``"wall-left"``...) so that tests and widgets can find them.
+    """
+    return _draw(system, ax, show_labels).ax
+
+
+# --------------------------------------------------------------------------------------------
+# Mode shapes and time responses
+# --------------------------------------------------------------------------------------------
+
+def _mode_numbers(modes, n_modes):
+    if modes is None:
+        return list(range(1, n_modes + 1))
+    if np.isscalar(modes):
+        modes = [modes]
+    out = []
+    for j in modes:
+        if isinstance(j, bool) or int(j) != j or not 1 <= int(j) <= n_modes:
+            raise ValueError(f"modes must be mode numbers from 1 to {n_modes} "
+                             f"(1 is the lowest frequency), got {j!r}")
+        out.append(int(j))
+    return out
+
+
+def _mass_axis(ax, n):
+    ax.set_xlabel("mass")
+    if n <= 20:
+        ax.set_xticks(np.arange(1, n + 1))
+    else:
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    ax.set_xlim(0.7, n + 0.3)
+
+
+def plot_mode_shapes(modal, ax=None, modes=None):
+    """Plot mode shapes against mass number, one curve per mode (the report's Figure 3).
+
+    Parameters
+    ----------
+    modal : result of :func:`vibelib.modal_analysis`
+        Uses ``modal.shapes`` (mass-normalised columns) and ``modal.omega_n`` (rad/s).
+    ax : Axes, optional
+        A new figure if omitted.
+    modes : int or sequence of int, optional
+        Mode numbers to plot, 1 = lowest frequency (default: all).
+
+    Returns
+    -------
+    Axes
+        The curves have ``gid`` ``"mode1"``, ``"mode2"``...; the legend reads
+        ``mode 1: 1.4514 rad/s``.
+    """
+    shapes = np.asarray(modal.shapes, dtype=float)
+    omega = np.asarray(modal.omega_n, dtype=float)
+    if shapes.ndim != 2 or shapes.shape[1] != omega.size:
+        raise ValueError("modal.shapes must be an (n, n_modes) array with one column per "
+                         "natural frequency in modal.omega_n")
+    n = shapes.shape[0]
+    if ax is None:
+        _, ax = new_figure(figsize=(8, 4.2))
+    modes = _mode_numbers(modes, omega.size)
+    ax.axhline(0.0, color="#777777", linewidth=1.0, linestyle="-", zorder=1, gid="zero")
+    mass = np.arange(1, n + 1)
+    for j in modes:
+        ax.plot(mass, shapes[:, j - 1], **style(j - 1), gid=f"mode{j}",
+                label=f"mode {j}: {omega[j - 1]:.4f} rad/s")
+    _mass_axis(ax, n)
+    ax.set_ylabel(SHAPE_LABEL)
+    _legend_outside(ax)
+    return ax
+
+
+def plot_time_response(ax, t, x, labels=None, masses=None, ylabel=DISPLACEMENT_LABEL):
+    """Plot one displacement-against-time line per mass, in the suite's style cycle.
+
+    Parameters
+    ----------
+    ax : Axes or None
+        Where to draw (a new figure if None).
+    t : (nt,) array
+        Time (s).
+    x : (n, nt) or (nt,) array
+        Displacements (m), one row per mass, as ``response(...).x`` gives them.
+    labels : sequence of str, optional
+        Legend entries; default ``x1``, ``x2``... (the mass numbers).
+    masses : sequence of int, optional
+        Which masses to plot (1-based); default all rows of ``x``.
+    ylabel : str
+        Axis label with unit (change it for velocities, forces...).
+
+    Returns
+    -------
+    list of Line2D
+        One per plotted mass (gid ``"x1"``...), for widgets to update with ``set_ydata``.
+    """
+    t = np.asarray(t, dtype=float).ravel()
+    x = np.asarray(x, dtype=float)
+    if x.ndim == 1:
+        x = x[None, :]
+    if x.ndim != 2 or x.shape[1] != t.size:
+        if x.ndim == 2 and x.shape[0] == t.size:
+            x = x.T
+        else:
+            raise ValueError(f"x must have shape (n, len(t)) = (n, {t.size}); "
+                             f"got {np.shape(x)}")
+    n = x.shape[0]
+    masses = list(range(1, n + 1)) if masses is None else [int(i) for i in masses]
+    for i in masses:
+        if not 1 <= i <= n:
+            raise ValueError(f"masses must be numbers from 1 to {n}, got {i}")
+    if labels is None:
+        labels = [f"x{i}" for i in masses]
+    elif len(labels) != len(masses):
+        raise ValueError(f"labels must hold {len(masses)} names, one per plotted mass")
+    if ax is None:
+        _, ax = new_figure(figsize=(8, 4))
+    step = max(1, t.size // 10)
+    lines = []
+    for k, (i, label) in enumerate(zip(masses, labels)):
+        st = style(i - 1)
+        offset = (k * step) // max(1, len(masses))
+        line, = ax.plot(t, x[i - 1], color=st["color"], linestyle=st["linestyle"],
+                        marker=st["marker"], markevery=(offset, step), markersize=5,
+                        label=label, gid=f"x{i}")
+        lines.append(line)
+    ax.set_xlabel(TIME_LABEL)
+    ax.set_ylabel(ylabel)
+    if t.size > 1:
+        ax.set_xlim(t[0], t[-1])
+    if len(lines) > 1 or labels:
+        _legend_outside(ax)
+    return lines
+
+
+# --------------------------------------------------------------------------------------------
+# Animation of a mode
+# --------------------------------------------------------------------------------------------
+
+def animate_mode(system, modal, mode, frames=40, amplitude=None, figsize=None,
+                 show_labels=False, period=2.0):
+    """Animate mode ``mode`` of a chain: box i moves by ``a * shapes[i] * cos(2 pi k / frames)``.
+
+    Parameters
+    ----------
+    system : Chain
+    modal : result of :func:`vibelib.modal_analysis` for ``system``
+    mode : int
+        Mode number, 1 = lowest frequency.
+    frames : int
+        Frames in one period (frame 0 is the largest displacement, ``cos = 1``).
+    amplitude : float, optional
+        Largest box displacement, as a fraction of the spring rest length. Default: as large as
+        keeps springs and dashpots readable (at most 0.35, relative motion at most 0.3).
+    figsize : (float, float), optional
+    show_labels : bool
+        Also write the element names and values (they make every frame slower and larger);
+        the coordinate names x1.. are always written.
+    period : float
+        Seconds of playback per period. The playback speed is not the real one: the title gives
+        the real frequency.
+
+    Returns
+    -------
+    matplotlib.animation.FuncAnimation
+        With extra attributes ``drawing`` (the moving artists), ``displacement_scale``
+        (drawing units per unit of mode-shape amplitude) and ``show_frame(k)``.
+        Show it with :func:`animation_html`.
+    """
+    shapes = np.asarray(modal.shapes, dtype=float)
+    omega = np.asarray(modal.omega_n, dtype=float)
+    j = _mode_numbers([mode], omega.size)[0]
+    frames = int(frames)
+    if frames < 2:
+        raise ValueError(f"frames must be at least 2, got {frames}")
+    phi = shapes[:, j - 1]
+    if phi.size != len(system.masses):
+        raise ValueError("modal does not belong to system: its shapes have "
+                         f"{phi.size} entries for {len(system.masses)} masses")
+    # Relative motion of the two ends of every element (walls do not move).
+    n = phi.size
+    rel = [abs(phi[i + 1] - phi[i]) for i in range(n - 1)]
+    if system.left == "fixed":
+        rel.append(abs(phi[0]))
+    if system.right == "fixed":
+        rel.append(abs(phi[-1]))
+    peak = float(np.max(np.abs(phi)))
+    peak_rel = max(rel) if rel else 0.0
+    if amplitude is None:
+        limits = [0.35 * _SPRING_L / peak] if peak > 0 else []
+        if peak_rel > 0:
+            limits.append(0.3 * _SPRING_L / peak_rel)
+        scale = min(limits) if limits else 0.0
+    else:
+        amplitude = float(amplitude)
+        if not np.isfinite(amplitude) or amplitude < 0:
+            raise ValueError(f"amplitude must be a non-negative fraction, got {amplitude}")
+        scale = amplitude * _SPRING_L / peak if peak > 0 else 0.0
+
+    with plt.ioff():
+        drawing = _draw(system, None, show_labels or "coordinates", figsize=figsize,
+                        inch_per_unit=0.35)
+    fig = drawing.ax.figure
+    drawing.ax.set_title(f"mode {j}: {omega[j - 1]:.4f} rad/s  (motion slowed)")
+
+    fig.draw_without_rendering()          # lay out once, then freeze: frames stay aligned,
+    fig.set_layout_engine("none")         # render faster and do not depend on earlier draws
+
+    def show_frame(k):
+        drawing.set_displacements(scale * phi * np.cos(2.0 * np.pi * k / frames))
+        return drawing.artists()
+
+    show_frame(0)
+    anim = _animation.FuncAnimation(fig, show_frame, frames=frames,
+                                    interval=1000.0 * period / frames, blit=False,
+                                    repeat=True, cache_frame_data=False)
+    anim.drawing = drawing
+    anim.displacement_scale = scale
+    anim.show_frame = show_frame
+    anim.frame_count = frames
+    return anim
+
+
+_html_count = itertools.count(1)
+
+
+def animation_html(anim, dpi=60, close=True):
+    """A self-contained HTML player for ``anim`` (an ``IPython.display.HTML`` when available).
+
+    Uses ``to_jshtml()`` at low resolution, so the player works in exported HTML and stays
+    small. For an animation from :func:`animate_mode` with an even number of frames only half a
+    period is stored, played in "reflect" mode (the same motion, since ``cos`` is symmetric).
+    matplotlib names the player with a random id; it is replaced by a hash of the frames plus a
+    counter, so a notebook run from the top gives the same HTML every time.
+
+    Parameters
+    ----------
+    anim : matplotlib.animation.Animation
+    dpi : float
+        Resolution of the embedded frames (dots per inch).
+    close : bool
+        Close the animation's figure afterwards, so that the inline backend does not also show it
+        as a still image.
+    """
+    player = anim
+    frames = getattr(anim, "frame_count", None)
+    if getattr(anim, "show_frame", None) is not None and frames and frames % 2 == 0:
+        # A mode moves as cos(omega t): frame k equals frame frames-k, so store half a period
+        # and let the player run it forwards and backwards ("reflect"): same motion, half size.
+        player = _animation.FuncAnimation(anim._fig, anim.show_frame,
+                                          frames=range(frames // 2 + 1),
+                                          interval=getattr(anim, "_interval", 50), blit=False, repeat=True,
+                                          cache_frame_data=False)
+        mode = "reflect"
+    else:
+        mode = None
+    with mpl.rc_context({"savefig.dpi": dpi}):
+        html = player.to_jshtml(default_mode=mode)
+    if player is not anim:
+        anim.show_frame(0)
+        anim._draw_was_started = True     # rendered through its stand-in: no "deleted" warning
+        try:
+            player._stop()                # the stand-in never runs live
+        except Exception:
+            pass
+    found = re.search(r'id="_anim_img([0-9a-f]+)"', html)
+    if found:
+        old = found.group(1)
+        digest = hashlib.sha1(html.replace(old, "").encode()).hexdigest()[:12]
+        html = html.replace(old, f"{digest}n{next(_html_count)}")
+    if close:
+        plt.close(anim._fig)
+    try:
+        from IPython.display import HTML
+    except ImportError:      # pragma: no cover - IPython ships with every Jupyter install
+        return html
+    return HTML(html)

@@ -1,0 +1,297 @@
+"""What every widget notebook shares: sliders, a message line, a live figure, a panel.
+
+The pattern (DESIGN.md, "Live figures"): the figure is created **once** under ``plt.ioff()``;
+slider callbacks update its artists in place (``set_data``, ``set_ydata``...) and call
+``fig.canvas.draw_idle()``. Bad input never shows a traceback: the callback's exception becomes a
+short message under the sliders, cleared by the next valid move.
+
+A widget builder (one module per notebook in this package) subclasses :class:`LiveFigure`::
+
+    class ModeShapes(LiveFigure):
+        def setup(self):                       # called once: create the artists
+            self.line, = self.ax.plot([], [])
+        def redraw(self, alpha, beta):         # called on every move, with the slider values
+            if alpha == beta == 0:
+                raise ValueError("alpha and beta cannot both be 0")
+            self.line.set_data(...)
+
+    def mode_shapes():
+        return ModeShapes({"alpha": slider("alpha", 0.1, 0, 1, 0.01, unit="1/s"),
+                           "beta": slider("beta", 0.2, 0, 1, 0.01, unit="s")})
+
+Testing from pytest (with the Agg backend): ipywidgets runs ``observe`` callbacks synchronously,
+so after ``w.sliders["alpha"].value = 0.3`` the artists have already been updated and
+``w.message.value`` holds the message (or ``""``); ``w.update()`` redraws with the current values
+and returns True when they were valid.
+"""
+
+import html
+
+import ipywidgets as widgets
+import matplotlib.pyplot as plt
+
+from ..plotting import COLORS, new_figure
+
+__all__ = ["slider", "int_slider", "message_widget", "show_message", "clear_message",
+           "safe_update", "panel", "LiveFigure"]
+
+_MESSAGE_COLOR = COLORS[1]          # vermillion: visible, and not confused with a curve colour
+_MAX_MESSAGE = 240                  # characters
+
+
+def _width_em(text):
+    """A description width (CSS em) that fits ``text`` on one line."""
+    return f"{max(6.0, 0.55 * len(text) + 1.0):.1f}em"
+
+
+def slider(description, value, min, max, step, unit=None, readout_format=".3g"):
+    """A FloatSlider with ``continuous_update=True`` and the unit in its description.
+
+    Parameters
+    ----------
+    description : str
+        The quantity, e.g. ``"alpha"`` or ``"m1"``.
+    value, min, max, step : float
+        Initial value and range, in ``unit``.
+    unit : str, optional
+        Shown as ``"alpha (1/s)"``; omit for dimensionless quantities (zeta).
+    readout_format : str
+        Python format of the number beside the slider.
+    """
+    lo, hi, step, value = float(min), float(max), float(step), float(value)
+    if not lo < hi:
+        raise ValueError(f"slider {description!r}: min must be less than max, got {lo}, {hi}")
+    if not step > 0:
+        raise ValueError(f"slider {description!r}: step must be positive, got {step}")
+    if not lo <= value <= hi:
+        raise ValueError(f"slider {description!r}: value {value} is outside [{lo}, {hi}]")
+    text = f"{description} ({unit})" if unit else str(description)
+    return widgets.FloatSlider(
+        value=value, min=lo, max=hi, step=step, description=text,
+        continuous_update=True, readout_format=readout_format,
+        style={"description_width": _width_em(text)},
+        layout=widgets.Layout(width="auto", min_width="22em", max_width="36em"))
+
+
+def int_slider(description, value, min, max, step=1, unit=None):
+    """An IntSlider in the same style (mode number, number of masses...)."""
+    lo, hi, value = int(min), int(max), int(value)
+    if not lo < hi:
+        raise ValueError(f"slider {description!r}: min must be less than max, got {lo}, {hi}")
+    if not lo <= value <= hi:
+        raise ValueError(f"slider {description!r}: value {value} is outside [{lo}, {hi}]")
+    text = f"{description} ({unit})" if unit else str(description)
+    return widgets.IntSlider(
+        value=value, min=lo, max=hi, step=int(step), description=text,
+        continuous_update=True, style={"description_width": _width_em(text)},
+        layout=widgets.Layout(width="auto", min_width="22em", max_width="36em"))
+
+
+def message_widget():
+    """An empty HTML line for messages about the slider values."""
+    return widgets.HTML(value="", layout=widgets.Layout(min_height="1.6em"))
+
+
+def show_message(message_widget, text):
+    """Show ``text`` (escaped, one short line) in an HTML or Label widget."""
+    text = " ".join(str(text).split())
+    if len(text) > _MAX_MESSAGE:
+        text = text[:_MAX_MESSAGE - 3] + "..."
+    if isinstance(message_widget, widgets.HTML):
+        message_widget.value = (f'<span style="color:{_MESSAGE_COLOR}; font-weight:bold">'
+                                f"{html.escape(text)}</span>")
+    else:
+        message_widget.value = text
+
+
+def clear_message(message_widget):
+    message_widget.value = ""
+
+
+def _describe(error):
+    """The short text shown for an exception: the message of a ValueError, else its kind too."""
+    text = str(error).strip().splitlines()[0] if str(error).strip() else ""
+    if isinstance(error, ValueError):
+        return text or "these values are not allowed"
+    return f"{type(error).__name__}: {text}" if text else type(error).__name__
+
+
+def safe_update(callback, message_widget):
+    """Wrap a slider callback: an exception becomes a message, never a traceback.
+
+    The wrapper calls ``callback(*args, **kwargs)``. On success it clears the message and returns
+    True; on any exception it shows the exception's message (for a ValueError, just its text, e.g.
+    "alpha and beta cannot both be 0") and returns False. The last exception is kept in
+    ``wrapper.last_error`` (None after a success) for tests.
+    """
+    def wrapper(*args, **kwargs):
+        try:
+            callback(*args, **kwargs)
+        except Exception as error:      # a widget must never show a traceback
+            wrapper.last_error = error
+            show_message(message_widget, _describe(error))
+            return False
+        wrapper.last_error = None
+        clear_message(message_widget)
+        return True
+
+    wrapper.last_error = None
+    wrapper.__wrapped__ = callback
+    wrapper.__doc__ = getattr(callback, "__doc__", None)
+    return wrapper
+
+
+def _figure_view(figure_canvas):
+    """The widget that shows a figure: the ipympl canvas itself, else an Output holding it."""
+    canvas = getattr(figure_canvas, "canvas", figure_canvas)
+    if isinstance(canvas, widgets.DOMWidget):
+        return canvas, None
+    if isinstance(figure_canvas, widgets.Widget):
+        return figure_canvas, None
+    out = widgets.Output()
+    return out, getattr(canvas, "figure", None)
+
+
+def panel(controls, figure_canvas, message=None):
+    """Lay out sliders, a message line and a figure (JupyterLab and Voila).
+
+    Parameters
+    ----------
+    controls : sequence of widgets (or a dict of them)
+        Sliders and other controls; they wrap onto several columns when there are many.
+    figure_canvas : Figure, ipympl canvas or widget
+        Under ``%matplotlib widget`` the figure's canvas is a widget and is placed as it is;
+        with another backend the figure is shown (as a still image) inside an Output widget.
+    message : widget, optional
+        The message line, shown between the controls and the figure.
+
+    Returns
+    -------
+    ipywidgets.VBox
+    """
+    if isinstance(controls, dict):
+        controls = list(controls.values())
+    controls = list(controls)
+    view, fig = _figure_view(figure_canvas)
+    if fig is not None:
+        _show_in(view, fig)
+    box = widgets.Box(controls, layout=widgets.Layout(display="flex", flex_flow="row wrap",
+                                                      align_items="center",
+                                                      grid_gap="0.2em 1.5em"))
+    children = [box] + ([message] if message is not None else []) + [view]
+    return widgets.VBox(children, layout=widgets.Layout(width="100%"))
+
+
+def _show_in(output, fig):
+    """Re-render ``fig`` into an Output widget (the fallback when the canvas is not a widget)."""
+    try:
+        from IPython import get_ipython
+        from IPython.display import display
+    except ImportError:          # pragma: no cover
+        return
+    if get_ipython() is None:    # plain Python / pytest: nothing to display into
+        return
+    output.clear_output(wait=True)
+    with output:
+        display(fig)
+
+
+class LiveFigure:
+    """A figure updated in place by sliders: the base of every widget builder.
+
+    Parameters
+    ----------
+    sliders : dict name -> widget
+        Their values are passed to :meth:`redraw` as keyword arguments of the same names.
+    setup : callable(live), optional
+        Creates the artists once (instead of overriding :meth:`setup`).
+    redraw : callable(live, **values), optional
+        Updates the artists (instead of overriding :meth:`redraw`); raise ValueError for values
+        that are not allowed, with a short message naming them.
+    nrows, ncols, figsize, **figure_kw
+        Passed to :func:`vibelib.plotting.new_figure`.
+
+    Attributes
+    ----------
+    sliders : dict
+    fig : Figure
+    axes : Axes or array of Axes; ``ax`` is the first Axes
+    message : ipywidgets.HTML
+        Empty, or the message about the current values.
+    widget : ipywidgets.VBox
+        The panel (built on first use); a LiveFigure displays as this panel in a notebook.
+    """
+
+    def __init__(self, sliders, setup=None, redraw=None, *, nrows=1, ncols=1, figsize=(7, 4),
+                 **figure_kw):
+        self.sliders = dict(sliders)
+        self._setup_fn, self._redraw_fn = setup, redraw
+        self.message = message_widget()
+        with plt.ioff():                 # displayed once, by the panel, never by pyplot
+            self.fig, self.axes = new_figure(nrows, ncols, figsize=figsize, **figure_kw)
+        self.ax = self.axes if not hasattr(self.axes, "flat") else self.axes.flat[0]
+        self._widget = None
+        self._output = None
+        self._safe_redraw = safe_update(self._redraw_values, self.message)
+        self.setup()
+        for s in self.sliders.values():
+            s.observe(self._on_change, names="value")
+        self.update()
+
+    # -- to override ------------------------------------------------------------------------
+    def setup(self):
+        """Create the artists (once). Override, or pass ``setup=``."""
+        if self._setup_fn is not None:
+            self._setup_fn(self)
+
+    def redraw(self, **values):
+        """Update the artists for the slider ``values``. Override, or pass ``redraw=``."""
+        if self._redraw_fn is not None:
+            self._redraw_fn(self, **values)
+
+    # -- machinery ---------------------------------------------------------------------------
+    @property
+    def values(self):
+        """The current slider values, as a dict name -> value."""
+        return {name: s.value for name, s in self.sliders.items()}
+
+    @property
+    def last_error(self):
+        """The exception of the last update, or None when it was valid."""
+        return self._safe_redraw.last_error
+
+    def _redraw_values(self):
+        self.redraw(**self.values)
+
+    def _on_change(self, change):
+        self.update()
+
+    def update(self):
+        """Redraw for the current slider values; True when they were valid."""
+        ok = self._safe_redraw()
+        self.fig.canvas.draw_idle()
+        if self._output is not None:
+            _show_in(self._output, self.fig)
+        return ok
+
+    @property
+    def widget(self):
+        if self._widget is None:
+            view, fig = _figure_view(self.fig)
+            if fig is not None:
+                self._output = view
+                _show_in(view, fig)
+            self._widget = panel(list(self.sliders.values()), view, self.message)
+        return self._widget
+
+    def _ipython_display_(self):
+        from IPython.display import display
+        display(self.widget)
+
+    def close(self):
+        """Close the figure and the widgets (tests call this)."""
+        plt.close(self.fig)
+        for s in self.sliders.values():
+            s.unobserve(self._on_change, names="value")
+        if self._widget is not None:
+            self._widget.close()

@@ -14,7 +14,7 @@ from .excitation import (Force, decaying_sine, half_sine_pulse, harmonic, impuls
                          report_force_2_continuous, report_time, sampled, step)
 from .modal import ModalAnalysis, modal_analysis
 from .response import METHODS, Response, response
-from .systems import Chain, System, chain, report_system
+from .systems import Chain, System, chain, report_one_mode_system, report_system
 
 __version__ = "0.1.0"
 

@@ -9,7 +9,7 @@ import numpy as np
 
 from . import _checks
 
-__all__ = ["System", "Chain", "chain", "report_system"]
+__all__ = ["System", "Chain", "chain", "report_system", "report_one_mode_system"]
 
 #: The report's Figure 1: masses (kg) and springs (N/m), numbered from the left.
 REPORT_MASSES = (10.0, 20.0, 30.0, 20.0, 40.0, 60.0)
@@ -186,3 +186,19 @@ def chain(masses, springs, dampers=None, left="fixed", right="fixed"):
 def report_system(dampers=None):
     """The report's six-mass chain of Figure 1 (masses in kg, springs in N/m)."""
     return chain(REPORT_MASSES, REPORT_SPRINGS, dampers=dampers)
+
+
+def report_one_mode_system():
+    """The single-degree-of-freedom system behind the report's ``tf(0.1, [1 10.2295 50.6474])``.
+
+    Section 5 models mass 1 of the six-mass chain by one mode: 1/m = 0.1 (m1 = 10 kg) with mode
+    6's ``2 zeta omega_n = 10.2295`` 1/s and ``omega_n^2 = 50.6474`` 1/s^2, i.e.
+    m = 10 kg, c = 102.295 N s/m, k = 506.474 N/m. It is not the six-mass system: mode 6 is
+    mass-normalised, so its modal force is ``S[0, 5] F``, not ``F / m1``, and the other five
+    modes are missing.
+
+    >>> s = report_one_mode_system()
+    >>> float(s.M[0, 0]), float(s.C[0, 0]), float(s.K[0, 0])
+    (10.0, 102.295, 506.474)
+    """
+    return System([[10.0]], [[506.474]], [[102.295]])

@@ -61,6 +61,9 @@ def F(m, j, z):
 def K(m, j, s, lam, T):
     """``int_0^T (T-tau)^m tau^j e^(s(T-tau)) e^(lam tau) d tau`` (broadcasting, T >= 0)."""
     A = s * T
+    if np.isscalar(lam) and lam == 0:
+        # Polynomial force (constants, ramps): Re(sT) <= 0 already, no factoring needed.
+        return T ** (m + j + 1) * F(j, m, A)
     B = lam * T
     first = A.real >= B.real
     z = np.where(first, B - A, A - B)

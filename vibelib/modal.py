@@ -50,14 +50,14 @@ def modal_analysis(system):
     return ModalAnalysis(system)
 
 
-def _sign_fix(V):
-    """Flip columns so that each column's largest-magnitude entry is positive."""
-    a = np.abs(V)
+def _shape_signs(S):
+    """+-1 per column, making each column's largest-magnitude entry positive."""
+    a = np.abs(S)
     # First index within rounding of the column maximum: stable when two entries tie (+-).
     idx = np.argmax(a >= a.max(axis=0) * (1 - 1e-9), axis=0)
-    signs = np.sign(V[idx, np.arange(V.shape[1])])
+    signs = np.sign(S[idx, np.arange(S.shape[1])])
     signs[signs == 0] = 1.0
-    return V * signs
+    return signs
 
 
 class ModalAnalysis:
@@ -108,10 +108,10 @@ class ModalAnalysis:
                              f"({lam[0]:.4g})")
         # Rigid-body modes come out as rounding-level eigenvalues of either sign: make them 0.
         lam = np.where(lam < 1e-12 * scale, 0.0, lam)
+        # Sign convention on the shapes S = M^-1/2 P; P (orthonormal) takes the same signs.
+        V *= _shape_signs(self._mass_inv_half(V))
         self._P = V
         self.shapes = self._mass_inv_half(V)
-        self.shapes = _sign_fix(self.shapes)
-        self._P = self._mass_half(self.shapes)
         self.omega_undamped = np.sqrt(lam)
         self.Lambda_K_diag = lam
         self._modal_damping(system)
@@ -119,11 +119,6 @@ class ModalAnalysis:
     # --- M^-1/2 and M^1/2 applied to columns, cheap for diagonal M ---------------------------
     def _mass_inv_half(self, X):
         return X * self._r[:, None] if self._r is not None else self._M_inv_half @ X
-
-    def _mass_half(self, X):
-        if self._r is not None:
-            return X / self._r[:, None]
-        return np.linalg.solve(self._M_inv_half, X)
 
     def _modal_damping(self, system):
         S = self.shapes
@@ -145,7 +140,6 @@ class ModalAnalysis:
             self.proportional = bool(np.abs(off).max() <= PROPORTIONAL_RTOL * max(np.abs(LC).max(), 1e-300))
         if self.proportional:
             self._set_from_roots(self.omega_undamped, c)
-            self.complex_shapes = self.shapes.astype(complex)
         else:
             self._complex_modes(system)
 
@@ -157,6 +151,9 @@ class ModalAnalysis:
             zeta = np.where(omega > 0, c / (2 * omega), np.where(c > 0, np.inf, 0.0))
         self.zeta = zeta
         disc = c * c - 4 * omega * omega
+        # Critical damping computed in floating point lands a rounding error either side of
+        # disc = 0; call it critical (omega_d = 0, a double root), as it is.
+        disc = np.where(np.abs(disc) <= 1e-12 * (c * c + 4 * omega * omega), 0.0, disc)
         under = disc < 0
         sq = np.sqrt(np.abs(disc))
         self.omega_d = np.where(under, sq / 2, 0.0)
@@ -198,8 +195,15 @@ class ModalAnalysis:
         Z = np.array(shapes).T[:, order]
         # Scale each complex shape so its largest entry is real and positive.
         k = np.argmax(np.abs(Z), axis=0)
-        self.complex_shapes = Z / (Z[k, np.arange(Z.shape[1])] / np.abs(Z[k, np.arange(Z.shape[1])]))
+        self._complex_shapes = Z / (Z[k, np.arange(Z.shape[1])] / np.abs(Z[k, np.arange(Z.shape[1])]))
         self._state = (lam, X)
+
+    @property
+    def complex_shapes(self):
+        """Damped mode shapes (complex columns); the real shapes when damping is proportional."""
+        if self.proportional:
+            return self.shapes.astype(complex)
+        return self._complex_shapes
 
     # --- the report's quantities (section 4), computed on first use ---------------------------
     @functools.cached_property

@@ -339,19 +339,19 @@ def _piece_state(modes, piece, t):
     # t is increasing, so "during" and "after" the piece are contiguous slices.
     i0 = np.searchsorted(t, piece.start, side="left")
     i1 = np.searchsorted(t, piece.stop, side="left")
-    st = None
-    if i1 > i0:
-        during = modes.forced(piece.c0, piece.c1, piece.lam, t[i0:i1] - piece.start)
-        st = np.zeros(during.shape[:2] + (t.size,), dtype=during.dtype)
+    st = np.zeros(modes.unit_impulse.shape[:2] + (t.size,), dtype=modes.unit_impulse.dtype)
+    if i1 >= t.size and i1 == i0:   # the piece starts after the last output time
+        return st
+    T = t[i0:i1] - piece.start
+    ends = i1 < t.size
+    if ends:  # one call gives the state during the piece and at its end
+        T = np.append(T, piece.stop - piece.start)
+    during = modes.forced(piece.c0, piece.c1, piece.lam, T)
+    if ends:
+        st[..., i0:i1] = during[..., :-1]
+        st[..., i1:] = modes.free(during[..., -1:], t[i1:] - piece.stop)
+    else:
         st[..., i0:i1] = during
-    if i1 < t.size:
-        end = modes.forced(piece.c0, piece.c1, piece.lam, np.array([piece.stop - piece.start]))
-        after = modes.free(end, t[i1:] - piece.stop)
-        if st is None:
-            st = np.zeros(after.shape[:2] + (t.size,), dtype=after.dtype)
-        st[..., i1:] = after
-    if st is None:  # the piece starts after the last output time
-        st = np.zeros(modes.unit_impulse.shape[:2] + (t.size,), dtype=modes.unit_impulse.dtype)
     return st
 
 

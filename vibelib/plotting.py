@@ -35,7 +35,8 @@ from matplotlib.ticker import MaxNLocator
 
 __all__ = ["COLORS", "LINESTYLES", "MARKERS", "style", "use_style", "new_figure",
            "draw_system", "plot_mode_shapes", "plot_time_response", "animate_mode",
-           "animation_html", "TIME_LABEL", "DISPLACEMENT_LABEL", "SHAPE_LABEL"]
+           "animation_html", "legend_outside", "TIME_LABEL", "DISPLACEMENT_LABEL",
+           "SHAPE_LABEL"]
 
 #: Okabe-Ito colour-blind-safe palette, ordered so that the first colours contrast most on white
 #: (the palette's yellow comes last: it is faint on white and is used only for an eighth series).
@@ -160,7 +161,7 @@ def new_figure(nrows=1, ncols=1, figsize=(7, 4), **kw):
     return fig, axes
 
 
-def _legend_outside(ax, handles=None, labels=None, title=None):
+def legend_outside(ax, handles=None, labels=None, title=None):
     """A legend to the right of the axes (constrained layout makes room for it)."""
     if handles is None:
         handles, labels = ax.get_legend_handles_labels()
@@ -508,7 +509,7 @@ def plot_mode_shapes(modal, ax=None, modes=None):
                 label=f"mode {j}: {omega[j - 1]:.4f} rad/s")
     _mass_axis(ax, n)
     ax.set_ylabel(SHAPE_LABEL)
-    _legend_outside(ax)
+    legend_outside(ax)
     return ax
 
 
@@ -570,7 +571,7 @@ def plot_time_response(ax, t, x, labels=None, masses=None, ylabel=DISPLACEMENT_L
     if t.size > 1:
         ax.set_xlim(t[0], t[-1])
     if len(lines) > 1 or labels:
-        _legend_outside(ax)
+        legend_outside(ax)
     return lines
 
 
@@ -716,3 +717,6 @@ def animation_html(anim, dpi=60, close=True):
     except ImportError:      # pragma: no cover - IPython ships with every Jupyter install
         return html
     return HTML(html)
+
+
+_legend_outside = legend_outside   # the name other modules were first written against

@@ -1,0 +1,537 @@
+"""Notebook 03 (modal analysis, report section 4): its numbers, figures, widget and exercises.
+
+Every value is checked against an independent reference: the report's printed numbers, hand
+calculations typed in here, scipy.linalg.eigh(K, M), scipy.linalg.expm of the state-space
+matrix, scipy.integrate.solve_ivp and scipy.optimize -- never vibelib against itself.
+"""
+
+import re
+
+import matplotlib
+
+matplotlib.use("Agg", force=True)
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+import scipy.integrate  # noqa: E402
+import scipy.linalg  # noqa: E402
+import scipy.optimize  # noqa: E402
+
+import vibelib as vl  # noqa: E402
+from vibelib.exercises import ex03_modal as ex  # noqa: E402
+from vibelib.widgets import modal as wm  # noqa: E402
+
+# The report's chain (Figure 1 and 2.8), typed in.
+MASSES = np.array([10.0, 20.0, 30.0, 20.0, 40.0, 60.0])                       # kg
+K_REPORT = np.array([[400, -200, 0, 0, 0, 0], [-200, 500, -300, 0, 0, 0],
+                     [0, -300, 600, -300, 0, 0], [0, 0, -300, 600, -300, 0],
+                     [0, 0, 0, -300, 700, -400], [0, 0, 0, 0, -400, 800]], float)  # N/m
+M_REPORT = np.diag(MASSES)
+ALPHA, BETA = 0.1, 0.2                                                         # 1/s, s
+
+# The report's Table 2 (section 4), as printed.
+REPORT_OMEGA_N = [1.4514, 2.6591, 4.2858, 5.0976, 6.4541, 7.1167]            # rad/s
+REPORT_ZETA = [0.1796, 0.2847, 0.4402, 0.5196, 0.6532, 0.7187]               # -
+REPORT_FACTOR = [0.5213, 1.5142, 3.7735, 5.2971, 8.4310, 10.2295]            # 1/s
+REPORT_OMEGA_D = [1.4279, 2.5491, 3.8481, 4.3555, 4.8872, 4.9484]            # rad/s
+REPORT_LAMBDA_K = [2.1067, 7.0710, 18.3677, 25.9854, 41.6552, 50.6474]       # 1/s^2
+# The report's P (section 4), as printed (its P[4, 0] = 0.4738 is a misprint of 0.4754).
+REPORT_P = np.array([
+    [0.1436, -0.1880, 0.2826, 0.4092, -0.3943, -0.7357],
+    [0.3848, -0.4379, 0.4323, 0.4055, 0.0461, 0.5539],
+    [0.5534, -0.4238, -0.0922, -0.5051, 0.3925, -0.3104],
+    [0.4238, -0.0096, -0.4446, -0.1587, -0.7402, 0.2228],
+    [0.4738, 0.4687, -0.3811, 0.5232, 0.3601, -0.0754],
+    [0.3457, 0.6111, 0.6180, -0.3377, -0.1038, 0.0165]])
+
+
+@pytest.fixture(autouse=True)
+def _close_figures():
+    yield
+    plt.close("all")
+
+
+@pytest.fixture
+def explorer():
+    w = wm.rayleigh_explorer()
+    yield w
+    w.close()
+
+
+def eig_reference():
+    """omega_n (rad/s) and mass-normalised shapes from scipy, independent of vibelib."""
+    w2, V = scipy.linalg.eigh(K_REPORT, M_REPORT)
+    return np.sqrt(w2), V
+
+
+def zeta_formula(omega, alpha, beta):
+    return alpha / (2 * omega) + beta * omega / 2
+
+
+def expm_free(M, K, C, x0, t, v0=None):
+    """x(t) from the matrix exponential of the state-space matrix [[0, I], [-M^-1 K, -M^-1 C]]."""
+    n = M.shape[0]
+    Mi = np.linalg.inv(M)
+    A = np.block([[np.zeros((n, n)), np.eye(n)], [-Mi @ K, -Mi @ C]])
+    z0 = np.concatenate([x0, np.zeros(n) if v0 is None else v0])
+    h = t[1] - t[0]
+    assert np.allclose(np.diff(t), h)
+    step = scipy.linalg.expm(A * h)
+    z = np.empty((2 * n, t.size))
+    z[:, 0] = scipy.linalg.expm(A * t[0]) @ z0
+    for k in range(1, t.size):
+        z[:, k] = step @ z[:, k - 1]
+    return z[:n]
+
+
+def damped(alpha=ALPHA, beta=BETA):
+    return alpha * M_REPORT + beta * K_REPORT
+
+
+def static_shape(mass):
+    """The static deflection under a force on ``mass`` (1-based), scaled to 1 m there."""
+    f = np.zeros(6)
+    f[mass - 1] = 1.0
+    x = np.linalg.solve(K_REPORT, f)
+    return x / x[mass - 1]
+
+
+# --------------------------------------------------------------------------------------------
+# Sections 1-4: C, K_tilde, C_tilde, P, Lambda_K, Lambda_C, the decoupled equations
+# --------------------------------------------------------------------------------------------
+
+def test_damping_matrix_hand_values_and_the_reports_misprint():
+    d = vl.rayleigh(vl.report_system(), alpha=ALPHA, beta=BETA)
+    # alpha m_i + beta K_ii on the diagonal, beta K_ij off it, typed from a hand calculation.
+    hand = np.array([[81, -40, 0, 0, 0, 0], [-40, 102, -60, 0, 0, 0], [0, -60, 123, -60, 0, 0],
+                     [0, 0, -60, 122, -60, 0], [0, 0, 0, -60, 144, -80],
+                     [0, 0, 0, 0, -80, 166]], float)
+    np.testing.assert_allclose(d.C, hand, atol=1e-12)
+    assert d.C[3, 3] == pytest.approx(0.1 * 20 + 0.2 * 600) == 122.0
+    assert d.C[3, 3] != 126.0                                  # the report's (4.1)
+
+
+def test_mass_normalised_matrices_are_symmetric_and_entrywise_right():
+    m = vl.modal_analysis(vl.rayleigh(vl.report_system(), ALPHA, BETA))
+    root = np.sqrt(np.outer(MASSES, MASSES))
+    np.testing.assert_allclose(m.K_tilde, K_REPORT / root, atol=1e-12)
+    np.testing.assert_allclose(m.C_tilde, damped() / root, atol=1e-12)
+    assert m.K_tilde[0, 0] == pytest.approx(40.0)              # 400 N/m / 10 kg
+    assert m.K_tilde[0, 1] == pytest.approx(-200 / np.sqrt(200))
+    np.testing.assert_allclose(m.C_tilde, ALPHA * np.eye(6) + BETA * K_REPORT / root,
+                               atol=1e-12)
+    # What the report printed is M^1/2 K M^-1/2: K's diagonal, not symmetric.
+    printed = np.sqrt(MASSES)[:, None] * K_REPORT / np.sqrt(MASSES)[None, :]
+    assert printed[0, 1] == pytest.approx(-141.4214, abs=1e-4)
+    assert printed[1, 0] == pytest.approx(-282.8427, abs=1e-4)
+    assert not np.allclose(printed, m.K_tilde)
+
+
+def test_P_matches_the_report_up_to_sign_and_its_one_misprint():
+    m = vl.modal_analysis(vl.rayleigh(vl.report_system(), ALPHA, BETA))
+    P = m.P
+    np.testing.assert_allclose(P.T @ P, np.eye(6), atol=1e-12)
+    signs = np.sign(np.sum(P * REPORT_P, axis=0))
+    np.testing.assert_array_equal(signs, [1, -1, -1, 1, -1, -1])   # columns 2, 3, 5, 6 flipped
+    diff = np.abs(P * signs - REPORT_P)
+    diff[4, 0] = 0.0
+    assert diff.max() <= 0.5e-4 + 1e-12
+    assert P[4, 0] == pytest.approx(0.4754, abs=0.5e-4)
+    # With the report's 0.4738 the first column is not a unit vector (notebook text).
+    assert np.sum(REPORT_P[:, 0] ** 2) == pytest.approx(0.9986, abs=1e-4)
+    # P is the eigenvector matrix of K_tilde from scipy, up to sign.
+    w2, Q = scipy.linalg.eigh(K_REPORT / np.sqrt(np.outer(MASSES, MASSES)))
+    np.testing.assert_allclose(np.abs(P.T @ Q), np.eye(6), atol=1e-10)
+
+
+def test_lambda_matrices_are_the_reports_diagonals():
+    m = vl.modal_analysis(vl.rayleigh(vl.report_system(), ALPHA, BETA))
+    LK = m.P.T @ m.K_tilde @ m.P
+    LC = m.P.T @ m.C_tilde @ m.P
+    np.testing.assert_allclose(np.diag(LK), REPORT_LAMBDA_K, atol=0.5e-4)
+    np.testing.assert_allclose(np.diag(LC), REPORT_FACTOR, atol=0.5e-4)
+    for L in (LK, LC):
+        off = L - np.diag(np.diag(L))
+        assert np.abs(off).max() < 1e-12 * np.abs(L).max()
+    w, _ = eig_reference()
+    np.testing.assert_allclose(np.diag(LC), ALPHA + BETA * w ** 2, rtol=1e-12)
+
+
+# --------------------------------------------------------------------------------------------
+# Section 5: Table 2, Graph 1, and what is true about zeta(omega)
+# --------------------------------------------------------------------------------------------
+
+def table_rows(text):
+    lines = str(text).splitlines()
+    return [line.split() for line in lines[1:]]
+
+
+def test_table_2_matches_the_report_and_the_exact_damped_frequencies():
+    m = vl.modal_analysis(vl.rayleigh(vl.report_system(), ALPHA, BETA))
+    table = vl.tables.modal_table(m)
+    rows = table_rows(table)
+    assert len(rows) == 6
+    header = str(table).splitlines()[0]
+    assert "zeta (-)" in header and "2 zeta omega_n (1/s)" in header
+    shown = np.array([[float(v) for v in r[1:5]] for r in rows])
+    np.testing.assert_array_equal(shown[:, 0], REPORT_OMEGA_N)
+    np.testing.assert_array_equal(shown[:, 1], REPORT_ZETA)
+    np.testing.assert_array_equal(shown[:, 2], REPORT_FACTOR)
+    assert all(r[5] == "under-damped" for r in rows)
+    # omega_d by hand, omega sqrt(1 - zeta^2) with omega from scipy.linalg.eigh(K, M).
+    w, _ = eig_reference()
+    z = zeta_formula(w, ALPHA, BETA)
+    wd = w * np.sqrt(1 - z ** 2)
+    assert wd[0] == pytest.approx(1.427847, abs=1e-6)
+    np.testing.assert_array_equal(shown[:, 3], np.round(wd, 4))
+    # The report's 1.4279 is one in the last digit too high; its other omega_d are right.
+    assert round(wd[0], 4) == 1.4278 != REPORT_OMEGA_D[0]
+    np.testing.assert_array_equal(shown[1:, 3], REPORT_OMEGA_D[1:])
+    # Also from the roots of the characteristic polynomial s^2 + 2 zeta w s + w^2 of each mode.
+    for i in range(6):
+        roots = np.roots([1.0, REPORT_FACTOR[i], REPORT_LAMBDA_K[i]])
+        assert abs(roots[0].imag) == pytest.approx(shown[i, 3], abs=2e-4)
+
+
+def test_decoupled_equation_coefficients_as_printed_in_the_report():
+    m = vl.modal_analysis(vl.rayleigh(vl.report_system(), ALPHA, BETA))
+    lines = [f"r{i}'' + {c:7.4f} r{i}' + {k:7.4f} r{i} = 0" for i, (c, k) in
+             enumerate(zip(np.diag(m.Lambda_C), np.diag(m.Lambda_K)), start=1)]
+    expected = [f"r{i}'' + {c:7.4f} r{i}' + {k:7.4f} r{i} = 0" for i, (c, k) in
+                enumerate(zip(REPORT_FACTOR, REPORT_LAMBDA_K), start=1)]
+    assert lines == expected
+
+
+def test_graph_1_plots_omega_n_and_omega_d_against_a_dimensionless_zeta():
+    m = vl.modal_analysis(vl.rayleigh(vl.report_system(), ALPHA, BETA))
+    ax = wm.plot_graph_1(m)
+    lines = {ln.get_gid(): ln for ln in ax.get_lines()}
+    w, _ = eig_reference()
+    z = zeta_formula(w, ALPHA, BETA)
+    np.testing.assert_allclose(lines["omega_n"].get_xdata(), z, rtol=1e-10)
+    np.testing.assert_allclose(lines["omega_n"].get_ydata(), w, rtol=1e-10)
+    np.testing.assert_allclose(lines["omega_d"].get_ydata(), w * np.sqrt(1 - z ** 2),
+                               rtol=1e-10)
+    assert lines["no_oscillation"].get_xdata().size == 0
+    assert "(-)" in ax.get_xlabel() and "zeta" in ax.get_xlabel()
+    assert "Nm/s" not in ax.get_xlabel()
+    assert ax.get_ylabel() == "frequency (rad/s)"
+    # With beta = 2 s every mode is over-damped: omega_d = 0, drawn as crosses, no NaN lines.
+    m2 = vl.modal_analysis(vl.rayleigh(vl.report_system(), ALPHA, 2.0))
+    ax2 = wm.plot_graph_1(m2)
+    lines2 = {ln.get_gid(): ln for ln in ax2.get_lines()}
+    np.testing.assert_array_equal(lines2["no_oscillation"].get_ydata(), np.zeros(6))
+    assert lines2["omega_d"].get_xdata().size == 0
+    for ln in ax2.get_lines():
+        assert np.all(np.isfinite(np.asarray(ln.get_ydata(), float)))
+    with pytest.raises(ValueError, match="modal must be a ModalAnalysis"):
+        wm.plot_graph_1("not a modal analysis")
+
+
+def test_zeta_has_no_limit_and_the_numbers_the_notebook_derives():
+    # The notebook prints sqrt(alpha/beta), sqrt(alpha beta), the zeta = 1 crossing, and where
+    # omega_d = sqrt(w^2 - (alpha + beta w^2)^2 / 4) peaks; found here numerically.
+    res = scipy.optimize.minimize_scalar(lambda w: zeta_formula(w, ALPHA, BETA),
+                                         bounds=(0.05, 5), method="bounded",
+                                         options={"xatol": 1e-10})
+    assert res.x == pytest.approx(0.7071, abs=1e-4)
+    assert res.fun == pytest.approx(0.1414, abs=1e-4)
+    cross = scipy.optimize.brentq(lambda w: zeta_formula(w, ALPHA, BETA) - 1, 1.0, 50.0)
+    assert cross == pytest.approx(9.9497, abs=1e-4)
+
+    def wd(w):
+        return np.sqrt(w ** 2 - (ALPHA + BETA * w ** 2) ** 2 / 4)
+    peak = scipy.optimize.minimize_scalar(lambda w: -wd(w), bounds=(1, 9.9), method="bounded",
+                                          options={"xatol": 1e-10})
+    assert peak.x == pytest.approx(7.0356, abs=1e-4)
+    assert -peak.fun == pytest.approx(4.9497, abs=1e-4)
+    w, _ = eig_reference()
+    assert w[5] > peak.x                                      # mode 6 is past the peak
+    assert zeta_formula(100.0, ALPHA, BETA) > 9.9             # no limit of 1
+
+
+# --------------------------------------------------------------------------------------------
+# Section 6: free vibration mode by mode
+# --------------------------------------------------------------------------------------------
+
+def test_static_deflection_initial_condition_by_hand():
+    x0 = np.linalg.solve(vl.report_system().K, [2.5, 0, 0, 0, 0, 0])
+    # Spring 1 (200 N/m) in parallel with springs 2..7 in series (50 N/m): 250 N/m.
+    series = 1 / (1 / 200 + 1 / 300 + 1 / 300 + 1 / 300 + 1 / 400 + 1 / 400)
+    assert series == pytest.approx(50.0)
+    assert x0[0] == pytest.approx(2.5 / (200 + series)) == pytest.approx(0.01)
+
+
+def test_modal_free_vibration_matches_expm_and_solve_ivp():
+    d = vl.rayleigh(vl.report_system(), ALPHA, BETA)
+    t = np.linspace(0.0, 10.0, 401)
+    x0 = np.linalg.solve(K_REPORT, [2.5, 0, 0, 0, 0, 0])
+    fv = wm.modal_free_vibration(d, t, x0)
+    ref = expm_free(M_REPORT, K_REPORT, damped(), x0, t)
+    np.testing.assert_allclose(fv.x, ref, atol=1e-12)
+    Mi = np.linalg.inv(M_REPORT)
+
+    def rhs(_, z):
+        return np.concatenate([z[6:], -Mi @ (K_REPORT @ z[:6] + damped() @ z[6:])])
+    sol = scipy.integrate.solve_ivp(rhs, (0, 10), np.concatenate([x0, np.zeros(6)]), t_eval=t,
+                                    rtol=1e-11, atol=1e-14, method="DOP853")
+    np.testing.assert_allclose(fv.x, sol.y[:6], atol=1e-9)
+    # Each r_i is the damped oscillation of its own equation, from r_i(0), r_i'(0) = 0.
+    w, V = eig_reference()
+    z = zeta_formula(w, ALPHA, BETA)
+    wd = w * np.sqrt(1 - z ** 2)
+    for i in range(6):
+        r0 = fv.r0[i]
+        hand = r0 * np.exp(-z[i] * w[i] * t) * (np.cos(wd[i] * t)
+                                                + z[i] * w[i] / wd[i] * np.sin(wd[i] * t))
+        np.testing.assert_allclose(fv.r[i], hand, atol=1e-13)
+    # r(0) = S^T M x0 up to each mode's sign; the shares of x1(0) do not depend on the sign.
+    np.testing.assert_allclose(np.abs(fv.r0), np.abs(V.T @ M_REPORT @ x0), rtol=1e-10)
+    share = V[0] ** 2 / w ** 2 / np.linalg.inv(K_REPORT)[0, 0]
+    np.testing.assert_allclose(fv.contributions(1)[:, 0] / x0[0], share, rtol=1e-10)
+    np.testing.assert_allclose(np.round(share, 4),
+                               [0.2447, 0.125, 0.1087, 0.1611, 0.0933, 0.2672])
+    np.testing.assert_allclose(fv.contributions(3).sum(axis=0), ref[2], atol=1e-12)
+
+
+@pytest.mark.parametrize("alpha, beta", [(0.0, 2.0), (0.0, 0.0), (None, 0.2)])
+def test_modal_free_vibration_over_damped_undamped_and_critical(alpha, beta):
+    w, _ = eig_reference()
+    if alpha is None:                       # mode 1 exactly critically damped
+        alpha = 2 * w[0] * (1 - beta * w[0] / 2)
+    d = vl.rayleigh(vl.report_system(), alpha, beta)
+    t = np.linspace(0.0, 6.0, 241)
+    x0 = 0.01 * static_shape(2)
+    v0 = np.array([0.0, 0.0, 0.02, 0.0, 0.0, -0.01])
+    fv = wm.modal_free_vibration(d, t, x0, v0)
+    C = alpha * M_REPORT + beta * K_REPORT
+    np.testing.assert_allclose(fv.x, expm_free(M_REPORT, K_REPORT, C, x0, t, v0), atol=1e-11)
+
+
+def test_plot_modal_contributions_lines_add_up_to_the_response():
+    d = vl.rayleigh(vl.report_system(), ALPHA, BETA)
+    t = np.linspace(0.0, 10.0, 401)
+    x0 = np.linalg.solve(K_REPORT, [2.5, 0, 0, 0, 0, 0])
+    fig = wm.plot_modal_contributions(wm.modal_free_vibration(d, t, x0), mass=1)
+    top, bottom = fig.axes[:2]
+    parts = {ln.get_gid(): ln.get_ydata() for ln in bottom.get_lines()}
+    ref = expm_free(M_REPORT, K_REPORT, damped(), x0, t)
+    np.testing.assert_allclose(parts["sum"], ref[0], atol=1e-12)
+    np.testing.assert_allclose(sum(parts[f"part{i}"] for i in range(1, 7)), ref[0], atol=1e-12)
+    assert {ln.get_gid() for ln in top.get_lines()} == {f"r{i}" for i in range(1, 7)}
+    assert "kg$^{1/2}$ m" in top.get_ylabel() and "(m)" in bottom.get_ylabel()
+    assert bottom.get_xlabel() == "time t (s)"
+    styles = {(ln.get_color(), str(ln.get_linestyle())) for ln in top.get_lines()}
+    assert len(styles) == 6
+
+
+def test_free_vibration_bad_input():
+    d = vl.rayleigh(vl.report_system(), ALPHA, BETA)
+    t = np.linspace(0, 1, 11)
+    with pytest.raises(ValueError, match="x0 must have one displacement per mass"):
+        wm.modal_free_vibration(d, t, [0.01, 0.0])
+    with pytest.raises(ValueError, match="x0 must be finite"):
+        wm.modal_free_vibration(d, t, [np.nan] * 6)
+    with pytest.raises(ValueError, match="v0 must have one velocity per mass"):
+        wm.modal_free_vibration(d, t, np.zeros(6), v0=[1.0])
+    with pytest.raises(ValueError, match="t must be strictly increasing"):
+        wm.modal_free_vibration(d, [0, 2, 1], np.zeros(6))
+    with pytest.raises(ValueError, match="proportional damping"):
+        wm.modal_free_vibration(vl.report_system(dampers=[1, 0, 0, 0, 0, 0, 0]), t, np.zeros(6))
+    with pytest.raises(ValueError, match="system must be a vibelib System"):
+        wm.modal_free_vibration(K_REPORT, t, np.zeros(6))
+    fv = wm.modal_free_vibration(d, t, np.zeros(6))
+    with pytest.raises(ValueError, match="mass must be a whole number from 1 to 6"):
+        fv.contributions(0)
+    with pytest.raises(ValueError, match="mass must be a whole number from 1 to 6"):
+        wm.plot_modal_contributions(fv, mass=7)
+    with pytest.raises(ValueError, match="free must be the result of modal_free_vibration"):
+        wm.plot_modal_contributions(d)
+
+
+# --------------------------------------------------------------------------------------------
+# Section 7: the explorer widget
+# --------------------------------------------------------------------------------------------
+
+def motions(table_html):
+    """The "motion" column of the HTML table, one entry per mode."""
+    rows = re.findall(r"<tr>(.*?)</tr>", table_html)[1:]
+    return [re.findall(r"<td[^>]*>(.*?)</td>", r)[-1] for r in rows]
+
+
+def check_explorer(w, alpha, beta, mass, x0):
+    """Every artist of the explorer against an independent computation."""
+    w_ref, _ = eig_reference()
+    grid = w.curve.get_xdata()
+    np.testing.assert_allclose(w.curve.get_ydata(), zeta_formula(grid, alpha, beta), rtol=1e-12)
+    z = zeta_formula(w_ref, alpha, beta)
+    over = z >= 1 - 1e-9
+    np.testing.assert_allclose(w.not_oscillating.get_xdata(), w_ref[over], rtol=1e-10)
+    np.testing.assert_allclose(w.not_oscillating.get_ydata(), z[over], rtol=1e-10)
+    np.testing.assert_allclose(w.oscillating.get_xdata(), w_ref[~over], rtol=1e-10)
+    np.testing.assert_allclose(w.oscillating.get_ydata(), z[~over], rtol=1e-10)
+    kinds = motions(w.table.value)
+    assert len(kinds) == 6
+    for k, zi in zip(kinds, z):
+        if zi == 0:
+            assert k == "undamped"
+        elif abs(zi - 1) < 1e-9:
+            assert k == "critical"
+        else:
+            assert k == ("over-damped" if zi > 1 else "under-damped")
+    t = w.line.get_xdata()
+    C = alpha * M_REPORT + beta * K_REPORT
+    x = expm_free(M_REPORT, K_REPORT, C, x0 * static_shape(mass), t)[mass - 1]
+    np.testing.assert_allclose(w.line.get_ydata(), x, atol=1e-12)
+    ref = expm_free(M_REPORT, K_REPORT, damped(), x0 * static_shape(mass), t)[mass - 1]
+    np.testing.assert_allclose(w.reference.get_ydata(), ref, atol=1e-12)
+    for ln in w.fig.axes[0].get_lines() + w.fig.axes[1].get_lines():
+        assert np.all(np.isfinite(np.asarray(ln.get_ydata(), float)))
+
+
+def test_explorer_initial_state_is_the_report(explorer):
+    w = explorer
+    assert w.message.value == ""
+    assert set(w.sliders) == {"alpha", "beta", "mass", "x0"}
+    assert w.sliders["alpha"].description == "alpha (1/s)"
+    assert w.sliders["beta"].description == "beta (s)"
+    assert w.sliders["x0"].description == "x0 (m)"
+    t = w.line.get_xdata()
+    assert t.size == 401 and t[0] == 0 and t[-1] == 20.0
+    check_explorer(w, ALPHA, BETA, 1, 0.01)
+    assert motions(w.table.value) == ["under-damped"] * 6
+    for value in REPORT_ZETA + REPORT_FACTOR:
+        assert f">{value:.4f}<" in w.table.value
+    assert w.line.get_ydata()[0] == pytest.approx(0.01)
+    assert w.table in w.widget.children
+
+
+def test_explorer_beta_2_makes_every_mode_over_damped(explorer):
+    w = explorer
+    before = w.line.get_ydata().copy()
+    w.sliders["beta"].value = 2.0
+    assert w.message.value == ""
+    assert not np.allclose(w.line.get_ydata(), before)
+    check_explorer(w, ALPHA, 2.0, 1, 0.01)
+    assert motions(w.table.value) == ["over-damped"] * 6
+    assert w.oscillating.get_xdata().size == 0
+    assert w.not_oscillating.get_xdata().size == 6
+    assert w.table.value.count(">0.0000<") == 6                 # omega_d = 0 for each mode
+    assert w.fig.axes[0].get_ylim()[1] >= zeta_formula(7.1167, ALPHA, 2.0)
+
+
+def test_explorer_beta_03_makes_only_mode_6_over_damped(explorer):
+    w = explorer
+    w.sliders["beta"].value = 0.3
+    check_explorer(w, ALPHA, 0.3, 1, 0.01)
+    assert motions(w.table.value) == ["under-damped"] * 5 + ["over-damped"]
+    w_ref, _ = eig_reference()
+    np.testing.assert_allclose(w.not_oscillating.get_xdata(), [w_ref[5]], rtol=1e-10)
+
+
+def test_explorer_critical_damping_of_mode_1(explorer):
+    w = explorer
+    w_ref, _ = eig_reference()
+    alpha = 2 * w_ref[0] * (1 - BETA * w_ref[0] / 2)
+    w.sliders["alpha"].value = alpha
+    check_explorer(w, alpha, BETA, 1, 0.01)
+    assert motions(w.table.value)[0] == "critical"
+    np.testing.assert_allclose(w.not_oscillating.get_xdata(), [w_ref[0]], rtol=1e-10)
+
+
+def test_explorer_mass_and_x0_sliders(explorer):
+    w = explorer
+    w.sliders["mass"].value = 4
+    check_explorer(w, ALPHA, BETA, 4, 0.01)
+    assert "mass 4" in w.fig.axes[1].get_title()
+    w.sliders["x0"].value = -0.015
+    check_explorer(w, ALPHA, BETA, 4, -0.015)
+    assert w.line.get_ydata()[0] == pytest.approx(-0.015)
+
+
+def test_explorer_zero_x0_gives_a_message_then_recovers(explorer):
+    w = explorer
+    w.sliders["x0"].value = 0.0
+    assert "x0 = 0 m" in w.message.value
+    assert "Traceback" not in w.message.value and "Error" not in w.message.value
+    np.testing.assert_array_equal(w.line.get_ydata(), np.zeros(401))   # at rest: a flat line
+    w.sliders["x0"].value = 0.005
+    assert w.message.value == ""
+    check_explorer(w, ALPHA, BETA, 1, 0.005)
+
+
+def test_explorer_undamped_is_allowed_with_a_note(explorer):
+    w = explorer
+    w.sliders["alpha"].value = 0.0
+    w.sliders["beta"].value = 0.0
+    assert "no damping" in w.message.value
+    check_explorer(w, 0.0, 0.0, 1, 0.01)
+    assert motions(w.table.value) == ["undamped"] * 6
+    np.testing.assert_array_equal(w.curve.get_ydata(), np.zeros(300))
+    # Undamped: the motion never dies out (energy is conserved, by hand: x returns near 0.01).
+    assert np.abs(w.line.get_ydata()[-100:]).max() > 0.003
+    w.sliders["beta"].value = 0.05
+    assert w.message.value == ""
+    check_explorer(w, 0.0, 0.05, 1, 0.01)
+
+
+def test_explorer_bad_arguments():
+    with pytest.raises(ValueError, match="system must be a vibelib System"):
+        wm.rayleigh_explorer(system=K_REPORT)
+    with pytest.raises(ValueError, match="alpha must be at least 0"):
+        wm.rayleigh_explorer(alpha=-1.0)
+    with pytest.raises(ValueError, match="beta in \\[0, 2\\] s"):
+        wm.rayleigh_explorer(beta=5.0)
+    with pytest.raises(ValueError, match="mass must be a whole number from 1 to 6"):
+        wm.rayleigh_explorer(mass=7)
+    with pytest.raises(ValueError, match="at most 5000 times"):
+        wm.rayleigh_explorer(t=np.linspace(0, 1, 6000))
+    with pytest.raises(ValueError, match="no rigid-body mode"):
+        wm.rayleigh_explorer(vl.chain([1.0, 2.0], [100.0], left="free", right="free"))
+
+
+# --------------------------------------------------------------------------------------------
+# Exercises
+# --------------------------------------------------------------------------------------------
+
+def test_exercise_1_zeta_3():
+    # Lambda_C[2, 2] / (2 sqrt(Lambda_K[2, 2])) with the report's printed diagonals.
+    hand = 3.7735 / (2 * np.sqrt(18.3677))
+    assert bool(ex.check_1(hand)) and bool(ex.check_1(0.4402))
+    placeholder = ex.check_1(None)
+    assert not placeholder and "None" in placeholder.reason
+    for slip in (3.7735 / np.sqrt(18.3677), 3.7735 / (2 * 18.3677), 0.2847, 0.5196, 0.3, -0.44,
+                 "0.44"):
+        fb = ex.check_1(slip)
+        assert not fb
+        assert "0.44" not in fb.reason
+    assert "factor of 2" in ex.check_1(3.7735 / np.sqrt(18.3677)).reason
+    assert "square root" in ex.check_1(3.7735 / (2 * 18.3677)).reason
+    assert "another mode" in ex.check_1(0.5196).reason
+
+
+def test_exercise_2_over_damped_modes():
+    w, _ = eig_reference()
+    z = zeta_formula(w, 0.1, 0.4)
+    np.testing.assert_allclose(z, [0.3247, 0.5506, 0.8688, 1.0293, 1.2986, 1.4304], atol=1e-4)
+    for answer in ([4, 5, 6], (6, 5, 4), {4, 5, 6}, np.array([4, 5, 6])):
+        assert bool(ex.check_2(answer))
+    for answer in (None, [5, 6], [3, 4, 5, 6], [], [1, 2, 3], 4, "456", [4.5], [0, 4], [7]):
+        fb = ex.check_2(answer)
+        assert not fb
+        assert not re.search(r"[0-9]", fb.reason), fb.reason   # no mode number given away
+
+
+def test_exercise_3_alpha_for_critical_mode_1():
+    w, _ = eig_reference()
+    hand = 2 * 1.45144622 * (1 - 0.2 * 1.45144622 / 2)
+    assert hand == pytest.approx(2 * w[0] * (1 - 0.1 * w[0]), rel=1e-8)
+    assert bool(ex.check_3(hand)) and bool(ex.check_3(2.4816))
+    # Check with the damping ratio itself: zeta_1 = 1 at that alpha.
+    assert zeta_formula(w[0], hand, 0.2) == pytest.approx(1.0)
+    for slip in (None, 2 * w[0], 2 * w[0] * (1 + 0.1 * w[0]), 1.0, -2.48, 3.5, "2.48"):
+        fb = ex.check_3(slip)
+        assert not fb
+        assert "2.48" not in fb.reason
+    assert "beta term" in ex.check_3(2 * w[0]).reason

@@ -247,7 +247,7 @@ def report_force_2(hold="linear"):
     """Force_2.m exactly as written: ``f = (sin(t).*t + 0.1).*(t < 8.1)`` on t = 0:0.1:50.
 
     It is *not* a half-sine pulse (the report calls it one): it is ``t sin t + 0.1`` for
-    ``t < 8.1`` s, a growing oscillation with three sign changes. In floating point
+    ``t < 8.1`` s, a growing oscillation that changes sign twice (at 3.17 s and 6.27 s). In floating point
     ``81*0.1 > 8.1``, so the last nonzero sample is at t = 8.0 s.
     """
     t = report_time()

@@ -1,0 +1,129 @@
+"""The exercise checks of notebook 07 (vibelib.exercises.ex07_report).
+
+Right answers are computed here independently (by hand from the report's numbers); wrong ones
+must come back wrong, with a reason that holds no digits (so it cannot leak the answer).
+"""
+
+import numpy as np
+import pytest
+
+from vibelib.exercises import Feedback
+from vibelib.exercises import ex07_report as ex
+
+MASSES = np.array([10.0, 20.0, 30.0, 20.0, 40.0, 60.0])
+SPRINGS = np.array([200.0, 200.0, 300.0, 300.0, 300.0, 400.0, 400.0])
+
+
+def _no_digits(fb):
+    assert isinstance(fb, Feedback)
+    assert not any(ch.isdigit() for ch in fb.reason), fb.reason
+    return fb
+
+
+def _wrong(fb):
+    assert not fb and fb.ok is False
+    return _no_digits(fb)
+
+
+def _right(fb):
+    assert fb and fb.ok is True
+    return _no_digits(fb)
+
+
+# --- exercise 1: K_tilde[2,1] with m1 = 40 kg ---------------------------------------------------
+def test_check_1_right():
+    answer = -200.0 / np.sqrt(20.0 * 40.0)          # -k2 / sqrt(m2 m1), by hand: -7.0711
+    assert np.isclose(answer, -7.0711, atol=1e-4)
+    assert np.isclose(ex.expected_1(), answer)
+    _right(ex.check_1(answer))
+    _right(ex.check_1(-7.0711))                      # four decimals are enough
+    _right(ex.check_1(np.float64(answer)))
+
+
+@pytest.mark.parametrize("answer, says", [
+    (None, "in place of None"),
+    ("-7.07", "in place of None"),
+    (float("nan"), "in place of None"),
+    (-200 / np.sqrt(200.0), "original chain"),                # m1 = 10 kg
+    (-200 * np.sqrt(20 / 40), "report's product"),            # M^1/2 K M^-1/2
+    (-200 * np.sqrt(40 / 20), "masses swapped"),
+    (-200.0, "K itself"),
+    (-200 / 40, "geometric"),
+    (-200 / 20, "geometric"),
+    (200 / np.sqrt(800.0), "sign"),
+    (-1.0, "too small"),
+    (-50.0, "too large"),
+])
+def test_check_1_wrong(answer, says):
+    fb = _wrong(ex.check_1(answer))
+    assert says in fb.reason
+    assert "7.07" not in fb.reason
+
+
+# --- exercise 2: static deflection of mass 6 -----------------------------------------------------
+def _K():
+    k = SPRINGS
+    return np.diag(k[:-1] + k[1:]) - np.diag(k[1:-1], 1) - np.diag(k[1:-1], -1)
+
+
+def test_check_2_right():
+    # By hand: masses 1-5 are pulled along by mass 6 through k1..k6 in series, and that chain
+    # of springs acts in parallel with the wall spring k7.
+    series = 1 / np.sum(1 / SPRINGS[:6])
+    answer = 1 / (series + SPRINGS[6])
+    assert np.isclose(answer, np.linalg.solve(_K(), np.eye(6)[5])[5])
+    assert np.isclose(answer, 0.00225)
+    assert np.isclose(ex.expected_2(), answer)
+    _right(ex.check_2(answer))
+    _right(ex.check_2(0.00225))
+
+
+@pytest.mark.parametrize("answer, says", [
+    (None, "in place of None"),
+    (2.25, "millimetres"),
+    (1 / 400, "wall spring"),
+    (1 / 800, "diagonal entry"),
+    (1 / 60 / 50.6474, "one-mode"),
+    (1 / 60 / 2.1067, "one-mode"),
+    (0.001, "too small"),
+    (0.01, "too large"),
+])
+def test_check_2_wrong(answer, says):
+    fb = _wrong(ex.check_2(answer))
+    assert says in fb.reason
+
+
+# --- exercise 3: modes still oscillating with beta = 0.5 s ---------------------------------------
+def test_check_3_right():
+    omega = np.array([1.4514, 2.6591, 4.2858, 5.0976, 6.4541, 7.1167])    # Table 2, rad/s
+    zeta = 0.1 / (2 * omega) + 0.5 * omega / 2
+    n = int(np.sum(zeta < 1))
+    assert n == 2 == ex.expected_3()
+    _right(ex.check_3(n))
+    _right(ex.check_3(2.0))
+    _right(ex.check_3(np.int64(2)))
+
+
+@pytest.mark.parametrize("answer, says", [
+    (None, "in place of None"),
+    (2.5, "whole number"),
+    ("2", "whole number"),
+    (True, "whole number"),
+    (-1, "between none and all"),
+    (7, "between none and all"),
+    (6, "limit of one"),
+    (4, "no longer oscillate"),
+    (0, "too few"),
+    (1, "too few"),
+    (3, "too many"),
+    (5, "too many"),
+])
+def test_check_3_wrong(answer, says):
+    fb = _wrong(ex.check_3(answer))
+    assert says in fb.reason
+
+
+def test_feedback_renders_without_the_answer():
+    fb = ex.check_1(-14.1421)
+    assert "Not yet" in repr(fb) and "Not yet" in fb._repr_html_()
+    assert "7.07" not in fb._repr_html_()

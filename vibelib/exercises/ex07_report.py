@@ -1,0 +1,154 @@
+"""Checks for the exercises of notebook 07 (checking the report).
+
+Each check returns a :class:`~vibelib.exercises.Feedback`: right or wrong and why. The reasons
+never contain the answer (they hold no digits at all), so a notebook can show them freely.
+
+>>> check_1(None)
+Not yet: put your number in place of None: the mass-normalised entry in row two, column one, in one over seconds squared
+"""
+
+import numbers
+
+import numpy as np
+
+from ._feedback import right, wrong
+
+__all__ = ["check_1", "check_2", "check_3", "expected_1", "expected_2", "expected_3",
+           "M1_EXERCISE", "ALPHA_3", "BETA_3"]
+
+_MASSES = (10.0, 20.0, 30.0, 20.0, 40.0, 60.0)
+_SPRINGS = (200.0, 200.0, 300.0, 300.0, 300.0, 400.0, 400.0)
+_K21 = -200.0                    # K[2,1] (1-based) of (2.8), N/m: minus k2
+#: Exercise 1's heavier first mass (kg).
+M1_EXERCISE = 40.0
+
+
+def expected_1():
+    """K_tilde[2,1] (1-based) with m1 = 40 kg: K[2,1] / sqrt(m2 m1) (1/s^2)."""
+    return _K21 / np.sqrt(_MASSES[1] * M1_EXERCISE)
+
+
+def _number(answer):
+    if isinstance(answer, bool) or not isinstance(answer, (numbers.Real, np.floating, np.integer)):
+        return None
+    x = float(answer)
+    return x if np.isfinite(x) else None
+
+
+def _near(a, b, rtol=1e-3):
+    return abs(a - b) <= rtol * abs(b)
+
+
+def check_1(answer):
+    """Exercise 1: K_tilde[2,1] (1-based, 1/s^2) of the chain with m1 = 40 kg instead of 10 kg.
+
+    The report prints -282.8427 there for the original chain, a matrix that is not symmetric.
+    """
+    x = _number(answer)
+    if x is None:
+        return wrong("put your number in place of None: the mass-normalised entry in row two, "
+                     "column one, in one over seconds squared")
+    e = expected_1()
+    if _near(x, e):
+        return right("M to the power minus one half on both sides divides K's entry by the "
+                     "square root of the product of the two masses, so K_tilde stays symmetric")
+    m1, m2 = M1_EXERCISE, _MASSES[1]
+    if _near(x, _K21 / np.sqrt(_MASSES[0] * m2)):
+        return wrong("that is the entry of the original chain: change the first mass")
+    if _near(x, _K21 * np.sqrt(m2 / m1)):
+        return wrong("that is what the report's product (the square root of M on the left, its "
+                     "inverse on the right) gives: use the inverse square root on both sides")
+    if _near(x, _K21 * np.sqrt(m1 / m2)):
+        return wrong("that is the report's product with the masses swapped: still the square "
+                     "root of M on one side; use the inverse square root on both sides")
+    if _near(x, _K21):
+        return wrong("that is the entry of K itself, not yet mass-normalised")
+    if _near(x, _K21 / m1) or _near(x, _K21 / m2) or _near(x, _K21 / (m1 * m2)):
+        return wrong("divide by the square root of each of the two masses (their geometric "
+                     "mean), not by one mass or by their product")
+    if _near(x, -e):
+        return wrong("check the sign: the off-diagonal stiffness entries of a chain are negative")
+    if abs(x) < abs(e):
+        return wrong("the size of your number is too small")
+    return wrong("the size of your number is too large")
+
+
+def expected_2():
+    """Static deflection of mass 6 under 1 N on mass 6 (m/N): (K^-1)[6,6]."""
+    k = np.asarray(_SPRINGS)
+    n = len(_MASSES)
+    K = np.diag(k[:-1] + k[1:]) - np.diag(k[1:-1], 1) - np.diag(k[1:-1], -1)
+    return float(np.linalg.inv(K)[n - 1, n - 1])
+
+
+def check_2(answer):
+    """Exercise 2: the static deflection of mass 6 under a steady 1 N on mass 6, in m.
+
+    It is ``sum_i S_6i^2 / omega_i^2`` over all six modes, or equally ``(K^-1)[6,6]``; the
+    report's one-mode idea (1/m6 on one mode) gets it wrong.
+    """
+    x = _number(answer)
+    if x is None:
+        return wrong("put your number in place of None: a deflection in metres")
+    e = expected_2()
+    if _near(x, e):
+        return right("every mode contributes its S squared over omega squared; the sum is the "
+                     "flexibility of the whole chain at mass six")
+    if _near(x, e * 1000):
+        return wrong("give the deflection in metres, not millimetres")
+    if _near(x, 1 / _SPRINGS[-1]):
+        return wrong("the wall spring on the right is not alone: the springs to the left also "
+                     "carry part of the force, in parallel with it")
+    if _near(x, 1 / (_SPRINGS[-1] + _SPRINGS[-2])):
+        return wrong("one over the diagonal entry of K ignores that the other masses move too; "
+                     "invert the whole matrix")
+    if _near(x, 1 / _MASSES[-1] / 50.6474) or _near(x, 1 / _MASSES[-1] / 2.1067):
+        return wrong("that is the report's one-mode model with one over the mass; sum over all "
+                     "six modes with the weights S squared")
+    if abs(x) < abs(e):
+        return wrong("too small: sum the contributions of all the modes")
+    return wrong("too large: each mode's weight is S squared over omega squared")
+
+
+#: Exercise 3's damping: alpha (1/s) unchanged, beta (s) raised.
+ALPHA_3, BETA_3 = 0.1, 0.5
+
+
+def expected_3():
+    """How many of the report's six modes oscillate with alpha = 0.1 1/s, beta = 0.5 s."""
+    from ..damping import rayleigh_zeta
+    omega = np.array([1.451446, 2.659128, 4.285761, 5.097585, 6.454081, 7.116698])
+    return int(np.sum(rayleigh_zeta(omega, ALPHA_3, BETA_3) < 1))
+
+
+def check_3(n_oscillating):
+    """Exercise 3: with beta = 0.5 s (alpha = 0.1 1/s), how many of the six modes still oscillate?"""
+    if n_oscillating is None:
+        return wrong("put a whole number of modes in place of None")
+    if isinstance(n_oscillating, (bool, np.bool_)):
+        return wrong("give a whole number of modes")
+    if not isinstance(n_oscillating, numbers.Integral):
+        if isinstance(n_oscillating, (numbers.Real, np.floating)) and \
+                np.isfinite(n_oscillating) and float(n_oscillating).is_integer():
+            n_oscillating = int(n_oscillating)
+        else:
+            return wrong("give a whole number of modes")
+    n = int(n_oscillating)
+    if not 0 <= n <= 6:
+        return wrong("the chain has six modes: the count must be between none and all of them")
+    e = expected_3()
+    if n == e:
+        return right("zeta = alpha/(two omega) + beta omega/two passes one between the second "
+                     "and third modes: the faster modes are over-damped and creep back "
+                     "without oscillating")
+    if n == 6:
+        return wrong("that is what the report's 'limit of one' would predict; compute zeta "
+                     "for each mode with the new beta")
+    if n == 6 - e:
+        return wrong("that counts the modes that no longer oscillate; the question asks for "
+                     "those that still do")
+    if n < e:
+        return wrong("too few: the slowest modes still have zeta below one")
+    return wrong("too many: compute zeta = alpha/(two omega) + beta omega/two for the faster "
+                 "modes")
+

@@ -1,0 +1,289 @@
+"""Notebook 02 (natural frequencies and mode shapes): its numbers against independent references
+(sympy's characteristic polynomial, scipy.linalg.eigh of matrices typed here, the report's printed
+values), its figures and tables, the mode explorer driven from pytest, and the exercise checks."""
+
+import matplotlib
+
+matplotlib.use("Agg", force=True)
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+import scipy.linalg  # noqa: E402
+import sympy  # noqa: E402
+
+import vibelib as vl  # noqa: E402
+from vibelib.exercises import ex02_modes as ex  # noqa: E402
+from vibelib.widgets import modes  # noqa: E402
+
+MASSES = np.array([10.0, 20.0, 30.0, 20.0, 40.0, 60.0])                   # kg, Figure 1
+SPRINGS = np.array([200.0, 200.0, 300.0, 300.0, 300.0, 400.0, 400.0])     # N/m
+REPORT_OMEGA = [1.4514, 2.6591, 4.2858, 5.0976, 6.4541, 7.1167]           # rad/s, section 3
+REPORT_EIG_ORDER = [7.1167, 6.4541, 5.0976, 4.2858, 1.4514, 2.6591]       # its diagonal omega_n
+
+
+@pytest.fixture(autouse=True)
+def _close_figures():
+    yield
+    plt.close("all")
+
+
+def matrices(masses=MASSES, springs=SPRINGS):
+    """M and K of a fixed-fixed chain, assembled here by hand (equation 2.7)."""
+    n = len(masses)
+    k = np.asarray(springs, dtype=float)
+    K = np.diag(k[:-1] + k[1:]) - np.diag(k[1:-1], 1) - np.diag(k[1:-1], -1)
+    return np.diag(np.asarray(masses, dtype=float)), K
+
+
+def eigh_modes(masses=MASSES, springs=SPRINGS):
+    """omega_n (rad/s), mass-normalised shapes and kinetic-energy shares, from scipy."""
+    M, K = matrices(masses, springs)
+    w2, V = scipy.linalg.eigh(K, M)
+    return np.sqrt(w2), V, np.diag(M)[:, None] * V ** 2
+
+
+def same_up_to_sign(a, b):
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    return np.allclose(a, b, atol=1e-9) or np.allclose(a, -b, atol=1e-9)
+
+
+# ------------------------------------------------------------------------ the numbers shown
+
+def test_frequencies_are_roots_of_the_characteristic_polynomial():
+    lam = sympy.symbols("lam")
+    M = sympy.diag(*[sympy.Integer(int(m)) for m in MASSES])
+    K = sympy.Matrix(matrices()[1].astype(int).tolist())
+    poly = sympy.Poly((K - lam * M).det(), lam)
+    roots = sorted(float(r) for r in sympy.real_roots(poly))
+    w = vl.modal_analysis(vl.report_system()).omega_n
+    np.testing.assert_allclose(w, np.sqrt(roots), rtol=1e-12)
+    np.testing.assert_allclose(w.round(4), REPORT_OMEGA, atol=0)
+
+
+def test_general_eig_of_A_is_unsorted_as_in_the_report():
+    M, K = matrices()
+    w2, v = np.linalg.eig(np.linalg.inv(M) @ K)
+    omega = np.sqrt(w2)
+    np.testing.assert_allclose(omega.round(4), REPORT_EIG_ORDER, atol=0)
+    assert (np.argsort(omega) + 1).tolist() == [5, 6, 4, 3, 2, 1]     # the report's v(:,5)...
+    # Same shapes as the symmetric route, up to scale and sign, once sorted.
+    _, V, _ = eigh_modes()
+    vs = v[:, np.argsort(omega)]
+    for j in range(6):
+        assert same_up_to_sign(vs[:, j] / np.linalg.norm(vs[:, j]),
+                               V[:, j] / np.linalg.norm(V[:, j]))
+
+
+def test_symmetric_K_tilde_and_table_of_frequencies():
+    m = vl.modal_analysis(vl.report_system())
+    r = 1 / np.sqrt(MASSES)
+    K_tilde = matrices()[1] * r[:, None] * r[None, :]          # M^-1/2 K M^-1/2 by hand
+    np.testing.assert_allclose(m.K_tilde, K_tilde, rtol=1e-14)
+    assert m.K_tilde[0, 1] == pytest.approx(-200 / np.sqrt(200))  # not the report's -141.4214
+    w = np.array(REPORT_OMEGA)
+    np.testing.assert_allclose(m.omega_n / (2 * np.pi), w / (2 * np.pi), atol=1e-4)
+    np.testing.assert_allclose(2 * np.pi / m.omega_n, 2 * np.pi / w, rtol=1e-4)
+    assert 2 * np.pi / m.omega_n[0] == pytest.approx(4.3289, abs=1e-4)   # T1 (s), by hand
+
+
+# ----------------------------------------------------------------- figures and tables
+
+def test_mode_panels_show_each_shape_once():
+    m = vl.modal_analysis(vl.report_system())
+    fig = modes.plot_mode_panels(m)
+    w, V, _ = eigh_modes()
+    axes = [a for a in fig.axes if a.get_visible()]
+    assert len(axes) == 6
+    for j, ax in enumerate(axes):
+        line = next(l for l in ax.lines if l.get_gid() == f"mode{j + 1}")
+        np.testing.assert_allclose(line.get_xdata(), np.arange(1, 7))
+        y = line.get_ydata()
+        assert same_up_to_sign(y, V[:, j])
+        assert y[np.argmax(np.abs(y))] > 0                   # the suite's sign convention
+        assert f"{w[j]:.4f} rad/s" in ax.get_title()
+    assert fig._supylabel.get_text().endswith("(kg$^{-1/2}$)")
+    # Mode j changes sign j-1 times along the chain (the notebook's question).
+    for j in range(6):
+        assert np.count_nonzero(np.diff(np.sign(V[:, j]))) == j
+
+
+def test_participation_heat_map_and_tables():
+    m = vl.modal_analysis(vl.report_system())
+    _, _, E = eigh_modes()
+    ax = modes.plot_participation(m)
+    img = next(a for a in ax.images if a.get_gid() == "shares")
+    np.testing.assert_allclose(img.get_array(), E, atol=1e-12)
+    np.testing.assert_allclose(E.sum(axis=0), 1.0)
+    big = np.argmax(E, axis=0)
+    for j in range(6):
+        box = next(p for p in ax.patches if p.get_gid() == f"largest-{j + 1}")
+        assert round(box.get_y() + box.get_height() / 2) == big[j] + 1
+        t1 = next(p for p in ax.patches if p.get_gid() == f"table1-{j + 1}")
+        assert round(t1.get_y() + t1.get_height() / 2) == [5, 6, 4, 3, 2, 1][j]
+    assert [t.get_text() for t in ax.texts][:2] == [f"{E[0, 0]:.2f}", f"{E[0, 1]:.2f}"]
+
+    t = modes.participation_table(m)
+    for j in range(6):
+        np.testing.assert_allclose(t.columns[f"mode {j + 1} (-)"], E[:, j], atol=1e-12)
+
+    c = modes.table1_comparison(m)
+    assert c.columns["Table 1 mass"] == ["m5", "m6", "m4", "m3", "m2", "m1"]
+    assert c.columns["largest share: mass"] == ["m3", "m6", "m6", "m5", "m4", "m1"]
+    np.testing.assert_allclose(c.columns["its share (-)"],
+                               [E[i - 1, j] for j, i in enumerate([5, 6, 4, 3, 2, 1])])
+    # The lowest mode is not m5's: m3 holds more of its energy; m2 is nearly a node of mode 5.
+    assert E[2, 0] > E[4, 0] and E[1, 4] < 0.01
+    with pytest.raises(ValueError, match="table1 must hold one mass number"):
+        modes.table1_comparison(m, table1=[1, 2, 3])
+    with pytest.raises(ValueError, match="modal must be the result of vl.modal_analysis"):
+        modes.plot_participation(vl.report_system())
+
+
+# ----------------------------------------------------------------------- the widget
+
+def explorer_state(w):
+    return (np.array(w.freq_line.get_xdata(), dtype=float),
+            np.array(w.shape_line.get_ydata(), dtype=float),
+            np.array([b.get_height() for b in w.bars]))
+
+
+def test_explorer_starts_on_the_report_system():
+    w = modes.mode_explorer()
+    try:
+        omega, V, E = eigh_modes()
+        f, shape, bars = explorer_state(w)
+        np.testing.assert_allclose(f, omega, rtol=1e-12)
+        np.testing.assert_allclose(w.base_freq_line.get_xdata(), omega, rtol=1e-12)
+        assert same_up_to_sign(shape, V[:, 0])
+        np.testing.assert_allclose(bars, E[:, 0], atol=1e-12)
+        assert w.message.value == ""
+        assert w.sliders["value"].description == "m5 (kg)" and w.sliders["value"].value == 40
+    finally:
+        w.close()
+
+
+def test_mass_slider_moves_the_frequencies_correctly():
+    w = modes.mode_explorer()
+    try:
+        before = explorer_state(w)
+        w.sliders["value"].value = 80.0                       # m5: 40 kg -> 80 kg
+        masses = MASSES.copy()
+        masses[4] = 80.0
+        omega, V, E = eigh_modes(masses)
+        f, shape, bars = explorer_state(w)
+        assert not np.allclose(f, before[0])
+        np.testing.assert_allclose(f, omega, rtol=1e-12)
+        assert same_up_to_sign(shape, V[:, 0])
+        np.testing.assert_allclose(bars, E[:, 0], atol=1e-12)
+        np.testing.assert_allclose(w.selected.get_xdata(), [omega[0]])
+        assert "m5 = 80 kg" in w.ax_freq.get_title()
+
+        w.sliders["mode"].value = 4
+        f, shape, bars = explorer_state(w)
+        assert same_up_to_sign(shape, V[:, 3])
+        np.testing.assert_allclose(bars, E[:, 3], atol=1e-12)
+        np.testing.assert_allclose(w.selected.get_xdata(), [omega[3]])
+        # The changed shape is signed like the original one (continuous motion).
+        base = np.array(w.base_shape_line.get_ydata(), dtype=float)
+        assert same_up_to_sign(base, eigh_modes()[1][:, 3])
+        assert shape @ np.diag(MASSES) @ base > 0
+    finally:
+        w.close()
+
+
+def test_zero_mass_gives_a_message_and_the_next_move_clears_it():
+    w = modes.mode_explorer()
+    try:
+        w.sliders["value"].value = 60.0
+        good = explorer_state(w)
+        w.sliders["value"].value = 0.0
+        assert "m5 must be more than 0 kg" in w.message.value
+        assert "Traceback" not in w.message.value
+        np.testing.assert_allclose(explorer_state(w)[0], good[0])   # figure left as it was
+        w.sliders["value"].value = 20.0
+        assert w.message.value == ""
+        masses = MASSES.copy()
+        masses[4] = 20.0
+        np.testing.assert_allclose(explorer_state(w)[0], eigh_modes(masses)[0], rtol=1e-12)
+    finally:
+        w.close()
+
+
+def test_switching_to_a_spring_resets_the_value_slider():
+    w = modes.mode_explorer()
+    try:
+        w.sliders["value"].value = 100.0                      # m5 = 100 kg
+        w.sliders["element"].value = "k4"
+        v = w.sliders["value"]
+        assert v.description == "k4 (N/m)" and v.value == 300.0 and v.max >= 600
+        np.testing.assert_allclose(explorer_state(w)[0], eigh_modes()[0], rtol=1e-12)
+        assert w.message.value == ""
+        v.value = 0.0                                         # k4 cut: two separate chains
+        springs = SPRINGS.copy()
+        springs[3] = 0.0
+        omega, V, E = eigh_modes(springs=springs)
+        np.testing.assert_allclose(explorer_state(w)[0], omega, rtol=1e-10)
+        assert w.message.value == ""
+        lo, width = w.element_patch.get_x(), w.element_patch.get_width()
+        assert (lo, lo + width) == pytest.approx((3.0, 4.0))     # between m3 and m4
+        w.sliders["element"].value = "k1"
+        lo, width = w.element_patch.get_x(), w.element_patch.get_width()
+        assert lo < 1.0 and lo + width == pytest.approx(1.0)     # wall to m1
+        w.sliders["element"].value = "m1"
+        assert v.description == "m1 (kg)" and v.value == 10.0
+        np.testing.assert_allclose(explorer_state(w)[0], eigh_modes()[0], rtol=1e-12)
+    finally:
+        w.close()
+
+
+def test_explorer_bad_arguments():
+    with pytest.raises(ValueError, match="element must be one of"):
+        modes.mode_explorer(element="m9")
+    with pytest.raises(ValueError, match="mode must be a whole number from 1 to 6"):
+        modes.mode_explorer(mode=7)
+    with pytest.raises(ValueError, match="value must be a number from 0 to"):
+        modes.mode_explorer(value=-5.0)
+    with pytest.raises(ValueError, match="system must be a chain"):
+        modes.mode_explorer(system=vl.System(*matrices()))
+
+
+# --------------------------------------------------------------------------- exercises
+
+def _reveals(reason, value):
+    return any(f"{value:.{d}f}" in reason for d in (2, 3, 4))
+
+
+def test_check_1_all_masses_doubled():
+    expected = 1.4514462 / np.sqrt(2)              # omega_1 / sqrt(2), by hand
+    assert ex.check_1(expected)
+    assert ex.check_1(np.sqrt(scipy.linalg.eigh(matrices()[1], 2 * matrices()[0],
+                                                eigvals_only=True)[0]))
+    for bad in (None, "fast", 1.4514, 1.4514 / 2, 2 * 1.4514, 0.9, expected / (2 * np.pi), -1):
+        fb = ex.check_1(bad)
+        assert not fb and fb.reason and not _reveals(fb.reason, expected)
+
+
+def test_check_2_mode_least_changed_by_m5():
+    masses = MASSES.copy()
+    masses[4] = 80.0
+    change = np.abs(eigh_modes(masses)[0] - eigh_modes()[0]) / eigh_modes()[0]
+    answer = int(np.argmin(change)) + 1
+    assert answer == 6
+    # The energy shares predict it: m5 holds the least of mode 6's kinetic energy.
+    assert int(np.argmin(eigh_modes()[2][4])) + 1 == answer
+    assert ex.check_2(answer)
+    for bad in (None, 2.0, 0, 7, 1, 2, 3, 4, 5):
+        fb = ex.check_2(bad)
+        assert not fb and fb.reason and str(answer) not in fb.reason
+
+
+def test_check_3_fixed_free_lowest_frequency():
+    M = np.diag(MASSES)
+    k = SPRINGS[:6]
+    K = np.diag(np.append(k[:-1] + k[1:], k[-1])) - np.diag(k[1:], 1) - np.diag(k[1:], -1)
+    w = np.sqrt(scipy.linalg.eigh(K, M, eigvals_only=True))
+    assert ex.check_3(w[0])
+    for bad in (None, "x", REPORT_OMEGA[0], w[1], w[0] ** 2, w[0] / (2 * np.pi), 0.3, 0.7):
+        fb = ex.check_3(bad)
+        assert not fb and fb.reason and not _reveals(fb.reason, w[0])

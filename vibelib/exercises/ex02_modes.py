@@ -1,0 +1,116 @@
+"""Checks for the exercises of notebook 02 (natural frequencies and mode shapes, report section 3).
+
+Each check returns :class:`~vibelib.exercises.Feedback`: right or wrong and why, never the
+answer. The expected values are computed here from the report's chain, not stored.
+
+>>> check_1(None)
+Not yet: the frequency should be a number in rad/s, got None
+"""
+
+import numbers
+
+import numpy as np
+
+from ..modal import kinetic_energy_fractions, modal_analysis
+from ..systems import chain, report_system
+from ._feedback import close_to, right, wrong
+
+__all__ = ["check_1", "check_2", "check_3"]
+
+
+def _report_modal():
+    return modal_analysis(report_system())
+
+
+def check_1(omega):
+    """Exercise 1: the lowest natural frequency (rad/s) once every mass is doubled.
+
+    From ``(K - omega^2 M) phi = 0``: doubling M halves every omega^2, so every omega is divided
+    by sqrt(2); the shapes do not change.
+    """
+    if omega is None or isinstance(omega, bool):
+        return wrong(f"the frequency should be a number in rad/s, got {omega!r}")
+    try:
+        a = float(omega)
+    except (TypeError, ValueError):
+        return wrong(f"the frequency should be a number in rad/s, got {omega!r}")
+    w1 = _report_modal().omega_n[0]
+    expected = w1 / np.sqrt(2.0)
+    if not np.isfinite(a) or a <= 0:
+        return wrong("the frequency must be a positive number of rad/s")
+    if np.isclose(a, w1, rtol=1e-3):
+        return wrong("that is the frequency of the original chain: heavier masses vibrate "
+                     "more slowly")
+    if np.isclose(a, w1 / 2, rtol=1e-3):
+        return wrong("halved is too much: the masses enter (K - omega^2 M) through omega "
+                     "squared")
+    if a > w1:
+        return wrong("heavier masses on the same springs vibrate more slowly, not faster")
+    if np.isclose(a, expected / (2 * np.pi), rtol=1e-3):
+        return wrong("that is in Hz: the answer is wanted in rad/s")
+    return close_to(a, expected, rtol=1e-4, what="the new lowest frequency", unit="rad/s")
+
+
+#: Exercise 2 changes mass 5 from 40 kg to this (kg).
+EX2_MASS_5 = 80.0
+
+
+def _ex2_changes():
+    """Relative change of each natural frequency when m5 goes from 40 kg to 80 kg."""
+    s = report_system()
+    masses = np.array(s.masses, dtype=float)
+    masses[4] = EX2_MASS_5
+    w0 = modal_analysis(s).omega_n
+    w = modal_analysis(chain(masses, s.springs)).omega_n
+    return np.abs(w - w0) / w0
+
+
+def check_2(mode):
+    """Exercise 2: with m5 doubled (40 kg to 80 kg), which mode's frequency changes least?
+
+    The answer is a mode number (1 = lowest frequency). The mode in which m5 holds the smallest
+    share of the kinetic energy changes least: to first order (Rayleigh's quotient)
+    ``d omega_j / omega_j = -e_5j dm_5 / (2 m_5)``.
+    """
+    # The wrong-answer reasons use no digits but the student's own: the answer is one digit.
+    change = _ex2_changes()
+    n = change.size
+    if isinstance(mode, bool) or not isinstance(mode, (numbers.Integral, np.integer)):
+        return wrong("give the mode number as a whole number (1 is the lowest frequency), "
+                     f"got {mode!r}")
+    if not 1 <= int(mode) <= n:
+        return wrong("the chain has six modes, numbered upwards from 1 (the lowest frequency)")
+    mode = int(mode)
+    if mode == int(np.argmin(change)) + 1:
+        return right(f"mode {mode} hardly moves: m5 holds almost none of its kinetic energy, "
+                     "so m5's inertia hardly matters to it")
+    return wrong(f"mode {mode}'s frequency changes more than another mode's. Which mode does "
+                 "m5 take least part in? (row m5 of the kinetic-energy table)")
+
+
+def check_3(omega):
+    """Exercise 3: the lowest natural frequency (rad/s) of the report's chain without k7.
+
+    The right wall and its spring k7 are removed: ``vl.chain(masses, springs[:6], right="free")``.
+    """
+    s = report_system()
+    free = modal_analysis(chain(s.masses, s.springs[:-1], right="free")).omega_n
+    fixed = modal_analysis(s).omega_n
+    if omega is None or isinstance(omega, bool):
+        return wrong(f"the frequency should be a number in rad/s, got {omega!r}")
+    try:
+        a = float(omega)
+    except (TypeError, ValueError):
+        return wrong(f"the frequency should be a number in rad/s, got {omega!r}")
+    if np.isclose(a, fixed[0], rtol=1e-3):
+        return wrong("that is the lowest frequency with both walls: remove the right wall "
+                     "(right=\"free\") and its spring k7")
+    if np.isclose(a, free[0] / (2 * np.pi), rtol=1e-3):
+        return wrong("that is in Hz: the answer is wanted in rad/s")
+    if np.any(np.isclose(a, free[1:], rtol=1e-3)):
+        return wrong("that is a natural frequency of the free-ended chain, but not the lowest")
+    if np.isclose(a, free[0] ** 2, rtol=1e-3):
+        return wrong("that is omega squared: take the square root")
+    return close_to(a, free[0], rtol=1e-4, what="the lowest frequency", unit="rad/s",
+                    hint_low="too low: is every mass on a spring?",
+                    hint_high="too high: with the right wall gone the chain is softer")

@@ -336,3 +336,101 @@ def test_bad_ends(kw, value):
 def test_bad_damped():
     with pytest.raises(ValueError, match="damped"):
         lagrange.chain_energies(3, damped="yes")
+
+
+# --- teaching helpers: equation_terms, equation_terms_latex, dot_latex, equation_latex,
+#     substitute (added for notebook 01) ----------------------------------------------------
+
+def test_equation_terms_match_the_report_lines_above_2_5_and_2_6():
+    T, V, D, q = lagrange.chain_energies(6)
+    m1, m2, k1, k2, k3, c1, c2, c3 = (sym(s) for s in "m1 m2 k1 k2 k3 c1 c2 c3".split())
+    p = lagrange.equation_terms(T, V, D, q, 1)
+    # Typed in from the report (the D line with velocities).
+    assert sp.expand(p.dT_dqdot - m1 * x(1).diff(t)) == 0
+    assert sp.expand(p.ddt_dT_dqdot - m1 * x(1).diff(t, 2)) == 0
+    assert p.dT_dq == 0
+    assert sp.expand(p.dV_dq - (k1 * x(1) - k2 * (x(2) - x(1)))) == 0
+    assert sp.expand(p.dD_dqdot - (c1 * x(1).diff(t) - c2 * (x(2).diff(t) - x(1).diff(t)))) == 0
+    p2 = lagrange.equation_terms(T, V, D, q, 2)
+    assert sp.expand(p2.dV_dq - (k2 * (x(2) - x(1)) - k3 * (x(3) - x(2)))) == 0
+    v1, v2, v3 = (x(i).diff(t) for i in (1, 2, 3))
+    assert sp.expand(p2.dD_dqdot - (c2 * (v2 - v1) - c3 * (v3 - v2))) == 0
+    assert sp.expand(p2.equation - (m2 * x(2).diff(t, 2) + p2.dV_dq + p2.dD_dqdot)) == 0
+
+
+def test_equation_terms_of_a_pendulum_keep_dT_dq():
+    # T = m (l th')^2 / 2 + m l^2 sin(th)^2 w^2 / 2 (a pendulum on a turntable): dT/dth != 0.
+    m, l, w, g = sp.symbols("m l w g", positive=True)
+    th = sp.Function("theta")(t)
+    T = m * l**2 * th.diff(t) ** 2 / 2 + m * l**2 * sp.sin(th) ** 2 * w**2 / 2
+    V = -m * g * l * sp.cos(th)
+    p = lagrange.equation_terms(T, V, 0, [th], 1)
+    assert sp.simplify(p.dT_dq - m * l**2 * w**2 * sp.sin(th) * sp.cos(th)) == 0
+    assert sp.simplify(p.equation - (m * l**2 * th.diff(t, 2)
+                                     - m * l**2 * w**2 * sp.sin(th) * sp.cos(th)
+                                     + m * g * l * sp.sin(th))) == 0
+
+
+@pytest.mark.parametrize("i", [0, 7, 1.0, True, "1"])
+def test_equation_terms_rejects_bad_coordinate_number(i):
+    T, V, D, q = lagrange.chain_energies(6)
+    with pytest.raises(ValueError, match="i must be a coordinate number from 1 to 6"):
+        lagrange.equation_terms(T, V, D, q, i)
+
+
+def test_equation_terms_latex_lines():
+    T, V, D, q = lagrange.chain_energies(2)
+    text = lagrange.equation_terms_latex(T, V, D, q, 2)
+    lines = text.splitlines()
+    assert lines[0] == r"\begin{aligned}" and lines[-1] == r"\end{aligned}"
+    assert lines[1] == r"\frac{\partial T}{\partial \dot{x}_{2}} &= m_{2} \dot{x}_{2} \\"
+    assert lines[3] == r"\frac{\partial T}{\partial x_{2}} &= 0 \\"
+    assert "k_{3} x_{2}" in lines[4] and "c_{3} \\dot{x}_{2}" in lines[5]
+
+
+def test_dot_latex_uses_dots_and_plain_coordinates():
+    x1 = x(1)
+    assert lagrange.dot_latex(x1) == "x_{1}"
+    assert lagrange.dot_latex(x1.diff(t)) == r"\dot{x}_{1}"
+    assert lagrange.dot_latex(x1.diff(t, 2)) == r"\ddot{x}_{1}"
+    assert lagrange.dot_latex(sym("m1") * x1.diff(t, 2) + sym("k1") * x1) == \
+        r"k_{1} x_{1} + m_{1} \ddot{x}_{1}"
+    assert "frac{d" not in lagrange.dot_latex(lagrange.derive(3).eom[1])
+
+
+def test_equation_latex_orders_terms_as_the_report():
+    d = lagrange.derive(6)
+    assert lagrange.equation_latex(d.eom[1], d.q) == (
+        r"m_{2} \ddot{x}_{2} - k_{2} x_{1} + \left(k_{2} + k_{3}\right) x_{2} - k_{3} x_{3} "
+        r"- c_{2} \dot{x}_{1} + \left(c_{2} + c_{3}\right) \dot{x}_{2} - c_{3} \dot{x}_{3} = 0")
+    T, V, D, q = lagrange.chain_energies(1, right="free", damped=False)
+    F = sp.Function("F")(t)
+    (e,) = lagrange.equations_of_motion(T, V, D, q, forces=[F])
+    assert lagrange.equation_latex(e, q) == r"m_{1} \ddot{x}_{1} + k_{1} x_{1} - F = 0"
+    assert lagrange.equation_latex(2 * x(1), [x(1)], rhs=r"F_0") == "2 x_{1} = F_0"
+    with pytest.raises(ValueError, match="linear"):
+        lagrange.equation_latex(x(1).diff(t, 2) + sp.sin(x(1)), [x(1)])
+
+
+def test_substitute_gives_the_report_2_8():
+    d = lagrange.derive(6)
+    K = lagrange.substitute(d.K, springs=REPORT_SPRINGS)
+    assert K == sp.Matrix(REPORT_K_28.astype(int))
+    assert all(isinstance(v, sp.Integer) for v in K)
+    assert lagrange.substitute(d.M, masses=REPORT_MASSES) == sp.diag(*REPORT_MASSES)
+    C = lagrange.substitute(d.C, masses=REPORT_MASSES, springs=REPORT_SPRINGS)
+    assert C == d.C                                  # no c values given: C stays symbolic
+    half = lagrange.substitute(d.K, springs=[0.5] * 7)
+    assert half[0, 0] == sp.Float(1.0) and half[0, 1] == sp.Float(-0.5)
+
+
+def test_substitute_checks_values():
+    d = lagrange.derive(2)
+    with pytest.raises(ValueError, match="springs must hold 3 values"):
+        lagrange.substitute(d.K, springs=[1, 2])
+    with pytest.raises(ValueError, match="masses must all be positive"):
+        lagrange.substitute(d.M, masses=[1, 0])
+    with pytest.raises(ValueError, match="dampers must all be non-negative"):
+        lagrange.substitute(d.C, dampers=[1, -2, 3])
+    with pytest.raises(ValueError, match="springs must be finite"):
+        lagrange.substitute(d.K, springs=[1, np.nan, 3])

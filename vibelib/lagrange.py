@@ -34,7 +34,8 @@ from . import _checks
 
 __all__ = ["t", "Symbols", "Derivation", "symbols", "chain_energies", "equations_of_motion",
            "matrices", "numeric_matrices", "report_potential_energy", "report_dissipation",
-           "missing_terms", "derive", "matrix_equation_latex"]
+           "missing_terms", "derive", "matrix_equation_latex", "LagrangeTerms", "equation_terms",
+           "equation_terms_latex", "dot_latex", "equation_latex", "substitute"]
 
 #: The time symbol that every coordinate ``x_i(t)`` depends on.
 t = sp.Symbol("t")
@@ -600,3 +601,302 @@ def matrix_equation_latex(M, C, K, q, rhs=None):
         x = [_accented(qi, accent) for qi in q] if accent else plain
         terms.append(sp.latex(A) + " " + vec(x))
     return " + ".join(terms) + " = " + (r"\mathbf{0}" if rhs is None else rhs)
+
+
+
+# --------------------------------------------------------------------------------------------
+# Teaching helpers: the steps of (2.5) and (2.6) one by one, printed as the report prints them
+# --------------------------------------------------------------------------------------------
+
+LagrangeTerms = namedtuple("LagrangeTerms", "dT_dqdot ddt_dT_dqdot dT_dq dV_dq dD_dqdot equation")
+LagrangeTerms.__doc__ = """The pieces of Lagrange's equation (2.1) for one coordinate, and their sum."""
+
+
+def _coordinate_number(i, n):
+    if isinstance(i, bool) or not isinstance(i, (int, np.integer)) or not 1 <= i <= n:
+        raise ValueError(f"i must be a coordinate number from 1 to {n} (x1 is 1), got {i!r}")
+    return int(i)
+
+
+def equation_terms(T, V, D, q, i):
+    r"""The derivatives in Lagrange's equation (2.1) for coordinate ``i``, as worked above (2.5).
+
+    .. math::
+
+        \frac{d}{dt}\frac{\partial T}{\partial \dot q_i} - \frac{\partial T}{\partial q_i}
+        + \frac{\partial V}{\partial q_i} + \frac{\partial D}{\partial \dot q_i} = 0
+
+    The report works these out by hand for i = 1 and i = 2 (the lines above 2.5 and 2.6). Here
+    sympy differentiates with respect to ``x_i(t)`` and ``Derivative(x_i(t), t)`` directly, a
+    different route from :func:`equations_of_motion`, so that each checks the other.
+
+    Parameters
+    ----------
+    T, V, D : sympy.Expr
+        Kinetic energy, potential energy and dissipation function (D may be 0).
+    q : list of sympy.Function
+        The coordinates.
+    i : int
+        Coordinate number, 1-based as in the report (``i=1`` is x1).
+
+    Returns
+    -------
+    LagrangeTerms
+        ``dT_dqdot`` (the momentum), ``ddt_dT_dqdot`` (its time derivative), ``dT_dq``,
+        ``dV_dq``, ``dD_dqdot`` and ``equation``, the left-hand side of (2.1) (``= 0``).
+
+    Examples
+    --------
+    The report's lines above (2.5), for mass 1 of Figure 1:
+
+    >>> T, V, D, q = chain_energies(6)
+    >>> p = equation_terms(T, V, D, q, 1)
+    >>> p.ddt_dT_dqdot
+    m1*Derivative(x1(t), (t, 2))
+    >>> sp.expand(p.dV_dq - (symbols(6).k[0] * q[0] - symbols(6).k[1] * (q[1] - q[0])))
+    0
+
+    The damping term holds velocities, not the displacements printed in (2.5):
+
+    >>> print(dot_latex(p.dD_dqdot))
+    c_{1} \dot{x}_{1} + c_{2} \left(\dot{x}_{1} - \dot{x}_{2}\right)
+    """
+    q, tt = _check_coordinates(q)
+    i = _coordinate_number(i, len(q))
+    x = q[i - 1]
+    xd = x.diff(tt)
+    T, V, D = (sp.sympify(e) for e in (T, V, D))
+
+    def tidy(e):
+        # One term per parameter, as the report writes k1 x1 - k2 (x2 - x1).
+        e = sp.expand(e)
+        params = sorted(e.free_symbols - {tt}, key=_natural)
+        return sp.collect(e, params) if params else e
+
+    p = tidy(T.diff(xd))
+    rate = tidy(p.diff(tt))
+    dT, dV, dD = tidy(T.diff(x)), tidy(V.diff(x)), tidy(D.diff(xd))
+    return LagrangeTerms(p, rate, dT, dV, dD, rate - dT + dV + dD)
+
+
+def _natural(s):
+    """Sort key k2 < k10."""
+    mt = re.fullmatch(r"(\D*)(\d*)", s.name)
+    return (mt.group(1), int(mt.group(2) or 0)) if mt else (s.name, 0)
+
+
+def equation_terms_latex(T, V, D, q, i):
+    r"""LaTeX of the steps above (2.5): each derivative of (2.1) for coordinate ``i``, one a line.
+
+    Parameters
+    ----------
+    T, V, D, q, i
+        As for :func:`equation_terms`.
+
+    Returns
+    -------
+    str
+        An ``aligned`` block for ``IPython.display.Math``.
+
+    Examples
+    --------
+    >>> T, V, D, q = chain_energies(1, right="free")
+    >>> print(equation_terms_latex(T, V, D, q, 1))
+    \begin{aligned}
+    \frac{\partial T}{\partial \dot{x}_{1}} &= m_{1} \dot{x}_{1} \\
+    \frac{d}{dt}\frac{\partial T}{\partial \dot{x}_{1}} &= m_{1} \ddot{x}_{1} \\
+    \frac{\partial T}{\partial x_{1}} &= 0 \\
+    \frac{\partial V}{\partial x_{1}} &= k_{1} x_{1} \\
+    \frac{\partial D}{\partial \dot{x}_{1}} &= c_{1} \dot{x}_{1}
+    \end{aligned}
+    """
+    terms = equation_terms(T, V, D, q, i)
+    qi = list(q)[i - 1]
+    x = sp.latex(sp.Symbol(_plain_name(qi, "")))
+    xd = sp.latex(sp.Symbol(_plain_name(qi, "dot")))
+    rows = [(rf"\frac{{\partial T}}{{\partial {xd}}}", terms.dT_dqdot),
+            (rf"\frac{{d}}{{dt}}\frac{{\partial T}}{{\partial {xd}}}", terms.ddt_dT_dqdot),
+            (rf"\frac{{\partial T}}{{\partial {x}}}", terms.dT_dq),
+            (rf"\frac{{\partial V}}{{\partial {x}}}", terms.dV_dq),
+            (rf"\frac{{\partial D}}{{\partial {xd}}}", terms.dD_dqdot)]
+    body = " \\\\\n".join(f"{lhs} &= {dot_latex(rhs)}" for lhs, rhs in rows)
+    return "\\begin{aligned}\n" + body + "\n\\end{aligned}"
+
+
+def _plain_name(f, accent):
+    """'x1(t)', 'dot' -> 'xdot_1' (sympy prints that as \\dot{x}_{1})."""
+    name = f.func.__name__
+    mt = re.fullmatch(r"([A-Za-z]+)_?(\d+)", name)
+    base, sub = (mt.group(1), mt.group(2)) if mt else (name, "")
+    return f"{base}{accent}_{sub}" if sub else f"{base}{accent}"
+
+
+def _dot_symbols(expr):
+    """{x_i(t): x_i, x_i': xdot_i, x_i'': xddot_i} for the functions of one symbol in expr."""
+    swap = {}
+    for d in expr.atoms(sp.Derivative):
+        f = d.expr
+        if isinstance(f, sp.core.function.AppliedUndef) and len(f.args) == 1 \
+                and d.variables in ((f.args[0],), (f.args[0], f.args[0])):
+            swap[d] = sp.Symbol(_plain_name(f, "dot" if len(d.variables) == 1 else "ddot"))
+    for f in expr.atoms(sp.core.function.AppliedUndef):
+        if len(f.args) == 1 and f.args[0].is_Symbol:
+            swap[f] = sp.Symbol(_plain_name(f, ""))
+    return swap
+
+
+def dot_latex(expr):
+    r"""LaTeX of an expression in Newton's dot notation: ``x_1``, ``\dot{x}_1``, ``\ddot{x}_1``.
+
+    sympy prints ``Derivative(x1(t), t)`` as :math:`\frac{d}{dt} x_1(t)`; the report (like every
+    text on vibration) writes :math:`\dot x_1`. This prints the latter, for the energies
+    (2.2)-(2.4) and the terms above (2.5).
+
+    Parameters
+    ----------
+    expr : sympy.Expr or sympy.Matrix
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> T, V, D, q = chain_energies(1, right="free")
+    >>> print(dot_latex(T))
+    \frac{m_{1} \dot{x}_{1}^{2}}{2}
+    >>> print(dot_latex(q[0].diff(t, 2) + q[0]))
+    x_{1} + \ddot{x}_{1}
+    """
+    expr = sp.sympify(expr)
+    # xreplace works top-down, so x1'' is swapped whole before its inner x1(t) could be.
+    return sp.latex(expr.xreplace(_dot_symbols(expr)))
+
+
+def _signed_term(coef, var_latex, first):
+    """LaTeX of coef*var as '+ (k_1 + k_2) x_1', the sign pulled out of the coefficient."""
+    neg = coef.could_extract_minus_sign()
+    mag = -coef if neg else coef
+    if mag == 1:
+        body = var_latex
+    elif isinstance(mag, sp.Add):
+        body = r"\left(" + sp.latex(mag) + r"\right) " + var_latex
+    else:
+        body = sp.latex(mag) + " " + var_latex
+    return ("- " if neg else ("" if first else "+ ")) + body
+
+
+def equation_latex(eom, q, rhs=None):
+    r"""LaTeX of one equation of motion, its terms ordered as the report writes (2.5) and (2.6).
+
+    Inertia terms first, then stiffness, then damping, each coefficient collected:
+    :math:`m_1 \ddot x_1 + (k_1 + k_2) x_1 - k_2 x_2 + (c_1 + c_2) \dot x_1 - c_2 \dot x_2 = 0`.
+
+    Parameters
+    ----------
+    eom : sympy.Expr
+        The left-hand side of one equation ``eom = 0``, linear in q, q', q'' with constant
+        coefficients (one element of :func:`equations_of_motion`, say). Terms free of q
+        (forces) are written last.
+    q : list of sympy.Function
+        The coordinates.
+    rhs : str, optional
+        LaTeX of the right-hand side, default ``0``.
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    ValueError
+        If ``eom`` is not linear in the coordinates and their derivatives.
+
+    Examples
+    --------
+    The report's (2.5), with the velocities that it prints as displacements in the damping terms:
+
+    >>> d = derive(6)
+    >>> print(equation_latex(d.eom[0], d.q))
+    m_{1} \ddot{x}_{1} + \left(k_{1} + k_{2}\right) x_{1} - k_{2} x_{2} + \left(c_{1} + c_{2}\right) \dot{x}_{1} - c_{2} \dot{x}_{2} = 0
+    """
+    q, tt = _check_coordinates(q)
+    n = len(q)
+    qd = [qi.diff(tt) for qi in q]
+    qdd = [qi.diff(tt, 2) for qi in q]
+    u = tuple(sp.Dummy(f"u{j}") for j in range(3 * n))
+    swap = dict(zip(qdd + q + qd, u))            # report order: inertia, stiffness, damping
+    back = {v: k for k, v in swap.items()}
+    E = sp.expand(sp.sympify(eom)).xreplace(swap)
+    parts, rest = [], E
+    for j, (qi, var) in enumerate(zip(qdd + q + qd, u)):
+        coef = E.diff(var)
+        if coef.free_symbols & set(u) or tt in coef.free_symbols:
+            raise ValueError("eom must be linear in q, q' and q'' with constant coefficients to "
+                             f"be written term by term; the coefficient of {qi} is "
+                             f"{coef.xreplace(back)}")
+        if coef != 0:
+            accent = ("ddot", "", "dot")[j // n]
+            parts.append((coef, sp.latex(sp.Symbol(_plain_name(q[j % n], accent)))))
+            rest = rest - coef * var
+    out = [_signed_term(c, v, k == 0) for k, (c, v) in enumerate(parts)]
+    rest = sp.expand(rest).xreplace(back)
+    if rest != 0:
+        neg = rest.could_extract_minus_sign()
+        r = dot_latex(-rest if neg else rest)
+        out.append(("- " if neg else ("+ " if out else "")) + r)
+    return (" ".join(out) if out else "0") + " = " + ("0" if rhs is None else rhs)
+
+
+def substitute(A, masses=None, springs=None, dampers=None):
+    """Numbers for some groups of symbols in a symbolic matrix (report, 2.7 -> 2.8).
+
+    The report's (2.8) has numbers for the masses and springs but keeps the dampers as
+    ``c1..c7``; ``substitute(M, masses=...)``, ``substitute(K, springs=...)`` and ``C`` as it is
+    give exactly that. Whole numbers stay integers, so the matrices print as in the report.
+
+    Parameters
+    ----------
+    A : sympy.Matrix
+        In the symbols ``m1..``, ``k1..``, ``c1..``.
+    masses, springs, dampers : sequence of float, optional
+        Values of m1.., k1.., c1.. (kg, N/m, N s/m); a group left as None stays symbolic. A
+        group that A contains needs one value per symbol of its letter (``k1..k7``: 7); a group
+        that A does not contain is ignored, so the same call serves M, C and K.
+
+    Returns
+    -------
+    sympy.Matrix
+
+    Examples
+    --------
+    >>> d = derive(2)
+    >>> substitute(d.K, springs=[200, 200, 300])
+    Matrix([
+    [ 400, -200],
+    [-200,  500]])
+    >>> substitute(d.C, springs=[200, 200, 300])[0, 0]
+    c1 + c2
+    """
+    A = sp.Matrix(A)
+    found_all = A.free_symbols
+    values = {}
+    for letter, name, given, unit in (("m", "masses", masses, "kg"),
+                                      ("k", "springs", springs, "N/m"),
+                                      ("c", "dampers", dampers, "N s/m")):
+        found = _indexed(found_all, letter)
+        if given is None or not found:       # a group A does not contain is left alone
+            continue
+        arr = _checks.finite_array(name, given, ndim=1)
+        need = max(found)
+        if arr.size != need:
+            raise ValueError(f"{name} must hold {need} values ({letter}1..{letter}{need} in the "
+                             f"matrix), got {arr.size}")
+        if letter == "m" and np.any(arr <= 0):
+            raise ValueError(f"masses must all be positive ({unit})")
+        if np.any(arr < 0):
+            raise ValueError(f"{name} must all be non-negative ({unit})")
+        for idx, s in found.items():
+            v = float(arr[idx - 1])
+            values[s] = sp.Integer(int(v)) if v.is_integer() else sp.Float(v)
+    return A.xreplace(values)

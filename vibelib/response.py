@@ -20,9 +20,7 @@ Four methods, so that they can be compared (report, section 5):
 import dataclasses
 
 import numpy as np
-import scipy.integrate
 import scipy.linalg
-import scipy.signal
 
 from . import _checks, _kernels
 from .excitation import Force, Piece
@@ -266,10 +264,11 @@ class _SecondOrderModes:
         E[:, :, 0] = W[:, :, 0]
         E[0, :, 1:] = W[0, :, 1:] - d * W[0, :, :-1] + b * W[1, :, :-1]
         E[1, :, 1:] = W[1, :, 1:] + c * W[0, :, :-1] - a * W[1, :, :-1]
+        from scipy.signal import lfilter   # imported here: scipy.signal costs ~1 s to import
         for i in range(N):
             den = [1.0, -tr[i], det[i]]
-            X[0, i, 1:] = scipy.signal.lfilter([1.0], den, E[0, i])
-            X[1, i, 1:] = scipy.signal.lfilter([1.0], den, E[1, i])
+            X[0, i, 1:] = lfilter([1.0], den, E[0, i])
+            X[1, i, 1:] = lfilter([1.0], den, E[1, i])
         return X
 
 
@@ -319,9 +318,10 @@ class _FirstOrderModes:
     def recur(self, W, h):
         N, M1 = W.shape[1], W.shape[2]
         X = np.zeros((1, N, M1 + 1), dtype=complex)
+        from scipy.signal import lfilter
         p = np.exp(self.lam[:, 0] * h)
         for i in range(N):
-            X[0, i, 1:] = scipy.signal.lfilter([1.0], [1.0, -p[i]], W[0, i])
+            X[0, i, 1:] = lfilter([1.0], [1.0, -p[i]], W[0, i])
         return X
 
 
@@ -506,6 +506,7 @@ def _convolution(system, loads, t, x0, v0, hold):
 
 # --------------------------------------------------------------------------- ode
 def _ode(system, loads, t, x0, v0, hold):
+    import scipy.integrate
     n = system.n
     A, Minv = _state_space(system)
     MinvB = [(Minv @ b, f) for b, f in loads]

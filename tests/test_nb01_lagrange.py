@@ -1,0 +1,367 @@
+"""Notebook 01 (Lagrange's equations): the numbers it shows, its explorer widget, its exercises.
+
+References are typed in by hand (the report's 2.7 and 2.8, a 3-mass chain worked on paper), never
+taken from vibelib itself.
+"""
+
+import json
+import pathlib
+import re
+
+import matplotlib
+
+matplotlib.use("Agg", force=True)
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+import sympy as sp  # noqa: E402
+
+import vibelib as vl  # noqa: E402
+from vibelib import lagrange as lg  # noqa: E402
+from vibelib.exercises import ex01_lagrange as ex  # noqa: E402
+from vibelib.widgets import lagrange as wl  # noqa: E402
+
+NOTEBOOK = pathlib.Path(__file__).resolve().parents[1] / "notebooks" / "01_lagrange_equations.ipynb"
+
+MASSES = [10, 20, 30, 20, 40, 60]                  # kg, Figure 1
+SPRINGS = [200, 200, 300, 300, 300, 400, 400]      # N/m, Figure 1
+DAMPERS = [40, 40, 60, 60, 60, 80, 80]             # N s/m, 0.2 s * k_j, as in the notebook
+
+# The report's (2.8), typed in.
+REPORT_K = np.array([[400, -200, 0, 0, 0, 0],
+                     [-200, 500, -300, 0, 0, 0],
+                     [0, -300, 600, -300, 0, 0],
+                     [0, 0, -300, 600, -300, 0],
+                     [0, 0, 0, -300, 700, -400],
+                     [0, 0, 0, 0, -400, 800]], dtype=float)
+# C of Figure 1's dampers with the values above, worked by hand (c_j + c_{j+1} on the diagonal).
+HAND_C = np.array([[80, -40, 0, 0, 0, 0],
+                   [-40, 100, -60, 0, 0, 0],
+                   [0, -60, 120, -60, 0, 0],
+                   [0, 0, -60, 120, -60, 0],
+                   [0, 0, 0, -60, 140, -80],
+                   [0, 0, 0, 0, -80, 160]], dtype=float)
+
+
+def sym(name):
+    return sp.Symbol(name, positive=True)
+
+
+def x(i):
+    return sp.Function(f"x{i}")(lg.t)
+
+
+@pytest.fixture(autouse=True)
+def _close_figures():
+    yield
+    plt.close("all")
+
+
+@pytest.fixture(scope="module")
+def notebook():
+    return json.loads(NOTEBOOK.read_text(encoding="utf-8"))
+
+
+def _outputs(nb, startswith):
+    for cell in nb["cells"]:
+        if cell["cell_type"] == "code" and "".join(cell["source"]).startswith(startswith):
+            return cell["outputs"]
+    raise AssertionError(f"no code cell starting with {startswith!r}")
+
+
+def _stream(nb, startswith):
+    return "".join("".join(o.get("text", "")) for o in _outputs(nb, startswith)
+                   if o["output_type"] == "stream")
+
+
+def _latex(nb, startswith):
+    return ["".join(o["data"]["text/latex"]) for o in _outputs(nb, startswith)
+            if "text/latex" in o.get("data", {})]
+
+
+def tridiagonal(letter, n, left="fixed", right="fixed"):
+    """K (or C) of a chain typed out from the rule 'each element joins two neighbours'."""
+    s = [sym(f"{letter}{j}") for j in range(1, n + 2)]
+    # element values seen by each gap: wall-1, 1-2, ..., n-wall (0 at a free end)
+    gaps, j = [], 0
+    for g in range(n + 1):
+        if (g == 0 and left == "free") or (g == n and right == "free"):
+            gaps.append(0)
+        else:
+            gaps.append(s[j])
+            j += 1
+    A = sp.zeros(n, n)
+    for i in range(n):
+        A[i, i] = gaps[i] + gaps[i + 1]
+        if i + 1 < n:
+            A[i, i + 1] = A[i + 1, i] = -gaps[i + 1]
+    return A
+
+
+# --- the numbers the notebook shows -----------------------------------------------------
+
+def test_report_V_lacks_the_k7_term(notebook):
+    T, V, D, q = lg.chain_energies(6)
+    assert sp.expand(lg.missing_terms(lg.report_potential_energy(), V)
+                     - sym("k7") * x(6) ** 2 / 2) == 0
+    assert sp.expand(lg.missing_terms(lg.report_dissipation(), D)
+                     - sym("c7") * x(6).diff(lg.t) ** 2 / 2) == 0
+    shown = _latex(notebook, "display(Math(r\"V - V_")
+    assert shown == [r"$\displaystyle V - V_\mathrm{report} = \frac{k_{7} x_{6}^{2}}{2}$",
+                     r"$\displaystyle D - D_\mathrm{report} = \frac{c_{7} \dot{x}_{6}^{2}}{2}$"]
+    assert _latex(notebook, "K_from_report_V") == [r"$\displaystyle k_{6}$"]
+
+
+def test_equations_shown_are_the_corrected_2_5_and_2_6(notebook):
+    shown = _latex(notebook, "eom = lg.equations_of_motion")
+    assert len(shown) == 6
+    # (2.5) and (2.6) typed in, with velocities in the damping terms.
+    assert shown[0] == (r"$\displaystyle m_{1} \ddot{x}_{1} + \left(k_{1} + k_{2}\right) x_{1} "
+                        r"- k_{2} x_{2} + \left(c_{1} + c_{2}\right) \dot{x}_{1} "
+                        r"- c_{2} \dot{x}_{2} = 0$")
+    assert shown[1] == (r"$\displaystyle m_{2} \ddot{x}_{2} - k_{2} x_{1} + \left(k_{2} + k_{3}"
+                        r"\right) x_{2} - k_{3} x_{3} - c_{2} \dot{x}_{1} + \left(c_{2} + c_{3}"
+                        r"\right) \dot{x}_{2} - c_{3} \dot{x}_{3} = 0$")
+    assert r"\left(k_{6} + k_{7}\right) x_{6}" in shown[5]
+
+
+def test_one_source_of_truth_and_2_8(notebook):
+    d = lg.derive(6)
+    M, C, K = lg.numeric_matrices(d.M, d.C, d.K, MASSES, SPRINGS, DAMPERS)
+    np.testing.assert_array_equal(K, REPORT_K)
+    np.testing.assert_array_equal(C, HAND_C)
+    np.testing.assert_array_equal(M, np.diag(MASSES))
+    s = vl.chain(MASSES, SPRINGS, DAMPERS)
+    assert np.array_equal(M, s.M) and np.array_equal(C, s.C) and np.array_equal(K, s.K)
+    assert _stream(notebook, "dampers = [40").strip() == "True"
+    printed = _stream(notebook, "print(\"K (N/m)")
+    assert "[-200.  500. -300.    0.    0.    0.]" in printed
+    assert "[   0.    0.    0.    0. -400.  800.]" in printed
+    assert "[  0.   0.   0.   0. -80. 160.]" in printed
+
+
+def test_row_sums_of_the_two_dampings(notebook):
+    # By hand: Figure 1 dampers give c1 and c7 in the end rows and 0 inside; the report's
+    # 0.1 M + 0.2 K adds 0.1 m_i to every row: [1 + 40, 2, 3, 2, 4, 6 + 80].
+    printed = _stream(notebook, "C_report =").splitlines()
+    assert printed[0].endswith("[40.  0.  0.  0.  0. 80.]")
+    assert printed[1].endswith("[41.  2.  3.  2.  4. 86.]")
+    s = vl.chain(MASSES, SPRINGS, DAMPERS)
+    np.testing.assert_allclose((0.1 * s.M + 0.2 * vl.chain(MASSES, SPRINGS).K).sum(axis=1),
+                               [41, 2, 3, 2, 4, 86])
+    np.testing.assert_allclose(s.C.sum(axis=1), [40, 0, 0, 0, 0, 80])
+
+
+def test_substituted_2_8_keeps_dampers_symbolic(notebook):
+    (shown,) = _latex(notebook, "masses = [10")
+    assert r"\left[\begin{matrix}10 & 0 & 0 & 0 & 0 & 0" in shown
+    assert r"400 & -200 & 0" in shown and r"-400 & 800\end{matrix}" in shown
+    assert r"c_{6} + c_{7}\end{matrix}" in shown
+
+
+# --- the explorer widget ----------------------------------------------------------------
+
+def visible_ax(w):
+    (ax,) = [a for a in w.fig.axes if a.get_visible()]
+    assert ax is w.drawing_ax
+    return ax
+
+
+def gids(ax, pattern, kind="all"):
+    rx = re.compile(pattern)
+    pool = {"patches": ax.patches, "lines": ax.lines, "texts": ax.texts}
+    arts = [a for k, v in pool.items() if kind in ("all", k) for a in v]
+    return sorted((a for a in arts if a.get_gid() and rx.fullmatch(a.get_gid())),
+                  key=lambda a: [int(n) for n in re.findall(r"\d+", a.get_gid())] or [0])
+
+
+@pytest.fixture
+def explorer():
+    w = wl.lagrange_explorer()
+    yield w
+    w.close()
+
+
+def test_explorer_starts_with_the_report_chain(explorer):
+    w = explorer
+    assert w.derivation.K == tridiagonal("k", 6)
+    assert w.derivation.C == tridiagonal("c", 6)
+    assert w.derivation.M == sp.diag(*[sym(f"m{i}") for i in range(1, 7)])
+    assert sp.latex(tridiagonal("k", 6)) in w.matrices_view.value
+    ax = visible_ax(w)
+    assert len(gids(ax, r"mass\d+", "patches")) == 6
+    assert [t.get_text() for t in gids(ax, r"spring\d+-label", "texts")] == \
+        [f"$k_{{{j}}}$" for j in range(1, 8)]
+    assert w.message.value == ""
+
+
+def test_explorer_rederives_three_masses_fixed_free(explorer):
+    w = explorer
+    fig = w.fig
+    w.sliders["n"].value = 3
+    w.sliders["right"].value = "free"
+    k1, k2, k3 = sym("k1"), sym("k2"), sym("k3")
+    c1, c2, c3 = sym("c1"), sym("c2"), sym("c3")
+    # Worked on paper: wall-k1-m1-k2-m2-k3-m3, free on the right.
+    assert w.derivation.K == sp.Matrix([[k1 + k2, -k2, 0], [-k2, k2 + k3, -k3], [0, -k3, k3]])
+    assert w.derivation.C == sp.Matrix([[c1 + c2, -c2, 0], [-c2, c2 + c3, -c3], [0, -c3, c3]])
+    Kn = lg.numeric_matrices(w.derivation.M, w.derivation.C, w.derivation.K, [1, 2, 3],
+                             [300, 200, 100])[2]
+    np.testing.assert_array_equal(Kn, [[500, -200, 0], [-200, 300, -100], [0, -100, 100]])
+    assert sp.latex(sp.Matrix([[k1 + k2, -k2, 0], [-k2, k2 + k3, -k3], [0, -k3, k3]])) \
+        in w.matrices_view.value
+    assert r"\mathbf{M}" in w.matrices_view.value and r"\mathbf{C}" in w.matrices_view.value
+    # The drawing: three boxes, a wall on the left only, springs joining what they should.
+    ax = visible_ax(w)
+    boxes = gids(ax, r"mass\d+", "patches")
+    springs = gids(ax, r"spring\d+", "lines")
+    assert len(boxes) == 3 and len(springs) == 3 and len(gids(ax, r"damper\d+", "lines")) == 3
+    assert [p.get_gid() for p in ax.patches if p.get_gid().startswith("wall-")] == ["wall-left"]
+    wall = gids(ax, r"wall-left-face", "lines")[0].get_xdata()[0]
+    ends = [wall] + [e for b in boxes for e in (b.get_x(), b.get_x() + b.get_width())]
+    for j, line in enumerate(springs):
+        xs = line.get_xdata()
+        assert xs[0] == pytest.approx(ends[2 * j]) and xs[-1] == pytest.approx(ends[2 * j + 1])
+    labels = {t.get_text() for t in ax.texts}
+    assert labels == {"$m_{1}$", "$m_{2}$", "$m_{3}$", "$x_{1}$", "$x_{2}$", "$x_{3}$",
+                      "$k_{1}$", "$k_{2}$", "$k_{3}$", "$c_{1}$", "$c_{2}$", "$c_{3}$"}
+    # the same figure throughout
+    assert w.fig is fig and plt.get_fignums() == [fig.number]
+    assert w.message.value == ""
+
+
+def test_free_free_gives_a_message_and_the_next_move_clears_it(explorer):
+    w = explorer
+    w.sliders["n"].value = 3
+    w.sliders["left"].value = "free"
+    assert w.message.value == ""
+    w.sliders["right"].value = "free"
+    assert "rigid-body" in w.message.value and "singular" in w.message.value
+    k1, k2 = sym("k1"), sym("k2")
+    K = sp.Matrix([[k1, -k1, 0], [-k1, k1 + k2, -k2], [0, -k2, k2]])
+    assert w.derivation.K == K
+    assert w.derivation.K * sp.ones(3, 1) == sp.zeros(3, 1)
+    assert w.derivation.K.det() == 0
+    ax = visible_ax(w)
+    assert not [p for p in ax.patches if (p.get_gid() or "").startswith("wall")]
+    assert len(gids(ax, r"spring\d+", "lines")) == 2
+    w.sliders["n"].value = 1
+    assert "K = 0" in w.message.value
+    assert w.derivation.K == sp.zeros(1, 1)
+    w.sliders["right"].value = "fixed"
+    assert w.message.value == ""
+    assert w.derivation.K == sp.Matrix([[sym("k1")]])
+
+
+def test_revisiting_a_chain_reuses_its_drawing(explorer):
+    w = explorer
+    first = w.drawing_ax
+    w.sliders["n"].value = 2
+    second = w.drawing_ax
+    assert second is not first and not first.get_visible()
+    w.sliders["n"].value = 6
+    assert w.drawing_ax is first and first.get_visible() and not second.get_visible()
+    assert w.derivation.K == tridiagonal("k", 6)
+
+
+@pytest.mark.parametrize("kw, word", [({"n": 0}, "n"), ({"n": 9}, "n"), ({"n": 2.5}, "n"),
+                                      ({"left": "wall"}, "left"), ({"right": None}, "right")])
+def test_explorer_rejects_bad_arguments(kw, word):
+    with pytest.raises(ValueError, match=word):
+        wl.lagrange_explorer(**kw)
+    with pytest.raises(ValueError, match=word):
+        wl.matrices_latex(**{"n": 2, **kw})
+
+
+def test_rigid_body_note_only_without_walls():
+    assert wl.rigid_body_note(4, "fixed", "free") == ""
+    assert wl.rigid_body_note(4, "free", "fixed") == ""
+    assert "rigid-body" in wl.rigid_body_note(4, "free", "free")
+
+
+# --- exercises --------------------------------------------------------------------------
+
+def assert_wrong_without_answer(fb, digits=r"\d"):
+    """Wrong, with a reason and none of the answer's digits (default: no digit at all)."""
+    assert not fb
+    assert fb.reason
+    assert not re.search(digits, fb.reason), fb.reason
+
+
+@pytest.mark.parametrize("answer", ["k3 + k4", "k4+k3", "k_3 + k_4",
+                                    sp.Symbol("k3") + sp.Symbol("k4"),
+                                    sym("k3") + sym("k4"), "(k3 + k4)*1"])
+def test_check_1_right(answer):
+    assert ex.check_1(answer)
+
+
+@pytest.mark.parametrize("answer, hint", [
+    (None, "no answer"), ("k3", "missing"), ("k4 + k5", "not attached"),
+    ("2*k3 + k4", "once"), ("-k3 - k4", "positive"), ("k3*k4", "products"),
+    ("m3 + k3", "stiffnesses only"), ("k +", "could not read"), (600, "number"),
+    ("k2 + k3", "not attached")])
+def test_check_1_wrong(answer, hint):
+    fb = ex.check_1(answer)
+    assert_wrong_without_answer(fb, digits="[34]")       # the answer is k3 + k4
+    assert hint in fb.reason
+
+
+EX2 = [[500, -200, 0], [-200, 300, -100], [0, -100, 100]]     # by hand, N/m
+
+
+def test_check_2_right():
+    assert ex.check_2(EX2)
+    assert ex.check_2(np.array(EX2, dtype=float))
+
+
+@pytest.mark.parametrize("answer, hint", [
+    (None, "no answer"), ("abc", "list of numbers"), ([[1, 2], [3, 4]], "three-by-three"),
+    (np.zeros((3, 3)), "not all zeros"), ([[500, -200, 0], [-200, 300, -100], [0, -99, 100]],
+                                           "symmetric"),
+    ([[500, 200, 0], [200, 300, -100], [0, -100, 100]], "negative"),
+    # fixed at both ends by mistake: the last diagonal entry gets an extra wall spring
+    ([[500, -200, 0], [-200, 300, -100], [0, -100, 200]], "row three, column three"),
+    ([[300, -200, 0], [-200, 300, -100], [0, -100, 100]], "row one, column one")])
+def test_check_2_wrong(answer, hint):
+    fb = ex.check_2(answer)
+    assert_wrong_without_answer(fb)
+    assert hint in fb.reason
+
+
+def test_check_2_names_every_wrong_entry():
+    fb = ex.check_2([[400, -200, 0], [-200, 300, -100], [0, -100, 150]])
+    assert "(row one, column one)" in fb.reason and "(row three, column three)" in fb.reason
+    assert "row two" not in fb.reason
+    assert "sums to zero" in fb.reason
+
+
+def test_check_3_right():
+    c1, c2, c3 = sp.symbols("c1 c2 c3")
+    assert ex.check_3([["c1", "-c1", "0"], ["-c1", "c1 + c2", "-c2"], [0, "-c2", "c2 + c3"]])
+    assert ex.check_3(sp.Matrix([[c1, -c1, 0], [-c1, c1 + c2, -c2], [0, -c2, c2 + c3]]))
+
+
+@pytest.mark.parametrize("answer, hint", [
+    (None, "no answer"), ("x", "three-by-three"), (5, "three-by-three"),
+    ([["c1", "-c1", 0], ["-c1", "c1 + c2", "-c2"], [0, "-c2", "c2"]], "row three, column three"),
+    ([["k1", "-k1", 0], ["-k1", "k1 + k2", "-k2"], [0, "-k2", "k2 + k3"]], "damper"),
+    ([["c1", "-c2", 0], ["-c1", "c1 + c2", "-c2"], [0, "-c2", "c2 + c3"]], "symmetric"),
+    # fixed-free by mistake: the first row no longer sums to zero
+    ([["c1 + c2", "-c2", 0], ["-c2", "c2 + c3", "-c3"], [0, "-c3", "c3"]], "sums to zero"),
+    ([["c1", "-c1", 0], ["-c1", "c1 + c2 +", "-c2"], [0, "-c2", "c2 + c3"]], "could not read")])
+def test_check_3_wrong(answer, hint):
+    fb = ex.check_3(answer)
+    assert not fb and hint in fb.reason
+    if hint != "could not read":          # that one repeats the student's own text
+        assert_wrong_without_answer(fb)
+
+
+def test_parse_expression_rejects_non_expressions():
+    with pytest.raises(ValueError, match="missing"):
+        ex.parse_expression(None)
+    with pytest.raises(ValueError, match="expression"):
+        ex.parse_expression(object())
+    with pytest.raises(ValueError, match="one expression"):
+        ex.parse_expression("[k1, k2]")
+    assert ex.parse_expression("k_2 - m1") == sym("k2") - sym("m1")

@@ -1,0 +1,269 @@
+"""Notebook 06 (damping models, report section 7): its numbers, widgets and exercises.
+
+References: the natural frequencies from scipy.linalg.eigh of the report's typed-in matrices,
+alpha and beta by Cramer's rule (two modes) and the 2x2 normal equations (least squares) worked
+in the test, closed-form Coulomb motion, and the state-space eigenproblem.
+"""
+
+import matplotlib
+
+matplotlib.use("Agg", force=True)
+
+import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
+import pytest  # noqa: E402
+import scipy.linalg  # noqa: E402
+
+import vibelib as vl  # noqa: E402
+from vibelib.exercises import ex06_damping as ex  # noqa: E402
+from vibelib.widgets import damping_models as dm  # noqa: E402
+
+M6 = np.diag([10.0, 20.0, 30.0, 20.0, 40.0, 60.0])
+K6 = np.array([[400, -200, 0, 0, 0, 0],
+               [-200, 500, -300, 0, 0, 0],
+               [0, -300, 600, -300, 0, 0],
+               [0, 0, -300, 600, -300, 0],
+               [0, 0, 0, -300, 700, -400],
+               [0, 0, 0, 0, -400, 800]], dtype=float)
+OMEGA = np.sqrt(scipy.linalg.eigh(K6, M6, eigvals_only=True))     # rad/s, ascending
+G = 9.81
+
+
+@pytest.fixture(autouse=True)
+def _close_figures():
+    yield
+    plt.close("all")
+
+
+def two_mode_hand(w1, w2, z1, z2):
+    """alpha/(2w) + beta w/2 = z at two modes, by Cramer's rule."""
+    a11, a12, a21, a22 = 1 / (2 * w1), w1 / 2, 1 / (2 * w2), w2 / 2
+    det = a11 * a22 - a12 * a21
+    return (z1 * a22 - a12 * z2) / det, (a11 * z2 - z1 * a21) / det
+
+
+def zeta_of(omega, alpha, beta):
+    return alpha / (2 * omega) + beta * omega / 2
+
+
+# ------------------------------------------------------------------------------ 7.1 numbers
+def test_sdof_formula_applied_to_mass_1_is_no_modes_zeta():
+    # The notebook: c11 / (2 sqrt(k11 m1)) with C = 0.1 M + 0.2 K: 81 / (2 sqrt(4000)).
+    value = 81.0 / (2 * np.sqrt(400.0 * 10.0))
+    assert value == pytest.approx(0.6404, abs=5e-5)
+    zetas = zeta_of(OMEGA, 0.1, 0.2)
+    np.testing.assert_allclose(zetas, [0.1796, 0.2847, 0.4402, 0.5196, 0.6532, 0.7187], atol=5e-5)
+    assert np.abs(zetas - value).min() > 0.01
+
+
+def test_fit_rayleigh_two_modes_is_exact():
+    a_hand, b_hand = two_mode_hand(OMEGA[0], OMEGA[5], 0.05, 0.05)
+    alpha, beta = vl.fit_rayleigh(OMEGA[[0, 5]], [0.05, 0.05])
+    assert alpha == pytest.approx(a_hand, rel=1e-12) and beta == pytest.approx(b_hand, rel=1e-12)
+    # For equal targets: alpha = 2 zeta w1 w2 / (w1 + w2), beta = 2 zeta / (w1 + w2).
+    assert alpha == pytest.approx(2 * 0.05 * OMEGA[0] * OMEGA[5] / (OMEGA[0] + OMEGA[5]))
+    assert beta == pytest.approx(2 * 0.05 / (OMEGA[0] + OMEGA[5]))
+    # What the notebook prints.
+    np.testing.assert_allclose([alpha, beta], [0.1206, 0.0117], atol=5e-5)
+    z = zeta_of(OMEGA, a_hand, b_hand)
+    np.testing.assert_allclose(z, [0.05, 0.0382, 0.0391, 0.0416, 0.047, 0.05], atol=5e-5)
+    np.testing.assert_allclose(vl.modal_analysis(vl.rayleigh(vl.report_system(), alpha, beta)).zeta,
+                               z, rtol=1e-10)
+    # Unequal targets too.
+    a2, b2 = vl.fit_rayleigh(OMEGA[[1, 3]], [0.03, 0.05])
+    np.testing.assert_allclose([a2, b2], two_mode_hand(OMEGA[1], OMEGA[3], 0.03, 0.05),
+                               rtol=1e-12)
+
+
+def test_fit_rayleigh_least_squares_against_the_normal_equations():
+    # Equal targets, so the relative weights are all 1/0.05: ordinary least squares of
+    # A [alpha, beta] = 0.05 with rows [1/(2w), w/2].
+    A = np.column_stack([1 / (2 * OMEGA), OMEGA / 2])
+    z = np.full(6, 0.05)
+    N = A.T @ A
+    rhs = A.T @ z
+    det = N[0, 0] * N[1, 1] - N[0, 1] * N[1, 0]
+    a_hand = (rhs[0] * N[1, 1] - N[0, 1] * rhs[1]) / det
+    b_hand = (N[0, 0] * rhs[1] - rhs[0] * N[1, 0]) / det
+    alpha, beta = vl.fit_rayleigh(OMEGA, z)
+    assert alpha == pytest.approx(a_hand, rel=1e-10) and beta == pytest.approx(b_hand, rel=1e-10)
+    np.testing.assert_allclose([alpha, beta], [0.1337, 0.0131], atol=5e-5)
+    np.testing.assert_allclose(zeta_of(OMEGA, a_hand, b_hand),
+                               [0.0555, 0.0425, 0.0436, 0.0464, 0.0525, 0.0559], atol=5e-5)
+
+
+def test_fit_rayleigh_refuses_targets_that_need_negative_coefficients():
+    # zeta_6 / zeta_1 > omega_6 / omega_1 (= 4.9) needs alpha < 0.
+    a, b = two_mode_hand(OMEGA[0], OMEGA[5], 0.02, 0.5)
+    assert a < 0
+    with pytest.raises(ValueError, match="cannot be reached with Rayleigh damping"):
+        vl.fit_rayleigh(OMEGA[[0, 5]], [0.02, 0.5])
+
+
+# ------------------------------------------------------------------------------ widgets
+def test_rayleigh_widget_draws_the_fitted_curve_and_the_modes():
+    w = dm.rayleigh_targets()
+    assert w.message.value == ""
+    grid = w.curve.get_xdata()
+    a, b = two_mode_hand(OMEGA[0], OMEGA[5], 0.05, 0.05)
+    np.testing.assert_allclose(w.curve.get_ydata(), zeta_of(grid, a, b), rtol=1e-10)
+    before = np.array(w.curve.get_ydata()).copy()
+    w.sliders["zeta_b"].value = 0.2
+    w.sliders["zeta_a"].value = 0.1
+    w.sliders["mode_a"].value = 2
+    a, b = two_mode_hand(OMEGA[1], OMEGA[5], 0.1, 0.2)
+    assert w.message.value == ""
+    assert not np.allclose(w.curve.get_ydata(), before)
+    np.testing.assert_allclose(w.curve.get_ydata(), zeta_of(grid, a, b), rtol=1e-10)
+    np.testing.assert_allclose(w.modes.get_xdata(), OMEGA, rtol=1e-10)
+    np.testing.assert_allclose(w.modes.get_ydata(), zeta_of(OMEGA, a, b), rtol=1e-10)
+    np.testing.assert_allclose(w.targets.get_ydata(), [0.1, 0.2])
+    assert w.alpha == pytest.approx(a, rel=1e-10) and w.beta == pytest.approx(b, rel=1e-10)
+    assert f"{a:.4g}" in w.title.get_text()
+    w.close()
+
+
+def test_rayleigh_widget_shows_a_message_for_impossible_targets_then_recovers():
+    w = dm.rayleigh_targets(zeta_a=0.02, zeta_b=0.05)
+    w.sliders["zeta_b"].value = 0.5                    # needs alpha < 0
+    assert "cannot be reached with Rayleigh damping" in w.message.value
+    assert "Traceback" not in w.message.value
+    w.sliders["zeta_b"].value = 0.08                   # valid again
+    assert w.message.value == ""
+    a, b = two_mode_hand(OMEGA[0], OMEGA[5], 0.02, 0.08)
+    np.testing.assert_allclose(w.curve.get_ydata(), zeta_of(w.curve.get_xdata(), a, b),
+                               rtol=1e-10)
+    w.sliders["mode_b"].value = 1                      # the same mode twice
+    assert "two different modes" in w.message.value
+    w.sliders["mode_b"].value = 5                      # omega_5 / omega_1 = 4.45 > 0.08 / 0.02
+    assert w.message.value == ""
+    np.testing.assert_allclose(w.modes.get_ydata(),
+                               zeta_of(OMEGA, *two_mode_hand(OMEGA[0], OMEGA[4], 0.02, 0.08)),
+                               rtol=1e-10)
+    w.close()
+
+
+def test_coulomb_widget_draws_the_exact_motion_and_the_band():
+    w = dm.coulomb_decay()
+    t = w.t
+    omega = np.sqrt(40.0)
+    half = np.pi / omega
+    w.sliders["mu"].value = 0.02
+    w.sliders["x0"].value = 0.25
+    D = 0.02 * 10 * G / 400                            # 0.004905 m
+    x = w.lines["friction"].get_ydata()
+    first = t <= half
+    np.testing.assert_allclose(x[first], D + (0.25 - D) * np.cos(omega * t[first]), atol=1e-12)
+    # Second half cycle: about -D, from -(0.25 - 2D).
+    second = (t > half) & (t <= 2 * half)
+    x1 = -(0.25 - 2 * D)
+    np.testing.assert_allclose(x[second], -D + (x1 + D) * np.cos(omega * (t[second] - half)),
+                               atol=1e-12)
+    # The band uses mu_s (0.05 from the start): 0.05 * 98.1 / 400 = 0.0122625 m.
+    np.testing.assert_allclose(np.nanmax(w.lines["band"].get_ydata()), 0.0122625)
+    w.sliders["mu_s"].value = 0.1
+    np.testing.assert_allclose(np.nanmax(w.lines["band"].get_ydata()), 0.024525)
+    # Viscous comparison: zeta_eq = 2 mu m g / (pi k X0), envelope X0 exp(-zeta omega t).
+    zeta = 2 * 0.02 * 10 * G / (np.pi * 400 * 0.25)
+    env = w.lines["viscous_env"].get_ydata()[:t.size]
+    np.testing.assert_allclose(env, 0.25 * np.exp(-zeta * omega * t), rtol=1e-12)
+    w.close()
+
+
+def test_coulomb_widget_message_for_static_below_kinetic_then_recovers():
+    w = dm.coulomb_decay()
+    w.sliders["x0"].value = 0.2
+    w.sliders["mu"].value = 0.1                        # mu_s is still 0.05
+    assert "mu_s must be at least mu" in w.message.value
+    w.sliders["mu_s"].value = 0.1
+    assert w.message.value == ""
+    # mu = mu_s = 0.1 from 0.2 m: turning points 0.2, -0.15095, 0.1019, -0.05285, 0.0038.
+    assert w.x_rest == pytest.approx(0.0038, abs=1e-12)
+    assert w.t_rest == pytest.approx(4 * np.pi / np.sqrt(40.0), rel=1e-12)
+    assert "0.0038 m" in w.title.get_text()
+    w.sliders["x0"].value = 0.02                       # k x0 = 8 N < mu_s m g = 9.81 N
+    assert w.t_rest == 0.0 and "never moves" in w.title.get_text()
+    np.testing.assert_array_equal(w.lines["friction"].get_ydata(), 0.02)
+    w.close()
+
+
+def test_widget_builders_reject_bad_input():
+    with pytest.raises(ValueError, match="system must be a vibelib System"):
+        dm.rayleigh_targets("report")
+    with pytest.raises(ValueError, match="at least two modes"):
+        dm.rayleigh_targets(vl.System([[1.0]], [[1.0]]))
+    with pytest.raises(ValueError, match="k must be greater than 0"):
+        dm.coulomb_decay(k=0.0)
+
+
+# ------------------------------------------------------------------------------ exercises
+def no_digits_of(value, reason, places):
+    return f"{value:.{places}f}" not in reason
+
+
+def test_exercise_1_alpha_beta_for_equal_zeta_at_modes_1_and_3():
+    w1, w3 = OMEGA[0], OMEGA[2]
+    alpha, beta = two_mode_hand(w1, w3, 0.05, 0.05)
+    assert ex.check_1((alpha, beta))
+    assert ex.check_1([round(alpha, 4), round(beta, 5)])          # rounded as a student would
+    for bad in [None, "0.1, 0.02", (alpha,), (np.nan, beta), (beta, alpha), (alpha, 2 * beta),
+                (0.1, 0.2), (alpha * 1.1, beta)]:
+        fb = ex.check_1(bad)
+        assert not fb
+        assert no_digits_of(alpha, fb.reason, 3) and no_digits_of(beta, fb.reason, 4)
+    assert "swapped" in ex.check_1((beta, alpha)).reason
+    # alpha = 0, beta = 2 zeta / w1 gives mode 1 its zeta but not mode 3.
+    assert "mode 1 gets the right zeta" in ex.check_1((0.0, 2 * 0.05 / w1)).reason
+
+
+def test_exercise_2_rest_position_with_friction():
+    # D = 0.1 * 98.1 / 400 = 0.024525 m; 0.3 - 6 * 2D = 0.0057 m after six half cycles (+ side).
+    x_rest = 0.3 - 6 * 2 * 0.024525
+    assert x_rest == pytest.approx(0.0057)
+    assert ex.check_2(x_rest) and ex.check_2(0.0057)
+    for bad, hint in [(None, "one number"), (-x_rest, "wrong side"),
+                      (-(x_rest + 2 * 0.024525), "turning point"), (0.1, "cannot hold"),
+                      (0.0, "inside the band")]:
+        fb = ex.check_2(bad)
+        assert not fb and hint in fb.reason
+        assert "0057" not in fb.reason
+
+
+def test_exercise_3_proportional_dampers():
+    springs = np.array([200.0, 200, 300, 300, 300, 400, 400])
+    assert ex.check_3(0.05 * springs)                 # C = 0.05 K
+    assert ex.check_3(list(2.0 * springs))
+    for bad, hint in [([1] * 7, "c_i / k_i"), ([1, 2, 3], "seven"), ([0] * 7, "no damping"),
+                      ([-1] * 7, "non-negative"), ("c", "seven"),
+                      (list(springs[:6] * 0.1) + [1.0], "c_i / k_i")]:
+        fb = ex.check_3(bad)
+        assert not fb and hint in fb.reason
+        assert "0.05" not in fb.reason
+
+
+# ------------------------------------------------------------------------------ 7.2 / 7.3 numbers
+def test_notebook_friction_and_wall_numbers():
+    from vibelib import friction, supports
+    # Single mass: stops at 0.0038 m after 8 half cycles of pi/sqrt(40) s; band 0.0122625 m.
+    t = np.linspace(0.0, 6.0, 1201)
+    r1 = friction.friction_response(vl.System([[10.0]], [[400.0]]), mu=0.05, t=t, x0=[0.2])
+    assert r1.x[0, -1] == pytest.approx(0.0038, abs=1e-9)
+    assert r1.rest_time(1) == pytest.approx(8 * np.pi / np.sqrt(40.0), rel=1e-8)
+    # Walls: 1e9 N/m recovers the fixed chain, 0 the free-free one.
+    om = vl.modal_analysis(supports.compliant_walls(vl.report_system(), 1e9)).omega_n
+    np.testing.assert_allclose(om, OMEGA, rtol=1e-6)
+    Kf = K6.copy()
+    Kf[0, 0] -= 200
+    Kf[5, 5] -= 400
+    free = np.sqrt(np.clip(scipy.linalg.eigh(Kf, M6, eigvals_only=True), 0, None))
+    np.testing.assert_allclose(free, [0.0, 1.7189, 3.6107, 4.5813, 6.0633, 6.7397], atol=5e-5)
+    # Discrete dampers: zeta from the state-space eigenvalues.
+    d = vl.chain(vl.report_system().masses, vl.report_system().springs,
+                 dampers=[20, 5, 5, 5, 5, 5, 20])
+    lam = scipy.linalg.eig(np.block([[np.zeros((6, 6)), np.eye(6)],
+                                     [-np.linalg.solve(M6, K6), -np.linalg.solve(M6, d.C)]]),
+                           right=False)
+    lam = lam[lam.imag > 0]
+    lam = lam[np.argsort(np.abs(lam))]
+    np.testing.assert_allclose(-lam.real / np.abs(lam),
+                               [0.0335, 0.0492, 0.0562, 0.0694, 0.0680, 0.1480], atol=5e-5)

@@ -1,0 +1,283 @@
+"""Tests of vibelib.supports: compliant walls, energy at the walls, non-proportional damping.
+
+References: the report's matrices (2.8) typed in and solved with scipy.linalg.eigh, matrices
+assembled by hand, the state-space eigenproblem solved with scipy.linalg.eig, the long-wave
+reflection coefficient of a dashpot, and energy balances.
+"""
+
+import numpy as np
+import pytest
+import scipy.integrate
+import scipy.linalg
+
+import vibelib as vl
+from vibelib import supports as sp
+
+M6 = np.diag([10.0, 20.0, 30.0, 20.0, 40.0, 60.0])
+# The report's (2.8): fixed walls, k1..k7 = 200, 200, 300, 300, 300, 400, 400 N/m.
+K_FIXED = np.array([[400, -200, 0, 0, 0, 0],
+                    [-200, 500, -300, 0, 0, 0],
+                    [0, -300, 600, -300, 0, 0],
+                    [0, 0, -300, 600, -300, 0],
+                    [0, 0, 0, -300, 700, -400],
+                    [0, 0, 0, 0, -400, 800]], dtype=float)
+# Free ends: k1 and k7 gone.
+K_FREE = K_FIXED.copy()
+K_FREE[0, 0] -= 200.0
+K_FREE[5, 5] -= 400.0
+
+
+def omegas(K, M):
+    return np.sqrt(np.clip(scipy.linalg.eigh(K, M, eigvals_only=True), 0.0, None))
+
+
+def test_huge_wall_stiffness_recovers_the_fixed_ends():
+    s = vl.report_system()
+    w = sp.compliant_walls(s, k_wall=1e12)
+    np.testing.assert_allclose(vl.modal_analysis(w).omega_n, omegas(K_FIXED, M6), rtol=1e-9)
+    # Table 2's frequencies (report, section 4), rounded as printed there.
+    np.testing.assert_allclose(vl.modal_analysis(w).omega_n,
+                               [1.4514, 2.6591, 4.2858, 5.0976, 6.4541, 7.1167], atol=5e-5)
+    rigid = sp.compliant_walls(s, k_wall=np.inf)
+    np.testing.assert_array_equal(rigid.K, K_FIXED)
+
+
+def test_zero_wall_stiffness_gives_the_free_free_chain_with_a_rigid_body_mode():
+    w = sp.compliant_walls(vl.report_system(), k_wall=0.0)
+    np.testing.assert_array_equal(w.K, K_FREE)
+    om = vl.modal_analysis(w).omega_n
+    assert om[0] == 0.0
+    np.testing.assert_allclose(om[1:], omegas(K_FREE, M6)[1:], rtol=1e-10)
+    np.testing.assert_allclose(sp.wall_frequencies(vl.report_system(), [0.0])[0], om)
+
+
+def test_walls_in_series_with_the_end_springs_by_hand():
+    w = sp.compliant_walls(vl.report_system(), k_wall=(400.0, 1200.0), c_wall=(3.0, 7.0))
+    # left: 200*400/600 = 133.33 N/m; right: 400*1200/1600 = 300 N/m.
+    K = K_FIXED.copy()
+    K[0, 0] = 200.0 + 200.0 * 400.0 / 600.0
+    K[5, 5] = 400.0 + 300.0
+    np.testing.assert_allclose(w.K, K, rtol=1e-14)
+    C = np.zeros((6, 6))
+    C[0, 0], C[5, 5] = 3.0, 7.0
+    np.testing.assert_array_equal(w.C, C)
+    assert w.wall_dashpots == [("left", 0, 3.0), ("right", 5, 7.0)]
+    # Frequencies fall monotonically as the walls soften, between the two limits.
+    W = sp.wall_frequencies(vl.report_system(), np.geomspace(1.0, 1e6, 30))
+    assert np.all(np.diff(W, axis=0) >= -1e-12)
+    assert np.all(W[0] >= omegas(K_FREE, M6) - 1e-9) and np.all(W[-1] <= omegas(K_FIXED, M6))
+
+
+def test_wall_mass_adds_a_degree_of_freedom_per_wall():
+    s = vl.report_system(dampers=[1.0, 2, 3, 4, 5, 6, 7])
+    w = sp.compliant_walls(s, k_wall=(2000.0, 3000.0), c_wall=(20.0, 30.0), m_wall=(5.0, 8.0))
+    assert w.n == 8 and w.n_chain == 6 and w.wall_dofs == {"left": 6, "right": 7}
+    # Hand assembly, order m1..m6, left wall, right wall.
+    M = np.diag([10.0, 20, 30, 20, 40, 60, 5, 8])
+    K = np.zeros((8, 8))
+    K[:6, :6] = K_FIXED
+    K[0, 6] = K[6, 0] = -200.0
+    K[6, 6] = 200.0 + 2000.0
+    K[5, 7] = K[7, 5] = -400.0
+    K[7, 7] = 400.0 + 3000.0
+    C = np.zeros((8, 8))
+    C[:6, :6] = s.C
+    C[0, 6] = C[6, 0] = -1.0
+    C[6, 6] = 1.0 + 20.0
+    C[5, 7] = C[7, 5] = -7.0
+    C[7, 7] = 7.0 + 30.0
+    np.testing.assert_array_equal(w.M, M)
+    np.testing.assert_array_equal(w.K, K)
+    np.testing.assert_array_equal(w.C, C)
+    np.testing.assert_allclose(vl.modal_analysis(w).omega_undamped, omegas(K, M), rtol=1e-10)
+    assert w.wall_dashpots == [("left", 6, 20.0), ("right", 7, 30.0)]
+    # One massive wall only: seven degrees of freedom.
+    assert sp.compliant_walls(s, 2000.0, 0.0, m_wall=(None, 5.0)).n == 7
+    # Very stiff walls with mass: six frequencies near the fixed ones, two of the walls.
+    stiff = sp.compliant_walls(vl.report_system(), 1e9, 0.0, m_wall=5.0)
+    om = vl.modal_analysis(stiff).omega_n
+    np.testing.assert_allclose(om[:6], omegas(K_FIXED, M6), rtol=1e-6)
+    assert om[6] > 1e4
+    # No wall support at all: the chain and its wall masses float (rigid-body mode).
+    assert vl.modal_analysis(sp.compliant_walls(vl.report_system(), 0.0, 0.0,
+                                                m_wall=5.0)).omega_n[0] == 0.0
+
+
+def test_wall_dashpots_make_the_damping_non_proportional():
+    w = sp.compliant_walls(vl.report_system(), k_wall=2000.0, c_wall=20.0)
+    Mi = np.linalg.inv(M6)
+    commutator = w.C @ Mi @ w.K - w.K @ Mi @ w.C
+    assert np.abs(commutator).max() > 1.0          # N^2 s / (kg m^2), far from rounding
+    assert vl.is_proportional(w) is False
+    assert vl.modal_analysis(w).proportional is False
+
+
+def test_complex_modes_against_the_state_space_eigenproblem():
+    s = vl.report_system()
+    d = vl.chain(s.masses, s.springs, dampers=[20, 5, 5, 5, 5, 5, 20])
+    C = np.zeros((6, 6))
+    c = [20, 5, 5, 5, 5, 5, 20]
+    for j in range(7):                              # dampers between walls and masses
+        a, b = j - 1, j
+        for p, q, sign in ((a, a, 1), (b, b, 1), (a, b, -1), (b, a, -1)):
+            if 0 <= p < 6 and 0 <= q < 6:
+                C[p, q] += sign * c[j]
+    np.testing.assert_array_equal(d.C, C)
+    A = np.block([[np.zeros((6, 6)), np.eye(6)],
+                  [-np.linalg.solve(M6, K_FIXED), -np.linalg.solve(M6, C)]])
+    lam = scipy.linalg.eig(A, right=False)
+    upper = np.sort_complex(lam[lam.imag > 0])
+    upper = upper[np.argsort(np.abs(upper))]
+    m = vl.modal_analysis(d)
+    assert m.proportional is False
+    np.testing.assert_allclose(m.eigenvalues, upper, rtol=1e-10)
+    np.testing.assert_allclose(m.zeta, -upper.real / np.abs(upper), rtol=1e-10)
+    np.testing.assert_allclose(m.omega_n, np.abs(upper), rtol=1e-10)
+    # Each complex shape solves (lambda^2 M + lambda C + K) phi = 0.
+    for lam_i, phi in zip(m.eigenvalues, m.complex_shapes.T):
+        res = (lam_i ** 2 * M6 + lam_i * C + K_FIXED) @ phi
+        assert np.abs(res).max() < 1e-9 * np.abs(K_FIXED).max() * np.abs(phi).max()
+
+
+def test_proportional_approximation_keeps_the_diagonal_of_the_modal_damping():
+    s = vl.report_system()
+    d = vl.chain(s.masses, s.springs, dampers=[20, 5, 5, 5, 5, 5, 20])
+    w2, V = scipy.linalg.eigh(K_FIXED, M6)           # V.T M V = I
+    diag = np.diag(V.T @ d.C @ V)
+    p = sp.proportional_approximation(d)
+    assert vl.is_proportional(p)
+    LC = V.T @ p.C @ V
+    np.testing.assert_allclose(np.diag(LC), diag, rtol=1e-10)
+    assert np.abs(LC - np.diag(np.diag(LC))).max() < 1e-10 * np.abs(LC).max()
+    np.testing.assert_allclose(vl.modal_analysis(p).zeta, diag / (2 * np.sqrt(w2)), rtol=1e-10)
+    # Commutes (Caughey), unlike the original.
+    Mi = np.linalg.inv(M6)
+    assert np.abs(p.C @ Mi @ p.K - p.K @ Mi @ p.C).max() < 1e-9 * np.abs(d.C).max() * 800 / 10
+    # Already-proportional damping is left as it is.
+    r = vl.rayleigh(s, 0.1, 0.2)
+    np.testing.assert_allclose(sp.proportional_approximation(r).C, r.C, atol=1e-10)
+
+
+def test_energy_leaves_only_through_the_wall_dashpots():
+    w = sp.compliant_walls(vl.report_system(), k_wall=2000.0, c_wall=20.0)
+    t = np.linspace(0.0, 20.0, 4001)
+    x0 = [0.01, 0.005, 0, 0, -0.004, 0.002]
+    r = vl.response(w, None, t, x0=x0)
+    E = sp.mechanical_energy(w, r)
+    # By hand at t = 0: V = x^T K x / 2, no kinetic energy.
+    assert E[0] == pytest.approx(0.5 * np.array(x0) @ w.K @ np.array(x0), rel=1e-12)
+    P = sp.wall_power(w, r)
+    np.testing.assert_allclose(P["left"], 20.0 * r.v[0] ** 2)
+    np.testing.assert_allclose(P["right"], 20.0 * r.v[5] ** 2)
+    lost = scipy.integrate.trapezoid(P["left"] + P["right"], t)
+    assert E[0] - E[-1] == pytest.approx(lost, rel=1e-5)
+    np.testing.assert_allclose(sp.damping_power(w, r), P["left"] + P["right"], rtol=1e-12,
+                               atol=1e-15)
+    # With a wall mass the power is c_w times the wall's velocity squared.
+    wm = sp.compliant_walls(vl.report_system(), 2000.0, 20.0, m_wall=5.0)
+    rm = vl.response(wm, None, t, x0=x0 + [0.0, 0.0])
+    Pm = sp.wall_power(wm, rm)
+    np.testing.assert_allclose(Pm["right"], 20.0 * rm.v[7] ** 2)
+    Em = sp.mechanical_energy(wm, rm)
+    lost = scipy.integrate.trapezoid(Pm["left"] + Pm["right"], t)
+    assert Em[0] - Em[-1] == pytest.approx(lost, rel=1e-5)
+
+
+def test_matched_dashpot_absorbs_long_waves():
+    # Long-wave reflection off a dashpot c at the end of a uniform chain:
+    # R = (sqrt(km) - c) / (sqrt(km) + c); a right-going Gaussian pulse keeps R^2 of its energy.
+    N, k, m = 120, 1.0, 1.0
+    u = vl.chain(np.full(N, m), np.full(N + 1, k))
+    j = np.arange(1, N + 1)
+    f = np.exp(-((j - 60) / 8.0) ** 2)
+    v0 = 2 * (j - 60) / 8.0 ** 2 * f                 # x = f(j - t): moving right at speed 1
+    t = np.array([0.0, 110.0])                       # reflected, back in the middle
+    kept = {}
+    for c in (0.0, 1.0 / 3.0, 1.0, 3.0):
+        s = sp.compliant_walls(u, (np.inf, 0.0), (0.0, c))
+        r = vl.response(s, None, t, x0=f, v0=v0, method="lsim")
+        E = sp.mechanical_energy(s, r)
+        kept[c] = E[1] / E[0]
+    assert kept[0.0] == pytest.approx(1.0, rel=1e-9)                  # free end: no loss
+    assert kept[1.0 / 3.0] == pytest.approx(0.25, rel=0.03)           # R = 1/2
+    assert kept[3.0] == pytest.approx(0.25, rel=0.03)                 # R = -1/2
+    assert kept[1.0] < 0.01                                           # matched: absorbed
+    assert sp.matched_dashpot(k, m) == 1.0
+    assert sp.reflection_coefficient(1.0 / 3.0, k, m) == pytest.approx(0.5)
+
+
+def test_decay_time_is_shortest_near_the_matched_dashpot():
+    N = 20
+    u = vl.chain(np.full(N, 1.0), np.full(N + 1, 100.0))       # sqrt(k m) = 10 N s/m
+    x0 = 0.01 * np.sin(np.pi * np.arange(1, N + 1) / (2 * N))
+    c = np.geomspace(1.0, 100.0, 21)
+    T = sp.dashpot_decay_times(u, c, x0, t_max=60.0, nt=801)
+    best = c[np.argmin(T)]
+    assert 10.0 / 1.3 <= best <= 10.0 * 1.3
+    assert T[0] > 5 * T.min() and T[-1] > 5 * T.min()
+    # Hand check of one decay time: the energy at that time is 1 % of the start.
+    s = sp.compliant_walls(u, (np.inf, 0.0), (0.0, 10.0))
+    td = sp.energy_decay_time(s, x0, t_max=60.0, nt=4001)
+    r = vl.response(s, None, np.array([0.0, td]), x0=x0)
+    E = sp.mechanical_energy(s, r)
+    assert E[1] / E[0] == pytest.approx(0.01, rel=0.05)
+
+
+def test_figures_label_their_axes():
+    import matplotlib
+    matplotlib.use("Agg", force=True)
+    import matplotlib.pyplot as plt
+    s = vl.report_system()
+    fig, ax = sp.plot_wall_frequencies(s, np.geomspace(1.0, 1e5, 7))
+    assert "(N/m)" in ax.get_xlabel() and "(rad/s)" in ax.get_ylabel()
+    line = ax.get_lines()[0]
+    np.testing.assert_allclose(line.get_ydata(),
+                               [omegas(sp.compliant_walls(s, k).K, M6)[0]
+                                for k in np.geomspace(1.0, 1e5, 7)], rtol=1e-9)
+    w = sp.compliant_walls(s, 2000.0, 20.0)
+    r = vl.response(w, None, np.linspace(0, 5, 101), x0=[0.01, 0, 0, 0, 0, 0])
+    fig2, axes = sp.plot_wall_energy(w, r)
+    assert axes[0].get_ylabel() == "energy (J)" and "(W)" in axes[1].get_ylabel()
+    fig3, ax3 = sp.plot_decay_times([1.0, 10.0], [5.0, 1.0], matched=10.0)
+    assert "(N s/m)" in ax3.get_xlabel() and "(s)" in ax3.get_ylabel()
+    d = vl.chain(s.masses, s.springs, dampers=[20, 5, 5, 5, 5, 5, 20])
+    fig4, ax4, (exact, approx) = sp.plot_proportional_comparison(
+        d, vl.rectangular_pulse(1.0, 5.0, 15.0), np.linspace(0, 50, 201))
+    np.testing.assert_allclose(ax4.get_lines()[0].get_ydata(), exact.of(1))
+    # The two damping models differ, but little (light damping).
+    diff = np.abs(exact.of(1) - approx.of(1)).max()
+    assert 0 < diff < 0.3 * np.abs(exact.of(1)).max()
+    plt.close("all")
+
+
+@pytest.mark.parametrize("args, match", [
+    ((-1.0,), "k_wall must be non-negative"),
+    ((np.nan,), "k_wall must be finite"),
+    (((1.0, 2.0, 3.0),), "k_wall must be one number or a \\(left, right\\) pair"),
+    ((1.0, -2.0), "c_wall must be non-negative"),
+    ((1.0, 0.0, 0.0), "m_wall must be positive"),
+    ((np.inf, 0.0, 5.0), "k_wall must be finite for a wall with a mass"),
+    (("stiff",), "k_wall must be a number"),
+])
+def test_bad_wall_input_names_the_parameter(args, match):
+    with pytest.raises(ValueError, match=match):
+        sp.compliant_walls(vl.report_system(), *args)
+
+
+def test_bad_input_elsewhere():
+    with pytest.raises(ValueError, match="chain must be a chain"):
+        sp.compliant_walls(vl.System(M6, K_FIXED), 1.0)
+    with pytest.raises(ValueError, match="has no walls"):
+        sp.compliant_walls(vl.chain([1.0, 2.0], [3.0], left="free", right="free"), 1.0)
+    with pytest.raises(ValueError, match="k must be greater than 0"):
+        sp.matched_dashpot(0.0, 1.0)
+    with pytest.raises(ValueError, match="fraction must be below 1"):
+        sp.energy_decay_time(vl.report_system(), np.ones(6), fraction=1.5)
+    with pytest.raises(ValueError, match="compliant_walls"):
+        sp.wall_power(vl.report_system(), vl.response(vl.report_system(), None, [0.0, 1.0]))
+    with pytest.raises(ValueError, match="r must be a response of this system"):
+        sp.mechanical_energy(vl.report_system(), object())
+    with pytest.raises(ValueError, match="show must be the number"):
+        sp.plot_proportional_comparison(vl.report_system(), vl.step(1.0), [0.0, 1.0], show=7)
+    with pytest.raises(ValueError, match="side must be one of"):
+        sp.dashpot_decay_times(vl.report_system(), [1.0], np.ones(6), side="top")

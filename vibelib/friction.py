@@ -1,0 +1,604 @@
+"""Masses sliding on a flat surface: Coulomb (dry) friction (report, section 7.2).
+
+Without the horizontal rollers of Figure 1 each mass rests on the floor with its weight
+``m_i g``. While it slides the floor pushes back with the kinetic friction force
+``mu m_i g`` against the sliding velocity; while it is at rest the floor holds it with whatever
+force is needed, up to the static limit ``mu_s m_i g``. The report writes the equation of motion as
+
+    M x'' + C x' + K x + sum(frictional losses) = f(t),
+
+which is right in form, but the friction term is a *force* ``mu m_i g sgn(x_i')`` on each mass,
+not an energy, and it is nonlinear: the modes no longer decouple and the response must be found
+step by step. :func:`friction_response` does that with :func:`scipy.integrate.solve_ivp`, whose
+events catch the instants when a mass stops (it sticks, or turns round) and when a stuck mass
+breaks free.
+
+For a single mass on a spring the textbook result is exact: every half cycle is a harmonic
+oscillation about the offset centre ``+-mu m g / k``, so the amplitude falls *linearly*, by
+``4 mu m g / k`` per cycle (viscous damping takes off a fixed *fraction* per cycle instead), and
+the mass stops for good at the first turning point inside the band ``|x| <= mu_s m g / k``.
+:func:`coulomb_oscillator` gives that piecewise closed form; the widget of notebook 06 draws it.
+"""
+
+import dataclasses
+
+import numpy as np
+
+from . import _checks
+from .response import _initial, _loads
+from .systems import System
+
+__all__ = ["FrictionResponse", "friction_response", "coulomb_oscillator", "decay_per_cycle",
+           "stick_band", "equivalent_viscous_zeta", "turning_points", "plot_friction_decay"]
+
+#: Standard gravity (m/s^2).
+G = 9.81
+
+# The largest number of stick/slip/turn events one simulation may have before it gives up.
+_MAX_EVENTS = 20000
+
+
+@dataclasses.dataclass
+class FrictionResponse:
+    """A response with Coulomb friction.
+
+    Attributes
+    ----------
+    t : ndarray, shape (nt,)
+        Times (s).
+    x, v : ndarray, shape (n, nt)
+        Displacements (m) and velocities (m/s); ``x[0]`` is mass 1.
+    stick : list of list of (float, float)
+        For each mass, the time intervals (s) during which static friction holds it at rest.
+        The last interval of a mass that stops for good ends at ``t[-1]``.
+    events : list of (float, int, str)
+        ``(time, mass, kind)`` in time order, mass numbered from 1; kind is ``"stick"`` (it stops
+        and static friction holds it), ``"turn"`` (it stops and at once slides back) or
+        ``"slip"`` (a stuck mass breaks free).
+    stops : list of list of (float, float)
+        For each mass, ``(time, position)`` (s, m) of every instant it comes to rest: its turning
+        points, and where it sticks.
+    mu, mu_static : ndarray
+        Kinetic and static friction coefficients of each mass (dimensionless).
+    g : float
+        Gravity (m/s^2).
+    system : System
+    """
+    t: np.ndarray
+    x: np.ndarray
+    v: np.ndarray
+    stick: list
+    events: list
+    stops: list
+    mu: np.ndarray
+    mu_static: np.ndarray
+    g: float
+    system: System
+
+    def of(self, mass):
+        """Displacement history of ``mass`` (1-based)."""
+        return self.x[_mass_index(mass, self.system.n)]
+
+    @property
+    def slip(self):
+        """For each mass, the time intervals (s) during which it moves (the complement of stick)."""
+        out = []
+        for intervals in self.stick:
+            free, t_lo = [], float(self.t[0])
+            for a, b in intervals:
+                if a > t_lo:
+                    free.append((t_lo, a))
+                t_lo = b
+            if t_lo < self.t[-1]:
+                free.append((t_lo, float(self.t[-1])))
+            out.append(free)
+        return out
+
+    def rest_time(self, mass):
+        """When ``mass`` (1-based) stops for good (s), or None if it still moves at ``t[-1]``."""
+        intervals = self.stick[_mass_index(mass, self.system.n)]
+        if intervals and intervals[-1][1] >= self.t[-1]:
+            return intervals[-1][0]
+        return None
+
+
+def _mass_index(mass, n):
+    if isinstance(mass, bool) or not isinstance(mass, (int, np.integer)) or not 1 <= mass <= n:
+        raise ValueError(f"mass must be a whole number from 1 to {n}, got {mass!r}")
+    return int(mass) - 1
+
+
+def _per_mass(name, value, n, default=None):
+    """A scalar or one value per mass, as a float array of length n, each >= 0."""
+    if value is None:
+        return default
+    arr = _checks.finite_array(name, value)
+    if arr.ndim == 0:
+        arr = np.full(n, float(arr))
+    elif arr.shape != (n,):
+        raise ValueError(f"{name} must be one number or one per mass ({n}), got shape {arr.shape}")
+    if np.any(arr < 0):
+        raise ValueError(f"{name} must be non-negative (a friction coefficient)")
+    return arr
+
+
+def friction_response(system, mu, t, x0=None, v0=None, force=None, mass=1, mu_static=None,
+                      g=G, rtol=1e-10, atol=1e-13):
+    """Response of masses resting on a floor with Coulomb friction (section 7.2).
+
+    Each mass i obeys
+
+        m_i x_i'' = F_i - mu_i m_i g sgn(x_i')            while it slides,
+        x_i' = 0   while |F_i| <= mu_s,i m_i g             (static friction holds it),
+
+    where ``F_i = f_i(t) - (K x + C x')_i`` is the force of the springs, dampers and load on it.
+    :func:`scipy.integrate.solve_ivp` integrates each smooth stretch; terminal events stop it
+    when a sliding mass's velocity reaches zero (it then sticks, or turns round if the force on it
+    exceeds static friction) and when the force on a stuck mass reaches ``mu_s m_i g`` (it slips,
+    in the direction of that force).
+
+    Parameters
+    ----------
+    system : System
+        A system with a diagonal mass matrix (each mass presses on the floor with its own weight).
+    mu : float or sequence of float
+        Kinetic friction coefficient (dimensionless, >= 0), one for all masses or one per mass.
+        ``mu = 0`` gives the frictionless response of :func:`vibelib.response`.
+    t : array_like
+        Output times (s), strictly increasing; the initial conditions hold at ``t[0]``.
+    x0, v0 : array_like, optional
+        Initial displacements (m) and velocities (m/s).
+    force : Force or list of Force, optional
+        Load (N) on ``mass``, as for :func:`vibelib.response` (Dirac impulses are not allowed:
+        give their velocity jump in ``v0``).
+    mass : int, list of int or "all"
+        Mass(es) loaded, numbered from 1.
+    mu_static : float or sequence of float, optional
+        Static friction coefficient, ``>= mu`` (default: equal to mu).
+    g : float
+        Gravity (m/s^2), > 0.
+    rtol, atol : float
+        Tolerances of solve_ivp (DOP853).
+
+    Returns
+    -------
+    FrictionResponse
+
+    Examples
+    --------
+    Mass 1 of the report (10 kg) between its two springs (400 N/m together), released from
+    0.2 m with mu = 0.05: each half cycle takes ``2 mu m g / k = 0.0245`` m off the amplitude.
+
+    >>> import numpy as np, vibelib as vl
+    >>> s = vl.System([[10.0]], [[400.0]])
+    >>> T = np.pi / np.sqrt(40.0)                       # half a period (s)
+    >>> r = friction_response(s, 0.05, [0.0, T, 2 * T], x0=[0.2])
+    >>> r.x[0].round(6).tolist()
+    [0.2, -0.175475, 0.15095]
+    >>> r.events
+    [(0.4967..., 1, 'turn')]
+    """
+    if not isinstance(system, System):
+        raise ValueError("system must be a vibelib System (vl.chain or vl.System)")
+    M = system.M
+    n = system.n
+    if np.any(M[~np.eye(n, dtype=bool)] != 0):
+        raise ValueError("system must have a diagonal mass matrix: friction needs the weight "
+                         "m_i g of each mass on the floor")
+    m = np.diag(M).copy()
+    mu = _per_mass("mu", mu, n)
+    if mu is None:
+        raise ValueError("mu must be given: the kinetic friction coefficient (>= 0)")
+    mu_s = _per_mass("mu_static", mu_static, n, default=mu.copy())
+    if np.any(mu_s < mu):
+        raise ValueError("mu_static must be at least mu: static friction is never weaker than "
+                         "kinetic friction")
+    g = _checks.real_number("g", g, minimum=0.0, strict=True)
+    t = _checks.time_vector(t)
+    x0 = _initial("x0", x0, n)
+    v0 = _initial("v0", v0, n)
+    loads = _loads(system, force, mass)
+    for _, f in loads:
+        if f.impulses:
+            raise ValueError("force must not hold Dirac impulses for friction_response; give "
+                             "the velocity jump I/m as v0 instead")
+    return _simulate(system, m, mu, mu_s, g, t, x0, v0, loads, rtol, atol)
+
+
+def _simulate(system, m, mu, mu_s, g, t, x0, v0, loads, rtol, atol):
+    import scipy.integrate          # here, not at import: vl.friction stays quick to import
+    n = system.n
+    K, C = system.K, system.C
+    kin = mu * m * g                      # kinetic friction force (N)
+    hold = mu_s * m * g                   # static limit (N)
+    dry = hold > 0                        # masses with any friction at all
+    # Tolerance on "the force is at the static limit" and "the mass is at rest": the forces met
+    # in the problem set the scale.
+    f_scale = max(np.abs(K).max() * max(np.abs(x0).max(), 1e-300), hold.max(initial=0.0),
+                  np.abs(C).max() * np.abs(v0).max(initial=0.0), 1e-300)
+    f_tol = 1e-9 * f_scale
+
+    def load(tt):
+        out = np.zeros(n)
+        for b, f in loads:
+            out += b * float(f(tt))
+        return out
+
+    KC = np.hstack([K, C])                # F = load - [K C] z
+
+    def net(tt, x, v):
+        F = -(K @ x) - C @ v
+        return F + load(tt) if loads else F
+
+    # state: +1 / -1 sliding that way, 0 stuck, 2 no friction at all
+    state = np.where(dry, 0, 2)
+
+    def settle(tt, z, fired=None, initial=False):
+        """Decide which masses stick and which slide at tt; stopping masses get v = 0.
+
+        ``fired`` is the mass whose event stopped the integrator (its change is certain even if
+        root finding left its event function a hair short of zero).
+        """
+        x, v = z[:n], z[n:].copy()
+        events = []
+        stopped = np.zeros(n, dtype=bool)
+        for i in np.flatnonzero(dry):
+            s = state[i]
+            if s in (1, -1) and (i == fired or v[i] * s <= 0):
+                v[i] = 0.0                  # a sliding mass has stopped
+                state[i] = 0
+                stopped[i] = True
+            elif s == 0 and initial and v[i] != 0:
+                state[i] = int(np.sign(v[i]))
+        # With the stopped masses at rest the force on every mass is known (it does not depend
+        # on which masses stick), so one pass decides them all.
+        F = net(tt, x, v)
+        for i in np.flatnonzero(dry & (state == 0)):
+            if abs(F[i]) > hold[i] + f_tol or (i == fired and not stopped[i] and F[i] != 0):
+                state[i] = int(np.sign(F[i]))
+                if not initial:
+                    events.append((float(tt), int(i) + 1, "turn" if stopped[i] else "slip"))
+            elif stopped[i]:
+                events.append((float(tt), int(i) + 1, "stick"))
+        return np.concatenate([x, v]), events
+
+    seg = {}                              # friction force and stuck masses of this stretch
+
+    def prepare():
+        sliding = (state == 1) | (state == -1)
+        seg["friction"] = np.where(sliding, kin * state, 0.0)
+        seg["moving"] = (state != 0).astype(float)
+
+    def rhs(tt, z):
+        F = -(KC @ z)
+        if loads:
+            F += load(tt)
+        mv = seg["moving"]
+        return np.concatenate([z[n:] * mv, (F - seg["friction"]) / m * mv])
+
+    def make_events():
+        evs = []
+        for i in np.flatnonzero(dry):
+            if state[i] in (1, -1):
+                s = float(state[i])
+                ev = (lambda tt, z, i=i, s=s: s * z[n + i])
+                ev.direction = -1.0
+            else:
+                ev = (lambda tt, z, i=i: abs(net(tt, z[:n], z[n:])[i]) - hold[i] - f_tol)
+                ev.direction = 1.0
+            ev.terminal = True
+            evs.append((i, ev))
+        return evs
+
+    breaks = {t[-1]}
+    for _, f in loads:
+        breaks.update(bp for bp in f.breakpoints if t[0] < bp < t[-1])
+    breaks = sorted(breaks)
+
+    z = np.concatenate([x0, v0]).astype(float)
+    z, events = settle(t[0], z, initial=True)
+    stick_since = np.where(state == 0, t[0], np.nan)
+    stick = [[] for _ in range(n)]
+    stops = [[] for _ in range(n)]
+    out = np.zeros((2 * n, t.size))
+    out[:, 0] = z
+    t_now = float(t[0])
+    n_events = 0
+
+    def record(evs):
+        for tt, k, kind in evs:
+            i = k - 1
+            if kind == "stick":
+                stick_since[i] = tt
+            elif kind == "slip":
+                stick[i].append((float(stick_since[i]), float(tt)))
+                stick_since[i] = np.nan
+    record(events)
+
+    for stop in breaks:
+        while t_now < stop:
+            evs = make_events()
+            prepare()
+            sol = scipy.integrate.solve_ivp(rhs, (t_now, stop), z, method="DOP853", rtol=rtol,
+                                            atol=atol, dense_output=True,
+                                            events=[e for _, e in evs] or None)
+            if not sol.success:
+                raise RuntimeError(f"solve_ivp failed: {sol.message}")
+            t_end = float(sol.t[-1])
+            mask = (t > t_now) & (t <= t_end)
+            if mask.any():
+                out[:, mask] = sol.sol(t[mask])
+            z = sol.y[:, -1].copy()
+            fired = None
+            if sol.status == 1:                 # a terminal event
+                for (i, _), te in zip(evs, sol.t_events):
+                    if te.size:
+                        fired = i
+                        break
+            z, new = settle(t_end, z, fired)
+            if mask.any() and t[mask][-1] == t_end:
+                out[:, np.flatnonzero(mask)[-1]] = z
+            record(new)
+            events.extend(new)
+            for tt, k, kind in new:
+                if kind in ("turn", "stick"):
+                    stops[k - 1].append((tt, float(z[k - 1])))
+            n_events += len(new)
+            if n_events > _MAX_EVENTS:
+                raise RuntimeError(f"more than {_MAX_EVENTS} stick/slip events: the motion "
+                                   "chatters; shorten t or check the friction coefficients")
+            t_now = t_end
+    for i in range(n):
+        if not np.isnan(stick_since[i]):
+            stick[i].append((float(stick_since[i]), float(t[-1])))
+    return FrictionResponse(t, out[:n], out[n:], stick, events, stops, mu, mu_s, g, system)
+
+
+# --------------------------------------------------------------------------------------------
+# One mass on one spring: the textbook closed form
+# --------------------------------------------------------------------------------------------
+
+def decay_per_cycle(m, k, mu, g=G):
+    """Amplitude lost per full cycle by a mass on a spring with Coulomb friction (m).
+
+    ``4 mu m g / k`` (each half cycle is a harmonic half-oscillation about the centre
+    ``+-mu m g / k``, so the turning points step in by twice that). Section 7.2.
+
+    >>> round(decay_per_cycle(10.0, 400.0, 0.05), 6)
+    0.04905
+    """
+    m, k, mu, g = _sdof_params(m, k, mu, g)
+    return 4 * mu * m * g / k
+
+
+def stick_band(m, k, mu_static, g=G):
+    """Half-width ``mu_s m g / k`` (m) of the band where a mass on a spring can stop for good.
+
+    A mass at rest at x stays there when the spring force ``k |x|`` is at most static friction
+    ``mu_s m g``. Section 7.2.
+
+    >>> round(stick_band(10.0, 400.0, 0.05), 6)
+    0.012263
+    """
+    m, k, mu_static, g = _sdof_params(m, k, mu_static, g, mu_name="mu_static")
+    return mu_static * m * g / k
+
+
+def _sdof_params(m, k, mu, g, mu_name="mu"):
+    m = _checks.real_number("m", m, minimum=0.0, strict=True)
+    k = _checks.real_number("k", k, minimum=0.0, strict=True)
+    mu = _checks.real_number(mu_name, mu, minimum=0.0)
+    g = _checks.real_number("g", g, minimum=0.0, strict=True)
+    return m, k, mu, g
+
+
+def turning_points(m, k, mu, x0, mu_static=None, g=G, max_half_cycles=10000):
+    """Turning points of a mass released from rest at ``x0`` on a spring with friction.
+
+    Half cycle j runs from ``x_j`` to ``x_{j+1} = 2 c_j - x_j`` about the centre
+    ``c_j = sgn(x_j) mu m g / k``, until ``|x_j| <= mu_s m g / k`` (static friction then holds the
+    mass). Section 7.2.
+
+    Parameters
+    ----------
+    m, k : float
+        Mass (kg) and stiffness (N/m), positive.
+    mu : float
+        Kinetic friction coefficient (dimensionless, >= 0).
+    x0 : float
+        Release position (m), velocity zero.
+    mu_static : float, optional
+        Static coefficient, >= mu (default mu).
+    g : float
+        Gravity (m/s^2).
+    max_half_cycles : int
+        Stop the list after this many half cycles (the mass may still be moving).
+
+    Returns
+    -------
+    ndarray
+        ``x_0, x_1, ...`` (m); the last one is where the mass comes to rest (unless the list was
+        cut at ``max_half_cycles``: with ``mu = 0`` the motion never stops). Each is reached half
+        a period ``pi sqrt(m/k)`` after the one before.
+
+    Examples
+    --------
+    >>> turning_points(10.0, 400.0, 0.1, 0.1).round(5).tolist()
+    [0.1, -0.05095, 0.0019]
+    """
+    m, k, mu, g = _sdof_params(m, k, mu, g)
+    mu_s = mu if mu_static is None else _checks.real_number("mu_static", mu_static)
+    if mu_s < mu:
+        raise ValueError("mu_static must be at least mu: static friction is never weaker than "
+                         "kinetic friction")
+    x0 = _checks.real_number("x0", x0)
+    if isinstance(max_half_cycles, bool) or not isinstance(max_half_cycles, (int, np.integer)) \
+            or max_half_cycles < 0:
+        raise ValueError(f"max_half_cycles must be a whole number >= 0, got {max_half_cycles!r}")
+    d, ds = mu * m * g / k, mu_s * m * g / k
+    pts = [x0]
+    x = x0
+    while abs(x) > ds and len(pts) <= max_half_cycles:
+        x = 2 * np.sign(x) * d - x
+        pts.append(x)
+    return np.array(pts)
+
+
+def coulomb_oscillator(m, k, mu, x0, t, mu_static=None, g=G):
+    """Exact motion of a mass on a spring with Coulomb friction, released from rest at x0.
+
+    Between turning points (see :func:`turning_points`) the motion is
+    ``x = c_j + (x_j - c_j) cos(omega (t - t_j))`` with ``omega = sqrt(k/m)`` and
+    ``t_j = j pi / omega``; after the last one the mass is at rest. The amplitude falls linearly,
+    by :func:`decay_per_cycle` each period (section 7.2).
+
+    Parameters
+    ----------
+    m, k, mu, x0, mu_static, g
+        As for :func:`turning_points`.
+    t : array_like
+        Times (s) from the release, >= 0.
+
+    Returns
+    -------
+    x, v : ndarray
+        Displacement (m) and velocity (m/s) at ``t``.
+    t_rest : float
+        When the mass stops for good (s); 0 if static friction never lets it move, ``inf`` if it
+        is still moving at the last time of ``t``.
+
+    Examples
+    --------
+    >>> x, v, t_rest = coulomb_oscillator(10.0, 400.0, 0.1, 0.1, [0.0, 1.0])
+    >>> round(t_rest, 4), x.round(5).tolist()
+    (0.9935, [0.1, 0.0019])
+    """
+    t = _checks.finite_array("t", t)
+    if np.any(t < 0):
+        raise ValueError("t must be >= 0 (time from the release, s)")
+    m_, k_, _, _ = _sdof_params(m, k, mu, g)
+    omega = np.sqrt(k_ / m_)
+    half = np.pi / omega
+    # Only the half cycles that t reaches are needed (with no friction there is no end).
+    needed = int(np.ceil(t.max(initial=0.0) / half)) + 1
+    pts = turning_points(m, k, mu, x0, mu_static, g, max_half_cycles=needed)
+    d = float(mu) * float(m) * float(g) / float(k)
+    n_half = pts.size - 1
+    j = np.minimum(np.floor(t / half).astype(int), n_half)
+    moving = j < n_half
+    jj = np.minimum(j, max(n_half - 1, 0))
+    xj = pts[jj]
+    c = np.sign(xj) * d
+    tau = t - jj * half
+    x = np.where(moving, c + (xj - c) * np.cos(omega * tau), pts[-1])
+    v = np.where(moving, -(xj - c) * omega * np.sin(omega * tau), 0.0)
+    mu_s = float(mu) if mu_static is None else float(mu_static)
+    # Cut short by max_half_cycles with the last turning point outside the stick band: the mass
+    # is still moving at the end of t.
+    still_moving = pts.size > needed and abs(pts[-1]) > mu_s * float(g) / omega ** 2
+    return x, v, (np.inf if still_moving else float(n_half * half))
+
+
+def equivalent_viscous_zeta(m, k, mu, amplitude, g=G):
+    """Damping ratio of the viscous damper that dissipates what friction does in one cycle.
+
+    Friction takes ``4 mu m g X`` per cycle of amplitude X, a viscous damper ``pi c omega X^2``;
+    equal at ``c_eq = 4 mu m g / (pi omega X)``, so ``zeta_eq = 2 mu m g / (pi k X)``
+    (dimensionless). It holds for one amplitude only: friction's share grows as X falls.
+
+    >>> round(equivalent_viscous_zeta(10.0, 400.0, 0.05, 0.2), 5)
+    0.03903
+    """
+    m, k, mu, g = _sdof_params(m, k, mu, g)
+    amplitude = _checks.real_number("amplitude", amplitude, minimum=0.0, strict=True)
+    return 2 * mu * m * g / (np.pi * k * amplitude)
+
+
+# --------------------------------------------------------------------------------------------
+# Figure
+# --------------------------------------------------------------------------------------------
+
+def plot_friction_decay(m, k, mu, x0, t, mu_static=None, g=G, ax=None):
+    """Friction's linear decay against viscous damping's exponential one, for one mass.
+
+    Draws x(t) with friction (exact, :func:`coulomb_oscillator`), its straight envelope
+    ``+-(x0 - 4 mu m g / k * t / T)``, the response with the equivalent viscous damping
+    (:func:`equivalent_viscous_zeta` at amplitude x0) and its envelope ``+-x0 exp(-zeta omega t)``,
+    and the band ``|x| <= mu_s m g / k`` where the mass can stop.
+
+    Returns
+    -------
+    fig, ax
+    """
+    from . import plotting
+    t = _checks.time_vector(t)
+    if ax is None:
+        fig, ax = plotting.new_figure(figsize=(8, 4))
+    else:
+        fig = ax.figure
+    artists = _decay_artists(ax)
+    _decay_update(artists, m, k, mu, x0, t, mu_static, g)
+    ax.set_xlim(t[0], t[-1])
+    if x0 != 0:
+        ax.set_ylim(-1.1 * abs(x0), 1.1 * abs(x0))
+    ax.set_xlabel(plotting.TIME_LABEL)
+    ax.set_ylabel(plotting.DISPLACEMENT_LABEL)
+    plotting._legend_outside(ax)
+    return fig, ax
+
+
+def _decay_artists(ax):
+    """The lines of the friction-decay figure (shared with the widget)."""
+    from .plotting import style
+
+    def line(i, label, lw=2.0, **kw):
+        st = style(i)
+        return ax.plot([], [], color=st["color"], linestyle=st["linestyle"], lw=lw,
+                       label=label, **kw)[0]
+    a = dict(
+        friction=line(0, "Coulomb friction"),
+        friction_env=line(2, "linear envelope", lw=1.3),
+        viscous=line(1, "equivalent viscous"),
+        viscous_env=line(3, "exponential envelope", lw=1.3),
+        band=line(6, "stick band |x| <= mu_s m g / k", lw=1.0),
+    )
+    return a
+
+
+def _decay_update(a, m, k, mu, x0, t, mu_static=None, g=G):
+    """Fill the decay figure's lines; returns (t_rest, rest position)."""
+    x, _, t_rest = coulomb_oscillator(m, k, mu, x0, t - t[0], mu_static, g)
+    omega = np.sqrt(k / m)
+    period = 2 * np.pi / omega
+    X = abs(x0)
+    d4 = decay_per_cycle(m, k, mu, g)
+    tt = t - t[0]
+    env_t = tt[tt <= t_rest] if t_rest > 0 else tt[:1]
+    env = X - d4 * env_t / period
+    a["friction"].set_data(t, x)
+    a["friction_env"].set_data(np.concatenate([t[0] + env_t, [np.nan], t[0] + env_t]),
+                               np.concatenate([env, [np.nan], -env]))
+    if mu > 0 and X > 0:
+        zeta = equivalent_viscous_zeta(m, k, mu, X, g)
+    else:
+        zeta = 0.0
+    xv = _viscous_free(omega, zeta, x0, tt)
+    a["viscous"].set_data(t, xv)
+    ev = X * np.exp(-zeta * omega * tt)
+    a["viscous_env"].set_data(np.concatenate([t, [np.nan], t]),
+                              np.concatenate([ev, [np.nan], -ev]))
+    band = stick_band(m, k, mu if mu_static is None else mu_static, g)
+    a["band"].set_data([t[0], t[-1], np.nan, t[0], t[-1]], [band, band, np.nan, -band, -band])
+    return t_rest, x[-1]
+
+
+def _viscous_free(omega, zeta, x0, t):
+    """Free vibration from rest at x0 of r'' + 2 zeta omega r' + omega^2 r = 0 (any zeta)."""
+    s = np.sqrt(complex(zeta * zeta - 1.0)) * omega
+    if abs(s) < 1e-9 * omega:                       # critical damping
+        return x0 * (1 + omega * t) * np.exp(-omega * t)
+    s1, s2 = -zeta * omega + s, -zeta * omega - s
+    # x = A e^{s1 t} + B e^{s2 t}, A + B = x0, s1 A + s2 B = 0
+    A = -s2 * x0 / (s1 - s2)
+    B = s1 * x0 / (s1 - s2)
+    return (A * np.exp(s1 * t) + B * np.exp(s2 * t)).real

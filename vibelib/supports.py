@@ -1,0 +1,501 @@
+"""Walls that give: compliant supports, energy lost at the walls, non-proportional damping.
+
+The report's section 7.3 says a rigid wall makes energy "bounce back" into the chain and that a
+wall which is not rigid needs "a proportional constant for how much of the energy was lost" at
+each hit. This module makes that concrete: each wall becomes a spring ``k_wall`` and a dashpot
+``c_wall`` to the ground, optionally carrying a wall mass ``m_wall``.
+
+* Without wall masses the wall has no inertia. Its spring is in series with the chain's end
+  spring, ``k_end k_wall / (k_end + k_wall)``, which is ``k_end`` for a rigid wall
+  (``k_wall = inf``) and 0 for a wall that gives no support (a free end); its dashpot is taken
+  to act on the end mass (so that the model stays second order). The result is again a
+  :func:`vibelib.chain`.
+* With wall masses each wall is a mass on ``k_wall`` and ``c_wall`` to the ground, joined to the
+  end mass by the chain's end spring (and end damper): one extra degree of freedom per wall,
+  numbered after the chain's masses so that mass 1 is still mass 1.
+
+A dashpot at a wall is damping at one place only, so it is not proportional (``C`` is not
+``alpha M + beta K``): the modes become complex (:attr:`vibelib.ModalAnalysis.complex_shapes`).
+:func:`proportional_approximation` keeps only the diagonal of ``S^T C S`` for comparison.
+
+For a uniform chain (masses m, springs k) a dashpot ``c = sqrt(k m)`` on the end mass, with no
+end spring, is what the rest of an infinitely long chain would do to long waves: it absorbs them
+without reflection (:func:`matched_dashpot`); the long-wave reflection coefficient of a dashpot c
+is ``(sqrt(k m) - c) / (sqrt(k m) + c)``.
+"""
+
+import numpy as np
+
+from . import _checks
+from .modal import modal_analysis
+from .response import response
+from .systems import Chain, System
+from .systems import chain as _make_chain
+
+__all__ = ["CompliantSystem", "compliant_walls", "matched_dashpot", "reflection_coefficient",
+           "wall_frequencies", "mechanical_energy", "damping_power", "wall_power",
+           "energy_decay_time", "dashpot_decay_times", "proportional_approximation",
+           "plot_wall_frequencies", "plot_wall_energy", "plot_decay_times",
+           "plot_proportional_comparison"]
+
+_SIDES = ("left", "right")
+
+
+class CompliantSystem(System):
+    """A chain whose walls are masses on springs and dashpots (built by :func:`compliant_walls`).
+
+    Attributes
+    ----------
+    chain : Chain
+        The chain with rigid walls it was built from.
+    n_chain : int
+        Number of chain masses; degrees of freedom ``0 .. n_chain - 1`` are masses 1..n_chain.
+    wall_dofs : dict
+        ``{"left": index, "right": index}`` (0-based) of the wall masses present.
+    wall_dashpots : list of (side, index, c)
+        Where each wall dashpot acts (0-based degree of freedom) and its coefficient (N s/m).
+    k_wall, c_wall, m_wall : dict
+        The wall parameters by side (``m_wall[side]`` is None for a massless wall).
+    """
+
+    def __repr__(self):
+        return (f"<CompliantSystem n={self.n} (chain of {self.n_chain}, walls "
+                f"{sorted(self.wall_dofs)}) damped={self.damped}>")
+
+
+def _by_side(name, value, allow_none=False, allow_inf=False, positive=False):
+    """A scalar or a (left, right) pair as a dict side -> float (or None)."""
+    if isinstance(value, (list, tuple, np.ndarray)):
+        vals = list(value)
+        if len(vals) != 2:
+            raise ValueError(f"{name} must be one number or a (left, right) pair, got "
+                             f"{len(vals)} values")
+    else:
+        vals = [value, value]
+    out = {}
+    for side, v in zip(_SIDES, vals):
+        if v is None:
+            if not allow_none:
+                raise ValueError(f"{name} must be a number for the {side} wall, got None")
+            out[side] = None
+            continue
+        if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)):
+            raise ValueError(f"{name} must be a number (or a (left, right) pair), got {v!r}")
+        v = float(v)
+        if np.isnan(v) or (np.isinf(v) and not (allow_inf and v > 0)):
+            raise ValueError(f"{name} must be finite{' or +inf (rigid)' if allow_inf else ''}, "
+                             f"got {v}")
+        if positive and not v > 0:
+            raise ValueError(f"{name} must be positive (kg), got {v}")
+        if v < 0:
+            raise ValueError(f"{name} must be non-negative, got {v}")
+        out[side] = v
+    return out
+
+
+def _series(k_end, k_wall):
+    """Two springs in series (N/m); a rigid wall (inf) leaves k_end."""
+    if np.isinf(k_wall):
+        return k_end
+    total = k_end + k_wall
+    return 0.0 if total == 0 else k_end * k_wall / total
+
+
+def compliant_walls(chain, k_wall, c_wall=0.0, m_wall=None):
+    """Replace the rigid walls of a chain by springs and dashpots (section 7.3).
+
+    Parameters
+    ----------
+    chain : Chain
+        A chain from :func:`vibelib.chain`; its fixed ends get the compliant walls (a free end
+        has no wall, and the values given for it are not used).
+    k_wall : float or (float, float)
+        Wall stiffness (N/m), >= 0, one for both walls or ``(left, right)``. ``inf`` is a rigid
+        wall (only for a massless wall); 0 a wall that gives no support.
+    c_wall : float or (float, float)
+        Wall dashpot (N s/m), >= 0.
+    m_wall : float or (float, float), optional
+        Wall mass (kg), > 0; None (the default, or for one side) for a massless wall.
+
+    Returns
+    -------
+    Chain or CompliantSystem
+        Without wall masses, a chain with the same masses, the end springs in series with the
+        walls and the wall dashpots on the end masses. With wall masses, a system with one extra
+        degree of freedom per wall mass, numbered after the chain's masses. Either way it has
+        ``wall_dashpots`` (list of ``(side, index, c)``), for :func:`wall_power`.
+
+    Examples
+    --------
+    Very stiff walls are the report's rigid ones; walls of zero stiffness leave a free chain,
+    whose lowest mode is a rigid-body motion at 0 rad/s:
+
+    >>> import vibelib as vl
+    >>> s = vl.report_system()
+    >>> vl.modal_analysis(compliant_walls(s, 1e12)).omega_n.round(4)
+    array([1.4514, 2.6591, 4.2858, 5.0976, 6.4541, 7.1167])
+    >>> float(vl.modal_analysis(compliant_walls(s, 0.0)).omega_n[0])
+    0.0
+    >>> compliant_walls(s, 1000.0, 20.0, m_wall=5.0).n
+    8
+    """
+    if not isinstance(chain, Chain):
+        raise ValueError("chain must be a chain built by vibelib.chain(...) (it needs its "
+                         f"springs and end conditions), got {type(chain).__name__}")
+    fixed = [side for side in _SIDES if getattr(chain, side) == "fixed"]
+    if not fixed:
+        raise ValueError("chain has no walls: both its ends are free (left='free', "
+                         "right='free')")
+    kw = _by_side("k_wall", k_wall, allow_inf=True)
+    cw = _by_side("c_wall", c_wall)
+    mw = _by_side("m_wall", m_wall, allow_none=True, positive=True)
+    for side in fixed:
+        if mw[side] is not None and np.isinf(kw[side]):
+            raise ValueError(f"k_wall must be finite for a wall with a mass (the {side} wall "
+                             "has m_wall); a rigid wall with a mass never moves: use m_wall=None")
+    n = chain.n
+    springs = np.array(chain.springs, dtype=float)
+    dampers = (np.zeros(springs.size) if chain.dampers is None
+               else np.array(chain.dampers, dtype=float))
+    end_elem = {"left": 0, "right": springs.size - 1}
+    end_mass = {"left": 0, "right": n - 1}
+
+    if all(mw[side] is None for side in fixed):
+        for side in fixed:
+            j = end_elem[side]
+            springs[j] = _series(springs[j], kw[side])
+            dampers[j] += cw[side]
+        out = _make_chain(chain.masses, springs,
+                    None if chain.dampers is None and not np.any(dampers) else dampers,
+                    chain.left, chain.right)
+        out.wall_dofs = {}
+        out.wall_dashpots = [(side, end_mass[side], cw[side]) for side in fixed]
+    else:
+        walls = [side for side in fixed if mw[side] is not None]
+        N = n + len(walls)
+        M = np.zeros((N, N))
+        M[:n, :n] = chain.M
+        K = np.zeros((N, N))
+        K[:n, :n] = chain.K
+        C = np.zeros((N, N))
+        C[:n, :n] = chain.C
+        dofs, dashpots = {}, []
+        for side in fixed:
+            e, j = end_mass[side], end_elem[side]
+            if mw[side] is None:                  # massless wall on this side
+                K[e, e] += _series(springs[j], kw[side]) - springs[j]
+                C[e, e] += cw[side]
+                dashpots.append((side, e, cw[side]))
+                continue
+            w = n + walls.index(side)
+            dofs[side] = w
+            M[w, w] = mw[side]
+            # The end spring and damper now join the end mass to the wall mass.
+            for A, elem, ground in ((K, springs[j], kw[side]), (C, dampers[j], cw[side])):
+                A[e, w] = A[w, e] = -elem
+                A[w, w] = elem + ground
+            dashpots.append((side, w, cw[side]))
+        out = CompliantSystem(M, K, C)
+        out.chain = chain
+        out.n_chain = n
+        out.wall_dofs = dofs
+        out.wall_dashpots = dashpots
+    out.k_wall, out.c_wall, out.m_wall = kw, cw, mw
+    return out
+
+
+def matched_dashpot(k, m):
+    """The dashpot (N s/m) that absorbs long waves at the end of a uniform chain: ``sqrt(k m)``.
+
+    A wave ``x_j = A exp(i(omega t - q j))`` travelling along masses m joined by springs k pulls
+    the mass where the chain is cut with ``k (1 - e^{-iq}) x``, which for long waves (q small,
+    ``omega = q sqrt(k/m)``) is ``sqrt(k m) x'``: a dashpot of that size on the end mass, with no
+    end spring, does what the missing rest of the chain would do, so nothing is reflected.
+
+    >>> matched_dashpot(100.0, 1.0)
+    10.0
+    """
+    k = _checks.real_number("k", k, minimum=0.0, strict=True)
+    m = _checks.real_number("m", m, minimum=0.0, strict=True)
+    return float(np.sqrt(k * m))
+
+
+def reflection_coefficient(c, k, m):
+    """Long-wave amplitude reflection coefficient of a dashpot c at the end of a uniform chain.
+
+    ``R = (Z - c) / (Z + c)`` with ``Z = sqrt(k m)`` (dimensionless): +1 for no dashpot (a free
+    end), 0 when matched, -1 for an infinitely stiff dashpot (a wall). The reflected share of the
+    energy is ``R^2``.
+
+    >>> reflection_coefficient(10.0, 100.0, 1.0), reflection_coefficient(0.0, 100.0, 1.0)
+    (0.0, 1.0)
+    """
+    c = _checks.real_number("c", c, minimum=0.0)
+    Z = matched_dashpot(k, m)
+    return float((Z - c) / (Z + c))
+
+
+def wall_frequencies(chain, k_walls, m_wall=None):
+    """Undamped natural frequencies (rad/s) for each wall stiffness in ``k_walls``.
+
+    Returns
+    -------
+    ndarray, shape (len(k_walls), n)
+        Row i: the ascending frequencies with both walls of stiffness ``k_walls[i]`` (N/m).
+
+    >>> import vibelib as vl
+    >>> wall_frequencies(vl.report_system(), [0.0])[0, :2].round(4)
+    array([0.    , 1.7189])
+    """
+    k_walls = _checks.finite_array("k_walls", k_walls, ndim=1)
+    if np.any(k_walls < 0):
+        raise ValueError("k_walls must be non-negative (N/m)")
+    return np.array([modal_analysis(compliant_walls(chain, float(k), 0.0, m_wall)).omega_n
+                     for k in k_walls])
+
+
+# --------------------------------------------------------------------------------------------
+# Energy
+# --------------------------------------------------------------------------------------------
+
+def _check_response(system, r):
+    if not isinstance(system, System):
+        raise ValueError("system must be a vibelib System")
+    x, v = np.asarray(getattr(r, "x", None)), np.asarray(getattr(r, "v", None))
+    if x.ndim != 2 or x.shape[0] != system.n or v.shape != x.shape:
+        raise ValueError(f"r must be a response of this system (x and v of shape ({system.n}, nt))")
+    return x, v
+
+
+def mechanical_energy(system, r):
+    """Kinetic plus potential energy ``v^T M v / 2 + x^T K x / 2`` (J) at every time of r."""
+    x, v = _check_response(system, r)
+    return 0.5 * np.einsum("it,ij,jt->t", v, system.M, v) + \
+        0.5 * np.einsum("it,ij,jt->t", x, system.K, x)
+
+
+def damping_power(system, r):
+    """Power taken out by all the dampers, ``v^T C v`` (W), at every time of r.
+
+    With no load, ``dE/dt = -v^T C v``: the energy falls at exactly this rate.
+    """
+    x, v = _check_response(system, r)
+    return np.einsum("it,ij,jt->t", v, system.C, v)
+
+
+def wall_power(system, r):
+    """Power (W) dissipated in each wall dashpot, ``c_wall v^2``, as a dict side -> (nt,) array.
+
+    ``system`` must come from :func:`compliant_walls`; v is the velocity of the wall mass, or of
+    the end mass for a massless wall.
+    """
+    if not hasattr(system, "wall_dashpots"):
+        raise ValueError("system must come from compliant_walls(...) (it knows where the wall "
+                         "dashpots are)")
+    _, v = _check_response(system, r)
+    return {side: c * v[i] ** 2 for side, i, c in system.wall_dashpots}
+
+
+def energy_decay_time(system, x0, v0=None, fraction=0.01, t_max=100.0, nt=4001):
+    """Time (s) for the energy of a free vibration to fall to ``fraction`` of its start value.
+
+    Parameters
+    ----------
+    system : System
+    x0, v0 : array_like
+        Initial displacements (m) and velocities (m/s).
+    fraction : float
+        In (0, 1).
+    t_max : float
+        Longest time looked at (s); ``inf`` is returned when the energy is still above
+        ``fraction`` of its start value then.
+    nt : int
+        Samples on ``[0, t_max]``; the result is interpolated between them (in log energy).
+    """
+    fraction = _checks.real_number("fraction", fraction, minimum=0.0, strict=True)
+    if not fraction < 1:
+        raise ValueError(f"fraction must be below 1, got {fraction}")
+    t_max = _checks.real_number("t_max", t_max, minimum=0.0, strict=True)
+    if isinstance(nt, bool) or not isinstance(nt, (int, np.integer)) or nt < 2:
+        raise ValueError(f"nt must be a whole number >= 2, got {nt!r}")
+    t = np.linspace(0.0, t_max, int(nt))
+    r = response(system, None, t, x0=x0, v0=v0)
+    E = mechanical_energy(system, r)
+    if not E[0] > 0:
+        raise ValueError("x0 and v0 must give the system some energy")
+    below = np.flatnonzero(E <= fraction * E[0])
+    if below.size == 0:
+        return np.inf
+    i = below[0]
+    if i == 0:
+        return 0.0
+    la, lb, lf = np.log(E[i - 1]), np.log(max(E[i], 1e-300)), np.log(fraction * E[0])
+    return float(t[i - 1] + (t[i] - t[i - 1]) * (la - lf) / (la - lb))
+
+
+def dashpot_decay_times(chain, c_values, x0, side="right", k_wall=0.0, fraction=0.01,
+                        t_max=100.0, nt=4001):
+    """Energy decay time (s) of a chain's free vibration for each wall dashpot in ``c_values``.
+
+    The wall on ``side`` gets stiffness ``k_wall`` (default 0: the end spring is taken away, so
+    the end mass hangs on the dashpot alone) and dashpot c; the other wall stays rigid and
+    undamped. See :func:`energy_decay_time` and :func:`matched_dashpot`.
+    """
+    _checks.choice("side", side, _SIDES)
+    c_values = _checks.finite_array("c_values", c_values, ndim=1)
+    if np.any(c_values < 0):
+        raise ValueError("c_values must be non-negative (N s/m)")
+    other = "left" if side == "right" else "right"
+    out = []
+    for c in c_values:
+        kw = {side: float(k_wall), other: np.inf}
+        cw = {side: float(c), other: 0.0}
+        s = compliant_walls(chain, (kw["left"], kw["right"]), (cw["left"], cw["right"]))
+        out.append(energy_decay_time(s, x0, fraction=fraction, t_max=t_max, nt=nt))
+    return np.array(out)
+
+
+# --------------------------------------------------------------------------------------------
+# Non-proportional damping
+# --------------------------------------------------------------------------------------------
+
+def proportional_approximation(system):
+    """The same system with only the diagonal of the modal damping ``S^T C S`` kept.
+
+    ``C_p = M S diag(S^T C S) S^T M`` (so that ``S^T C_p S`` is that diagonal, S the
+    mass-normalised undamped shapes of section 4): the usual engineering shortcut when damping
+    is not proportional. Each mode keeps ``zeta_i = (S^T C S)_ii / (2 omega_i)``; the coupling
+    between modes through the damping is dropped.
+
+    >>> import vibelib as vl
+    >>> s = vl.chain(vl.report_system().masses, vl.report_system().springs, dampers=[5.0] * 7)
+    >>> vl.is_proportional(s), vl.is_proportional(proportional_approximation(s))
+    (False, True)
+    """
+    if not isinstance(system, System):
+        raise ValueError("system must be a vibelib System")
+    S = modal_analysis(System(system.M, system.K)).shapes
+    d = np.einsum("ij,ik,kj->j", S, system.C, S)
+    MS = system.M @ S
+    return System(system.M, system.K, (MS * d) @ MS.T)
+
+
+# --------------------------------------------------------------------------------------------
+# Figures
+# --------------------------------------------------------------------------------------------
+
+def plot_wall_frequencies(chain, k_walls, ax=None):
+    """Natural frequencies against wall stiffness (log axis), with both limits marked.
+
+    Fixed-wall frequencies (``k_wall -> inf``, the report's Table 2) are marked at the right edge,
+    free-end ones (``k_wall = 0``, with the rigid-body mode at 0 rad/s) at the left edge.
+
+    Returns
+    -------
+    fig, ax
+    """
+    from . import plotting
+    k_walls = _checks.finite_array("k_walls", k_walls, ndim=1)
+    if np.any(k_walls <= 0):
+        raise ValueError("k_walls must be positive (N/m) on the log axis; k_wall = 0 is marked "
+                         "at the left edge")
+    k_walls = np.sort(k_walls)
+    W = wall_frequencies(chain, k_walls)
+    w_free = wall_frequencies(chain, [0.0])[0]
+    w_fixed = modal_analysis(System(chain.M, chain.K)).omega_n
+    if ax is None:
+        fig, ax = plotting.new_figure(figsize=(8, 4.5))
+    else:
+        fig = ax.figure
+    for i in range(W.shape[1]):
+        st = plotting.style(i)
+        ax.semilogx(k_walls, W[:, i], color=st["color"], linestyle=st["linestyle"],
+                    label=f"mode {i + 1}")
+    ax.plot(np.full(w_free.size, k_walls[0]), w_free, linestyle="none", marker="o",
+            color="black", mfc="white", ms=7, label="free ends (k_wall = 0)", clip_on=False)
+    ax.plot(np.full(w_fixed.size, k_walls[-1]), w_fixed, linestyle="none", marker="s",
+            color="black", ms=6, label="rigid walls", clip_on=False)
+    ax.set_xlim(k_walls[0], k_walls[-1])
+    ax.set_xlabel("wall stiffness k_wall (N/m)")
+    ax.set_ylabel("natural frequency $\\omega_n$ (rad/s)")
+    plotting._legend_outside(ax)
+    return fig, ax
+
+
+def plot_wall_energy(system, r, axes=None):
+    """Energy in the system (J) and power into each wall dashpot (W) against time.
+
+    Returns
+    -------
+    fig, axes
+    """
+    from . import plotting
+    E = mechanical_energy(system, r)
+    P = wall_power(system, r)
+    if axes is None:
+        fig, axes = plotting.new_figure(2, 1, figsize=(8, 5.5), sharex=True)
+    else:
+        fig = axes[0].figure
+    st = plotting.style(0)
+    axes[0].plot(r.t, E, color=st["color"], linestyle=st["linestyle"], label="energy E(t)")
+    axes[0].set_ylabel("energy (J)")
+    for i, (side, p) in enumerate(P.items()):
+        st = plotting.style(i + 1)
+        axes[1].plot(r.t, p, color=st["color"], linestyle=st["linestyle"],
+                     label=f"{side} wall dashpot")
+    axes[1].set_ylabel("power dissipated (W)")
+    axes[1].set_xlabel(plotting.TIME_LABEL)
+    axes[1].set_xlim(r.t[0], r.t[-1])
+    for ax in axes:
+        plotting._legend_outside(ax)
+    return fig, axes
+
+
+def plot_decay_times(c_values, times, matched=None, ax=None):
+    """Energy decay time against wall dashpot (log axis), the matched value marked.
+
+    Returns
+    -------
+    fig, ax
+    """
+    from . import plotting
+    c_values = _checks.finite_array("c_values", c_values, ndim=1)
+    times = np.asarray(times, dtype=float)
+    if ax is None:
+        fig, ax = plotting.new_figure(figsize=(8, 4))
+    else:
+        fig = ax.figure
+    st = plotting.style(0)
+    ax.semilogx(c_values, times, color=st["color"], linestyle=st["linestyle"],
+                marker=st["marker"], ms=4, label="time to lose 99 % of the energy")
+    if matched is not None:
+        st = plotting.style(1)
+        ax.axvline(matched, color=st["color"], linestyle=st["linestyle"],
+                   label=f"matched c = sqrt(k m) = {matched:g} N s/m")
+    ax.set_xlabel("wall dashpot c_wall (N s/m)")
+    ax.set_ylabel("decay time (s)")
+    plotting._legend_outside(ax)
+    return fig, ax
+
+
+def plot_proportional_comparison(system, force, t, mass=1, show=1, ax=None):
+    """Response of mass ``show`` with the full damping and with its proportional approximation.
+
+    ``force`` acts on ``mass`` (both 1-based). Returns fig, ax and the two responses
+    ``(exact, approximate)`` of :func:`vibelib.response`.
+    """
+    from . import plotting
+    if isinstance(show, bool) or not isinstance(show, (int, np.integer)) or \
+            not 1 <= show <= getattr(system, "n", 0):
+        raise ValueError(f"show must be the number (1-based) of the mass to plot, got {show!r}")
+    exact = response(system, force, t, mass=mass)
+    approx = response(proportional_approximation(system), force, t, mass=mass)
+    if ax is None:
+        fig, ax = plotting.new_figure(figsize=(8, 4))
+    else:
+        fig = ax.figure
+    X = np.vstack([exact.of(show), approx.of(show)])
+    plotting.plot_time_response(ax, exact.t, X,
+                                labels=[f"x{show}, discrete dampers (complex modes)",
+                                        f"x{show}, diagonal of S^T C S only"])
+    return fig, ax, (exact, approx)

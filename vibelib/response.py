@@ -278,8 +278,7 @@ class _FirstOrderModes:
     def __init__(self, system, m):
         n = system.n
         Minv = np.linalg.inv(system.M)
-        A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ system.K, -Minv @ system.C]])
-        lam, X = np.linalg.eig(A)
+        lam, X = m._state   # the state-space eigenproblem the modal analysis solved
         if np.linalg.cond(X) > 1e10:
             raise ValueError("system has (nearly) repeated complex modes, so modal superposition "
                              "is ill-conditioned; use method='lsim' or 'ode'")

@@ -1,0 +1,408 @@
+"""Notebook 04_pulse_responses: its numbers, its widgets and its exercises.
+
+The numbers the notebook shows are checked against references computed here without vibelib
+(closed forms, scipy.signal.lsim, scipy.integrate.solve_ivp, the modes of scipy.linalg.eigh);
+the widgets are driven by setting their sliders, with the Agg backend.
+"""
+
+import json
+import pathlib
+import re
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+import scipy.integrate  # noqa: E402
+import scipy.linalg  # noqa: E402
+import scipy.optimize  # noqa: E402
+import scipy.signal  # noqa: E402
+
+import vibelib as vl  # noqa: E402
+from vibelib import shock  # noqa: E402
+from vibelib.exercises import ex04_pulses as ex  # noqa: E402
+from vibelib.widgets import pulses  # noqa: E402
+
+NOTEBOOK = pathlib.Path(__file__).resolve().parent.parent / "notebooks" / "04_pulse_responses.ipynb"
+MASSES = np.array([10.0, 20.0, 30.0, 20.0, 40.0, 60.0])
+SPRINGS = np.array([200.0, 200.0, 300.0, 300.0, 300.0, 400.0, 400.0])
+
+
+@pytest.fixture(autouse=True)
+def _close():
+    yield
+    plt.close("all")
+
+
+@pytest.fixture(scope="module")
+def notebook():
+    return json.loads(NOTEBOOK.read_text())
+
+
+def outputs_text(nb):
+    """Every code cell's source and the text of its outputs, in order."""
+    out = []
+    for cell in nb["cells"]:
+        if cell["cell_type"] != "code":
+            continue
+        text = []
+        for o in cell.get("outputs", []):
+            if "text" in o:
+                text.append("".join(o["text"]))
+            data = o.get("data", {})
+            if "text/plain" in data:
+                text.append("".join(data["text/plain"]))
+        out.append(("".join(cell["source"]), "\n".join(text)))
+    return out
+
+
+def output_of(nb, fragment):
+    hits = [text for src, text in outputs_text(nb) if fragment in src]
+    assert len(hits) == 1, fragment
+    return hits[0]
+
+
+# ------------------------------------------------------------------ independent references
+def matrices(alpha=0.1, beta=0.2):
+    k = SPRINGS
+    K = np.diag(k[:-1] + k[1:]) - np.diag(k[1:-1], 1) - np.diag(k[1:-1], -1)
+    M = np.diag(MASSES)
+    return M, K, alpha * M + beta * K
+
+
+def lsim_full(u, t, pushed=1, watched=1, alpha=0.1, beta=0.2, interp=False):
+    """scipy.signal.lsim of the 12-state model: displacement of `watched` (m)."""
+    M, K, C = matrices(alpha, beta)
+    Mi = np.linalg.inv(M)
+    A = np.block([[np.zeros((6, 6)), np.eye(6)], [-Mi @ K, -Mi @ C]])
+    B = np.concatenate([np.zeros(6), Mi[:, pushed - 1]])[:, None]
+    Cout = np.zeros((1, 12))
+    Cout[0, watched - 1] = 1.0
+    _, y, _ = scipy.signal.lsim((A, B, Cout, np.zeros((1, 1))), u, t, interp=interp)
+    return y
+
+
+def step_sdof(tau, w, z):
+    wd = w * np.sqrt(1 - z * z)
+    T = np.maximum(tau, 0.0)
+    g = 1 - np.exp(-z * w * T) * (np.cos(wd * T) + z / np.sqrt(1 - z * z) * np.sin(wd * T))
+    return np.where(tau >= 0, g / w ** 2, 0.0)
+
+
+def modes():
+    M, K, _ = matrices()
+    w2, Phi = scipy.linalg.eigh(K, M)
+    w = np.sqrt(w2)
+    return w, 0.1 / (2 * w) + 0.2 * w / 2, Phi
+
+
+def rect_exact(t, start=5.0, stop=15.0):
+    """All six displacements under 1 N on mass 1 for start <= t < stop (modal closed form)."""
+    w, z, Phi = modes()
+    G = step_sdof(t[None] - start, w[:, None], z[:, None]) - \
+        step_sdof(t[None] - stop, w[:, None], z[:, None])
+    return Phi @ (Phi[0][:, None] * G)
+
+
+def impulse_exact(t):
+    w, z, Phi = modes()
+    wd = w * np.sqrt(1 - z * z)
+    H = np.exp(-z[:, None] * w[:, None] * t) * np.sin(wd[:, None] * t) / wd[:, None]
+    return Phi @ (Phi[0][:, None] * H)
+
+
+def conv_report(f, t, dt):
+    h = impulse_exact(t)
+    return np.array([np.convolve(f, h[i])[:t.size] * dt for i in range(6)])
+
+
+def sdof_peak_ode(ratio, zeta, shape):
+    w = 2 * np.pi
+    p = (lambda s: 1.0) if shape == "rectangular" else (lambda s: np.sin(np.pi * s / ratio))
+    best, y0 = 0.0, [0.0, 0.0]
+    for lo, hi, on in ((0.0, ratio, 1.0), (ratio, ratio + 2.0, 0.0)):
+        sol = scipy.integrate.solve_ivp(
+            lambda s, y: [y[1], w * w * (on * p(s) - y[0]) - 2 * zeta * w * y[1]], (lo, hi),
+            y0, events=lambda s, y: y[1], method="DOP853", rtol=1e-12, atol=1e-14)
+        if sol.y_events[0].size:
+            best = max(best, np.abs(sol.y_events[0][:, 0]).max())
+        best = max(best, abs(sol.y[0, -1]))
+        y0 = sol.y[:, -1]
+    return best
+
+
+# ------------------------------------------------------------------ the stored notebook
+def test_notebook_follows_the_suite_conventions(notebook):
+    assert notebook["metadata"]["kernelspec"]["name"] == "python3"
+    code = [c for c in notebook["cells"] if c["cell_type"] == "code"]
+    assert "".join(code[0]["source"]).startswith("%matplotlib widget")
+    assert "np.set_printoptions(precision=4, suppress=True)" in "".join(code[0]["source"])
+    for c in code:
+        src = "".join(c["source"])
+        tags = c.get("metadata", {}).get("tags", [])
+        widget = "pulses." in src
+        assert widget == ("nbval-ignore-output" in tags), src[:40]
+        assert c["execution_count"] is not None and not src.rstrip().endswith(";")
+        assert all(o["output_type"] != "error" for o in c["outputs"])
+        assert "widgets" not in c.get("metadata", {})
+    checks = [("".join(c["source"])) for c in code if "ex.check_" in "".join(c["source"])]
+    assert len(checks) == 3 and all("(None)" in s for s in checks)
+    assert "widgets" not in notebook["metadata"]                  # nbstripout removed the state
+    md = " ".join("".join(c["source"]) for c in notebook["cells"] if c["cell_type"] == "markdown")
+    assert "07_checking_the_report" in md and "not a half-sine" in md
+
+
+def test_force_2_sign_changes_and_final_value(notebook):
+    g = lambda s: s * np.sin(s) + 0.1                          # noqa: E731
+    roots = [scipy.optimize.brentq(g, 3.0, 3.3), scipy.optimize.brentq(g, 6.0, 6.28)]
+    last = 8.1 * np.sin(8.1) + 0.1
+    text = output_of(notebook, "sign_changes")
+    assert text == f"(array([{roots[0]:.2f}, {roots[1]:.2f}]), {last:.2f})"
+
+
+def test_impulse_velocities_and_modal_weights(notebook):
+    assert output_of(notebook, "h.v[:, 0]") == "array([0.1, 0. , 0. , 0. , 0. , 0. ])"
+    w, z, Phi = modes()
+    weights = Phi[0] ** 2                                      # 1/kg, eigh's mass-normalised
+    text = output_of(notebook, "modes.shapes[0] ** 2")
+    shown = [float(v) for v in re.findall(r"\d\.\d+", text.split("]")[0])]
+    np.testing.assert_allclose(shown, weights, atol=6e-5)
+    assert weights.sum() == pytest.approx(1 / MASSES[0], rel=1e-12)
+    assert re.search(r"0\.1000000000000\d*\)$", text) or text.endswith("0.1)")
+
+
+def test_error_table_against_independent_convolution(notebook):
+    t = np.arange(501) * 0.1
+    f = np.where((t >= 5.0 - 1e-9) & (t < 15.0 - 1e-9), 1.0, 0.0)
+    err = np.abs(conv_report(f, t, 0.1) - rect_exact(t)).max(axis=1)
+    text = output_of(notebook, "comparison.table()")
+    rows = {tuple(line.split()[:2]): line.split()[2:] for line in text.splitlines()[2:]}
+    np.testing.assert_allclose([float(v) for v in rows[("Force_1.m", "convolution")]], err,
+                               rtol=6e-3)
+    assert rows[("Force_1.m", "lsim")] == ["<", "1e-12"] * 6
+    assert rows[("Force_2.m", "lsim")] == ["<", "1e-12"] * 6
+    # the half-sine sampled and held linearly: lsim's error is second order but not zero
+    hs_lsim = [float(v) for v in rows[("half-sine", "lsim")]]
+    assert all(1e-7 < v < 1e-5 for v in hs_lsim)
+
+
+def test_one_mode_numbers(notebook):
+    t = np.arange(501) * 0.1
+    u = np.where((t >= 5.0 - 1e-9) & (t < 15.0 - 1e-9), 1.0, 0.0)
+    full = np.abs(lsim_full(u, t)).max()
+    w = np.sqrt(50.6474)
+    z = 10.2295 / (2 * w)
+    one = np.abs(0.1 * (step_sdof(t - 5, w, z) - step_sdof(t - 15, w, z))).max()
+    text = output_of(notebook, "one.peak_full")
+    assert f"full system:    {1e3 * full:.4f} mm" in text
+    assert f"one-mode model: {1e3 * one:.4f} mm" in text
+    assert f"ratio full / one-mode:        {full / one:.3f}" in text
+    assert 2.15 < full / one < 2.25
+
+
+def test_convolution_errors_shown(notebook):
+    dts = np.array([0.2, 0.1, 0.05, 0.025, 0.0125])
+    rect = []
+    for dt in dts:
+        t = np.arange(int(round(50 / dt)) + 1) * dt
+        f = np.where((t >= 5.0 - 1e-9) & (t < 15.0 - 1e-9), 1.0, 0.0)
+        rect.append(np.abs(conv_report(f, t, dt) - rect_exact(t)).max())
+    rect = np.array(rect)
+    text = output_of(notebook, "shock.observed_order(dts, e)")
+    lines = text.splitlines()
+    shown = [float(v) for v in lines[0].split(":")[1].split()]
+    np.testing.assert_allclose(shown, rect, rtol=2e-3)
+    orders = np.log(rect[:-1] / rect[1:]) / np.log(2)
+    np.testing.assert_allclose([float(v) for v in lines[1].split(":")[1].split()], orders,
+                               atol=0.006)
+    np.testing.assert_allclose(orders, 1.0, atol=0.01)
+    half = [float(v) for v in lines[3].split(":")[1].split()]
+    assert all(abs(p - 2.0) < 0.03 for p in half)
+
+
+def test_half_sine_convolution_error_against_ode():
+    system = vl.rayleigh(vl.report_system(), 0.1, 0.2)
+    got = shock.convolution_errors(system, vl.half_sine_pulse(1.0, 5.0, 2.0), [0.2, 0.1])
+    M, K, C = matrices()
+    Mi = np.linalg.inv(M)
+    A = np.block([[np.zeros((6, 6)), np.eye(6)], [-Mi @ K, -Mi @ C]])
+    b = np.concatenate([np.zeros(6), Mi[:, 0]])
+    for dt, e in zip([0.2, 0.1], got):
+        t = np.arange(int(round(50 / dt)) + 1) * dt
+        f = np.where((t >= 5) & (t < 7), np.sin(np.pi * (t - 5) / 2), 0.0)
+        x = np.zeros((6, t.size))
+        y = np.zeros(12)
+        for lo, hi, on in ((0, 5, 0), (5, 7, 1), (7, 50, 0)):
+            te = t[(t >= lo) & (t <= hi)]
+            sol = scipy.integrate.solve_ivp(
+                lambda s, z: A @ z + b * on * np.sin(np.pi * (s - 5) / 2), (lo, hi), y,
+                method="DOP853", rtol=1e-12, atol=1e-15, t_eval=te)
+            x[:, (t >= lo) & (t <= hi)] = sol.y[:6]
+            y = sol.y[:, -1]
+        assert e == pytest.approx(np.abs(conv_report(f, t, dt) - x).max(), rel=1e-6)
+
+
+def test_spectrum_table(notebook):
+    text = output_of(notebook, "vl.tables.Table(")
+    rows = [[float(v) for v in line.split()] for line in text.splitlines()[1:]]
+    for ratio, rect0, hs0, rect5, hs5 in rows:
+        assert rect0 == pytest.approx(2 * np.sin(np.pi * min(ratio, 0.5)), abs=6e-5)
+        assert rect5 == pytest.approx(sdof_peak_ode(ratio, 0.05, "rectangular"), abs=6e-5)
+        assert hs5 == pytest.approx(sdof_peak_ode(ratio, 0.05, "half-sine"), abs=6e-5)
+        assert hs0 == pytest.approx(sdof_peak_ode(ratio, 0.0, "half-sine"), abs=6e-5)
+    assert rows[2][2] == pytest.approx(np.pi / 2, abs=6e-5)     # t_d = T_n / 2
+    assert rows[3][2] == pytest.approx(np.sqrt(3), abs=6e-5)    # t_d = T_n
+
+
+# ------------------------------------------------------------------ the pulse widget
+def test_pulse_explorer_first_curve_is_force_1_response():
+    w = pulses.pulse_explorer()
+    t = w.t
+    assert t[0] == 0 and t[-1] == pytest.approx(50.0) and t[1] == pytest.approx(0.05)
+    u = np.where((t >= 5.0 - 1e-9) & (t < 15.0 - 1e-9), 1.0, 0.0)
+    np.testing.assert_allclose(w.response_line.get_ydata(), 1e3 * lsim_full(u, t), atol=1e-9)
+    np.testing.assert_allclose(w.force_line.get_ydata(), u, atol=0)
+    M, K, _ = matrices()
+    static = 1e3 * np.linalg.solve(K, np.eye(6)[:, 0])[0]
+    np.testing.assert_allclose(w.static_line.get_ydata(), [static, static], rtol=1e-12)
+    y = w.response_line.get_ydata()
+    k = int(np.argmax(np.abs(y)))
+    assert list(w.peak_marker.get_xdata()) == [pytest.approx(t[k])]
+    assert w.peak == pytest.approx(np.abs(y).max() / 1e3)
+    assert w.message.value == ""
+    w.close()
+
+
+def test_pulse_explorer_moves_update_in_place_and_match_lsim():
+    w = pulses.pulse_explorer()
+    lines = list(w.axes[1].lines)
+    for name, value in (("shape", "half-sine"), ("pushed", 3), ("watched", 5), ("alpha", 0.3),
+                        ("beta", 0.05), ("amplitude", 2.0), ("start", 8.0), ("duration", 3.0)):
+        w.sliders[name].value = value
+        assert w.message.value == ""
+    assert list(w.axes[1].lines) == lines                       # same artists, none added
+    # reference: scipy's lsim on a 1 ms grid (linear interpolation), sampled on the widget's t
+    fine = np.arange(50001) * 1e-3
+    u = np.where((fine >= 8.0) & (fine < 11.0), 2.0 * np.sin(np.pi * (fine - 8.0) / 3.0), 0.0)
+    y = lsim_full(u, fine, pushed=3, watched=5, alpha=0.3, beta=0.05, interp=True)
+    ref = 1e3 * y[::50]
+    np.testing.assert_allclose(w.response_line.get_ydata(), ref, atol=2e-6 * np.abs(ref).max())
+    t = w.t
+    np.testing.assert_allclose(
+        w.force_line.get_ydata(),
+        np.where((t >= 8.0) & (t < 11.0), 2.0 * np.sin(np.pi * (t - 8.0) / 3.0), 0.0),
+        atol=1e-12)
+    M, K, _ = matrices()
+    static = 2e3 * np.linalg.inv(K)[4, 2]
+    np.testing.assert_allclose(w.static_line.get_ydata(), [static, static], rtol=1e-12)
+    assert w.axes[1].get_ylabel() == "x5 (mm)" and "mass 3" in w.axes[0].get_ylabel()
+    w.close()
+
+
+def test_pulse_explorer_bad_combination_gives_message_then_recovers():
+    w = pulses.pulse_explorer()
+    w.sliders["start"].value = 40.0                             # 40 + 10 = 50 s: still inside
+    assert w.message.value == ""
+    before = w.response_line.get_ydata().copy()
+    w.sliders["duration"].value = 15.0                          # ends at 55 s
+    assert "window" in w.message.value and "55" in w.message.value
+    assert "Traceback" not in w.message.value
+    np.testing.assert_array_equal(w.response_line.get_ydata(), before)
+    w.sliders["duration"].value = 4.0                           # 40 to 44 s: valid again
+    assert w.message.value == ""
+    t = w.t
+    u = np.where((t >= 40.0 - 1e-9) & (t < 44.0 - 1e-9), 1.0, 0.0)
+    np.testing.assert_allclose(w.response_line.get_ydata(), 1e3 * lsim_full(u, t), atol=1e-9)
+    w.close()
+
+
+def test_pulse_explorer_undamped_is_allowed():
+    w = pulses.pulse_explorer()
+    w.sliders["alpha"].value = 0.0
+    w.sliders["beta"].value = 0.0
+    assert w.message.value == ""
+    t = w.t
+    u = np.where((t >= 5.0 - 1e-9) & (t < 15.0 - 1e-9), 1.0, 0.0)
+    np.testing.assert_allclose(w.response_line.get_ydata(),
+                               1e3 * lsim_full(u, t, alpha=0.0, beta=0.0), atol=1e-9)
+    w.close()
+
+
+def test_widget_builders_reject_bad_arguments():
+    with pytest.raises(ValueError, match="t_end"):
+        pulses.pulse_explorer(t_end=-1.0)
+    with pytest.raises(ValueError, match="dt"):
+        pulses.pulse_explorer(dt=20.0)
+    with pytest.raises(ValueError, match="system"):
+        pulses.pulse_explorer(system="chain")
+    with pytest.raises(ValueError, match="zeta"):
+        pulses.shock_spectrum_explorer(zeta=1.5)
+    with pytest.raises(ValueError, match="max_ratio"):
+        pulses.shock_spectrum_explorer(max_ratio=0.0)
+    with pytest.raises(ValueError, match="points"):
+        pulses.shock_spectrum_explorer(points=3)
+
+
+# ------------------------------------------------------------------ the spectrum widget
+def test_shock_spectrum_explorer_redraws_for_zeta():
+    w = pulses.shock_spectrum_explorer(zeta=0.05, points=200)
+    r = w.ratios
+    idx = [4, 30, 49, 99, 150]
+    for shape, line in w.lines.items():
+        np.testing.assert_allclose(line.get_ydata()[idx],
+                                   [sdof_peak_ode(r[i], 0.05, shape) for i in idx], atol=1e-7)
+    ref_rect = w.reference["rectangular"].get_ydata().copy()
+    np.testing.assert_allclose(ref_rect, np.where(r < 0.5, 2 * np.sin(np.pi * r), 2.0),
+                               atol=1e-12)
+    w.sliders["zeta"].value = 0.3
+    assert w.message.value == "" and "0.30" in w.ax.get_title()
+    for shape, line in w.lines.items():
+        np.testing.assert_allclose(line.get_ydata()[idx],
+                                   [sdof_peak_ode(r[i], 0.3, shape) for i in idx], atol=1e-7)
+    w.sliders["zeta"].value = 0.0
+    np.testing.assert_allclose(w.lines["rectangular"].get_ydata(), ref_rect, atol=1e-12)
+    np.testing.assert_array_equal(w.reference["rectangular"].get_ydata(), ref_rect)
+    assert len(w.ax.lines) == 4
+    with pytest.raises(ValueError, match="zeta"):
+        w.redraw(zeta=1.2)
+    w.close()
+
+
+# ------------------------------------------------------------------ the exercises
+def test_check_static_deflection():
+    M, K, _ = matrices()
+    answer = np.linalg.solve(K, [1.0, 0, 0, 0, 0, 0])[0]        # m
+    assert ex.check_static_deflection(answer)
+    assert ex.check_static_deflection(answer * (1 + 5e-4))
+    for bad in (1 / 200.0, 1 / 400.0, 0.1 / 50.6474, 1e3 * answer, 2 * answer, 0.0, 1.0):
+        fb = ex.check_static_deflection(bad)
+        assert not fb
+        for digits in ("0.004", "4e-3", "4e-03", "0.0040"):
+            assert digits not in fb.reason
+    assert "None" in ex.check_static_deflection(None).reason
+    assert not ex.check_static_deflection("four")
+    assert not ex.check_static_deflection(np.nan)
+
+
+def test_check_short_pulse_peak():
+    answer = 2 * np.sin(np.pi / 5)
+    assert ex.check_short_pulse_peak(answer)
+    assert ex.check_short_pulse_peak(round(answer, 3))
+    for bad in (2.0, 1 - np.cos(2 * np.pi / 5), 2 * np.sin(2 * np.pi / 5), 2 * np.sin(0.2),
+                0.5, 1.5, answer / 2):
+        fb = ex.check_short_pulse_peak(bad)
+        assert not fb
+        assert "1.17" not in fb.reason and "1.18" not in fb.reason
+    assert not ex.check_short_pulse_peak(None) and not ex.check_short_pulse_peak(True)
+
+
+def test_check_impulse():
+    answer = 1.0 * (15.0 - 5.0)                                 # N s
+    assert ex.check_impulse(answer) and ex.check_impulse(10)
+    for bad in (1.0, 100.0, 5.0, 20.0, 15.0, 9.0):
+        fb = ex.check_impulse(bad)
+        assert not fb and "10" not in fb.reason
+    assert not ex.check_impulse(None) and "N s" in ex.check_impulse(None).reason

@@ -290,3 +290,13 @@ def test_bad_input(report):
         vl.sampled([0, 1, 2], [1, 2])
     with pytest.raises(ValueError, match="hold"):
         vl.sampled([0, 1], [1, 2], hold="cubic")
+    with pytest.raises(ValueError, match="hold is 'zero' but the sampled force is held 'linear'"):
+        vl.response(report, vl.report_force_1(), T_REPORT, method="lsim", hold="zero")
+
+
+def test_sampled_force_uses_its_own_hold_in_every_method(report):
+    f = vl.report_force_1("zero")
+    exact = vl.response(report, vl.rectangular_pulse(1.0, 5.0, 15.0), T_REPORT)
+    for method in ("modal", "lsim"):
+        np.testing.assert_allclose(vl.response(report, f, T_REPORT, method=method).x, exact.x,
+                                   atol=1e-12)

@@ -112,7 +112,7 @@ def _initial(name, value, n):
 
 
 def response(system, force=None, t=None, mass=1, method="modal", x0=None, v0=None,
-             hold="linear"):
+             hold=None):
     """Response of ``system`` to ``force`` on ``mass``, and/or free vibration from x0, v0.
 
     Parameters
@@ -128,8 +128,10 @@ def response(system, force=None, t=None, mass=1, method="modal", x0=None, v0=Non
     method : {"modal", "lsim", "convolution", "ode"}
     x0, v0 : array_like, optional
         Initial displacements (m) and velocities (m/s) at ``t[0]``.
-    hold : {"linear", "zero"}
-        How "lsim" and "convolution" hold a continuous force between samples of ``t``.
+    hold : {"linear", "zero"}, optional
+        How "lsim" and "convolution" hold the force between samples of ``t``. A sampled force
+        (:func:`vibelib.sampled`) carries its own hold, which is used by every method; giving a
+        different one here is an error. Otherwise "linear" (as MATLAB/Octave ``lsim``).
 
     Returns
     -------
@@ -149,16 +151,32 @@ def response(system, force=None, t=None, mass=1, method="modal", x0=None, v0=Non
     if not isinstance(system, System):
         raise ValueError("system must be a vibelib System (vl.chain or vl.System)")
     _checks.choice("method", method, METHODS)
-    _checks.choice("hold", hold, ("linear", "zero"))
+    if hold is not None:
+        _checks.choice("hold", hold, ("linear", "zero"))
     if t is None:
         raise ValueError("t must be given: the output times (s)")
     t = _checks.time_vector(t)
     loads = _loads(system, force, mass)
+    hold = _resolve_hold(loads, hold)
     x0 = _initial("x0", x0, system.n)
     v0 = _initial("v0", v0, system.n)
     solver = {"modal": _modal, "lsim": _lsim, "convolution": _convolution, "ode": _ode}[method]
     x, v = solver(system, loads, t, x0, v0, hold)
     return Response(t, x, v, method, system)
+
+
+def _resolve_hold(loads, hold):
+    """The hold every method uses: the samples' own, else the one asked for, else linear."""
+    own = {smp.hold for _, f in loads for smp in f.samples}
+    if len(own) > 1:
+        raise ValueError("force mixes sampled forces held 'linear' and 'zero'; use one hold")
+    if own:
+        (own,) = own
+        if hold is not None and hold != own:
+            raise ValueError(f"hold is {hold!r} but the sampled force is held {own!r}; build it "
+                             f"with vl.sampled(..., hold={hold!r}) instead")
+        return own
+    return hold or "linear"
 
 
 # --------------------------------------------------------------------------- modal (exact)

@@ -256,7 +256,7 @@ class OneModeComparison:
         return self.peak_full / self.peak_one_mode
 
 
-def compare_one_mode(system, one_mode, force, t, mass=1, hold="linear"):
+def compare_one_mode(system, one_mode, force, t, mass=1, hold=None):
     """The peak of ``mass`` in ``system`` against a single-degree-of-freedom model of it.
 
     Section 5.1 models mass 1 by ``tf(0.1, [1 10.2295 50.6474])``

@@ -72,3 +72,17 @@ def test_rayleigh_zeta_formula():
     assert np.isinf(vl.rayleigh_zeta(0.0, 0.1, 0.2))
     with pytest.raises(ValueError, match="omega must be non-negative"):
         vl.rayleigh_zeta(-1.0, 0.1, 0.2)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_banded_commutation_test_agrees_with_dense_products(seed):
+    rng = np.random.default_rng(seed)
+    n = 3 + seed
+    masses, springs = rng.uniform(1, 5, n), rng.uniform(50, 300, n + 1)
+    for dampers in (0.03 * springs, rng.uniform(0, 3, n + 1)):
+        s = vl.chain(masses, springs, dampers=dampers)
+        Minv = np.diag(1 / masses)
+        dense = np.abs(s.C @ Minv @ s.K - s.K @ Minv @ s.C).max() <= 1e-9 * \
+            np.abs(s.K).max() * np.abs(s.C).max() / masses.min()
+        assert vl.is_proportional(s) == dense
+        assert vl.modal_analysis(s).proportional == dense

@@ -10,7 +10,6 @@ import functools
 
 import numpy as np
 import scipy.linalg
-import scipy.sparse
 
 from .systems import System
 
@@ -249,13 +248,18 @@ class ModalAnalysis:
 
 
 def _commutes_banded(system):
-    m, kd, ko, cd, co = system._banded
-    K = scipy.sparse.diags([ko, kd, ko], [-1, 0, 1])
-    C = scipy.sparse.diags([co, cd, co], [-1, 0, 1])
-    Mi = scipy.sparse.diags(1.0 / m)
-    D = (C @ Mi @ K - K @ Mi @ C).tocsr()
-    ref = np.abs(kd).max() * np.abs(cd).max() / m.min()
-    return bool(np.abs(D.data).max(initial=0.0) <= PROPORTIONAL_RTOL * max(ref, 1e-300))
+    """Caughey's test ``C M^-1 K = K M^-1 C`` on the bands of a chain, in O(n).
+
+    The commutator is antisymmetric and pentadiagonal, so its two upper bands say it all.
+    """
+    m, k0, k1, c0, c1 = system._banded
+    d = 1.0 / m
+    band1 = (c0[:-1] * d[:-1] * k1 + c1 * d[1:] * k0[1:]
+             - k0[:-1] * d[:-1] * c1 - k1 * d[1:] * c0[1:])
+    band2 = c1[:-1] * d[1:-1] * k1[1:] - k1[:-1] * d[1:-1] * c1[1:]
+    worst = max(np.abs(band1).max(initial=0.0), np.abs(band2).max(initial=0.0))
+    ref = np.abs(k0).max() * np.abs(c0).max() * d.max()
+    return bool(worst <= PROPORTIONAL_RTOL * max(ref, 1e-300))
 
 
 def is_proportional(system):

@@ -1,0 +1,377 @@
+"""Tests of vibelib.frequency against independent references.
+
+References: the modal sum of the receptance built here from scipy's eigh, single-degree-of-freedom
+closed forms typed in by hand, scipy.integrate.solve_ivp, scipy.signal.lsim and scipy.optimize.
+"""
+
+import numpy as np
+import pytest
+import scipy.integrate
+import scipy.linalg
+import scipy.optimize
+import scipy.signal
+
+import vibelib as vl
+from vibelib import frequency as fr
+
+MASSES = [10.0, 20.0, 30.0, 20.0, 40.0, 60.0]                       # kg, report Figure 1
+SPRINGS = [200.0, 200.0, 300.0, 300.0, 300.0, 400.0, 400.0]         # N/m
+
+
+def report_matrices(fraction=1.0):
+    """M, K, C of the report's chain with C = fraction (0.1 M + 0.2 K), assembled by hand."""
+    k = np.array(SPRINGS)
+    K = np.diag(k[:-1] + k[1:]) - np.diag(k[1:-1], 1) - np.diag(k[1:-1], -1)
+    M = np.diag(MASSES)
+    return M, K, fraction * (0.1 * M + 0.2 * K)
+
+
+def report(fraction=1.0):
+    return vl.System(*report_matrices(fraction))
+
+
+def modal_reference(M, K, C):
+    """omega_r (rad/s), zeta_r and mass-normalised shapes from scipy (classical damping)."""
+    w2, S = scipy.linalg.eigh(K, M)
+    omega = np.sqrt(w2)
+    zeta = np.diag(S.T @ C @ S) / (2 * omega)
+    return omega, zeta, S
+
+
+def modal_sum(M, K, C, w):
+    """H_jk(w) = sum_r S_jr S_kr / (omega_r^2 - w^2 + 2 i zeta_r omega_r w), shape (n, n, nw)."""
+    omega, zeta, S = modal_reference(M, K, C)
+    den = omega[:, None] ** 2 - w[None, :] ** 2 + 2j * (zeta * omega)[:, None] * w[None, :]
+    return np.einsum("jr,kr,rw->jkw", S, S, 1.0 / den)
+
+
+def ode_sdof(wn, zeta, a, w, t):
+    def rhs(tt, y):
+        return [y[1], np.exp(-a * tt) * np.sin(w * tt) - 2 * zeta * wn * y[1] - wn ** 2 * y[0]]
+    sol = scipy.integrate.solve_ivp(rhs, (0.0, t[-1]), [0.0, 0.0], t_eval=t, method="DOP853",
+                                    rtol=1e-12, atol=1e-16)
+    assert sol.success
+    return sol.y[0]
+
+
+def lsim_reference(M, K, C, b, w, t, a=1.0):
+    """x(t) from scipy.signal.lsim (linear hold) for F = e^{-at} sin(wt) on b."""
+    n = M.shape[0]
+    Minv = np.linalg.inv(M)
+    A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ K, -Minv @ C]])
+    B = np.concatenate([np.zeros(n), Minv @ b])[:, None]
+    sys = scipy.signal.StateSpace(A, B, np.hstack([np.eye(n), np.zeros((n, n))]),
+                                  np.zeros((n, 1)))
+    _, y, _ = scipy.signal.lsim(sys, np.exp(-a * t) * np.sin(w * t), t)
+    return y.T
+
+
+# ------------------------------------------------------------------------------ receptance
+
+def test_receptance_equals_modal_sum_for_every_driven_mass():
+    M, K, C = report_matrices()
+    w = np.linspace(0.0, 20.0, 301)
+    H_ref = modal_sum(M, K, C, w)
+    s = vl.System(M, K, C)
+    for k in range(6):
+        H = fr.receptance(s, w, mass=k + 1)
+        assert H.shape == (6, w.size) and np.iscomplexobj(H)
+        np.testing.assert_allclose(H, H_ref[:, k, :], rtol=1e-10, atol=1e-14)
+
+
+def test_receptance_of_one_mass_is_the_sdof_closed_form():
+    m, c, k = 2.0, 4.0, 50.0
+    w = np.array([0.0, 1.0, 5.0, 7.5, 30.0])
+    H = fr.receptance(vl.System([[m]], [[k]], [[c]]), w)
+    np.testing.assert_allclose(H[0], 1.0 / (k - m * w ** 2 + 1j * c * w), rtol=1e-13)
+    assert H[0, 2] == pytest.approx(-0.05j)               # 1 / (i c w) at w = sqrt(k/m)
+
+
+def test_receptance_two_masses_by_hand_and_load_all():
+    # Masses 1 kg, springs 1 N/m wall-m1-m2-wall, undamped:
+    # H11 = (2 - w^2) / ((2 - w^2)^2 - 1), H21 = 1 / ((2 - w^2)^2 - 1).
+    s = vl.chain([1.0, 1.0], [1.0, 1.0, 1.0])
+    w = np.array([0.3, 0.5, 1.2, 2.0])
+    d = (2 - w ** 2) ** 2 - 1
+    H = fr.receptance(s, w, mass=1)
+    np.testing.assert_allclose(H[0].real, (2 - w ** 2) / d, rtol=1e-12)
+    np.testing.assert_allclose(H[1].real, 1.0 / d, rtol=1e-12)
+    np.testing.assert_allclose(H.imag, 0.0, atol=1e-15)
+    # "all": the same force on both masses, b = [1, 1]: X = (H11 + H12) = 1 / (1 - w^2).
+    both = fr.receptance(s, w, mass="all")
+    np.testing.assert_allclose(both[0].real, 1.0 / (1 - w ** 2), rtol=1e-12)
+    np.testing.assert_allclose(fr.receptance(s, w, mass=[1, 2]), both, rtol=1e-14)
+
+
+def test_reciprocity_even_with_non_proportional_damping():
+    rng = np.random.default_rng(5)
+    s = vl.chain(MASSES, SPRINGS, dampers=rng.uniform(0.0, 30.0, 7))
+    assert not vl.is_proportional(s)
+    w = np.geomspace(0.2, 20.0, 97)
+    H = np.stack([fr.receptance(s, w, mass=k + 1) for k in range(6)], axis=1)   # H[j, k]
+    np.testing.assert_allclose(H, np.swapaxes(H, 0, 1), rtol=1e-10, atol=1e-15)
+
+
+def test_bode_magnitude_and_phase_of_one_mode():
+    m, c, k = 2.0, 4.0, 50.0
+    w = np.geomspace(0.1, 100.0, 400)
+    mag, ph = fr.bode(vl.System([[m]], [[k]], [[c]]), w)
+    np.testing.assert_allclose(mag, 1 / np.hypot(k - m * w ** 2, c * w), rtol=1e-12)
+    np.testing.assert_allclose(ph, -np.degrees(np.arctan2(c * w, k - m * w ** 2)), atol=1e-9)
+    assert np.all(np.diff(ph) < 0) and ph[-1] > -180.0
+    _, rad = fr.bode(vl.System([[m]], [[k]], [[c]]), w, deg=False)
+    np.testing.assert_allclose(np.degrees(rad), ph, atol=1e-12)
+
+
+def test_bode_transfer_phase_is_unwrapped():
+    # Undamped-ish transfer receptance H61 passes through many -180 degree steps: unwrapped,
+    # the phase never jumps by more than 180 degrees between neighbouring samples.
+    M, K, C = report_matrices(0.01)
+    w = np.geomspace(0.5, 20.0, 4000)
+    mag, ph = fr.bode(vl.System(M, K, C), w, mass=1, of=6)
+    # (the modal sum itself cancels to 1e-12 of its terms at 20 rad/s: compare to 1e-6)
+    np.testing.assert_allclose(mag, np.abs(modal_sum(M, K, C, w)[5, 0]), rtol=1e-6)
+    assert np.max(np.abs(np.diff(ph))) < 180.0
+    assert ph[-1] < -900.0            # six modes, each about -180 degrees on a transfer path
+
+
+def test_sdof_peak_frequency_maximises_the_receptance():
+    for wn, z in [(2.0, 0.05), (7.1, 0.3), (1.45, 0.7)]:
+        res = scipy.optimize.minimize_scalar(
+            lambda w: -1 / abs(wn ** 2 - w ** 2 + 2j * z * wn * w), bounds=(0.0, 2 * wn),
+            method="bounded", options={"xatol": 1e-12})
+        assert float(fr.sdof_peak_frequency(wn, z)) == pytest.approx(res.x, rel=1e-6)
+    assert np.isnan(fr.sdof_peak_frequency(7.1167, 0.7187))
+    assert np.isnan(fr.sdof_peak_frequency(1.0, 0.7072))        # just above 1/sqrt(2)
+
+
+# ------------------------------------------------------------------------------ anti-resonances
+
+def test_antiresonances_are_the_held_chain_frequencies_and_zeros_of_H_jj():
+    M, K, _ = report_matrices()
+    s = vl.System(M, K)
+    omega_n = np.sqrt(scipy.linalg.eigvalsh(K, M))
+    for j in range(6):
+        keep = [i for i in range(6) if i != j]
+        held = np.sqrt(scipy.linalg.eigvalsh(K[np.ix_(keep, keep)], M[np.ix_(keep, keep)]))
+        anti = fr.antiresonances(s, mass=j + 1)
+        np.testing.assert_allclose(anti, held, rtol=1e-12)
+        # Independently: the zeros of the undamped modal sum H_jj between each pair of poles.
+        omega, _, S = modal_reference(M, K, np.zeros((6, 6)))
+
+        def Hjj(w):
+            return np.sum(S[j] ** 2 / (omega ** 2 - w ** 2))
+
+        zeros = [scipy.optimize.brentq(Hjj, lo * (1 + 1e-9), hi * (1 - 1e-9), xtol=1e-14)
+                 for lo, hi in zip(omega_n[:-1], omega_n[1:])]
+        np.testing.assert_allclose(anti, zeros, rtol=1e-9)
+        assert np.all((omega_n[:-1] < anti) & (anti < omega_n[1:]))     # interlacing
+
+
+def test_antiresonance_two_masses_by_hand():
+    # Mass 1 held: mass 2 alone between two 1 N/m springs: sqrt(2) rad/s.
+    assert fr.antiresonances(vl.chain([1.0, 1.0], [1.0, 1.0, 1.0]), 2) == pytest.approx(
+        [np.sqrt(2.0)], rel=1e-14)
+    assert fr.antiresonances(vl.System([[1.0]], [[4.0]])).size == 0
+
+
+def test_driven_mass_stands_still_at_an_antiresonance():
+    s = report(1e-6)                                          # all but undamped
+    wa = fr.antiresonances(s, mass=3)
+    X = fr.receptance(s, wa, mass=3)
+    assert np.all(np.abs(X[2]) < 1e-5 * np.abs(X).max(axis=0))
+
+
+# ------------------------------------------------------------------------------ decaying sine
+
+SDOF_CASES = [
+    (7.1167, 0.7187, 1.0, 5.0),       # report mode 6, omega = 5 rad/s
+    (1.4514, 0.1796, 1.0, 50.0),      # report mode 1, omega = 50 rad/s
+    (2.0, 1.0, 1.0, 3.0),             # critically damped
+    (2.0, 1.0 + 1e-7, 1.0, 3.0),      # next to critical
+    (2.0, 3.0, 0.5, 2.0),             # over-damped
+    (2.0, 0.5, 1.0, np.sqrt(3.0)),    # force pole on the mode's root: a = zeta wn, w = wd
+    (2.0, 0.5, 1.0, np.sqrt(3.0) * (1 + 1e-6)),   # next to it
+    (2.0, 0.5, 1.0 + 1e-5, np.sqrt(3.0)),
+    (5.0, 0.02, 0.05, 4.0),           # light damping, slow decay
+]
+
+
+@pytest.mark.parametrize("wn, zeta, a, w", SDOF_CASES)
+def test_sdof_closed_form_against_solve_ivp(wn, zeta, a, w):
+    t = np.linspace(0.0, 20.0, 801)
+    r = fr.sdof_decaying_sine_response(wn, zeta, a, w, t)
+    ref = ode_sdof(wn, zeta, a, w, t)
+    assert np.abs(r - ref).max() <= 1e-9 * np.abs(ref).max()
+    assert abs(r[0]) <= 1e-14 * np.abs(ref).max()       # from rest
+
+
+def test_sdof_closed_form_hand_cases():
+    t = np.linspace(0.0, 10.0, 201)
+    # Undamped, not decaying, off resonance.
+    wn, w = 2.0, 1.0
+    np.testing.assert_allclose(fr.sdof_decaying_sine_response(wn, 0, 0, w, t),
+                               (np.sin(w * t) - w / wn * np.sin(wn * t)) / (wn ** 2 - w ** 2),
+                               atol=1e-14)
+    # Undamped resonance, w = wn: r = (sin wt - wt cos wt) / (2 w^2), growing like t.
+    np.testing.assert_allclose(fr.sdof_decaying_sine_response(wn, 0, 0, wn, t),
+                               (np.sin(wn * t) - wn * t * np.cos(wn * t)) / (2 * wn ** 2),
+                               atol=1e-13)
+    # Critical damping with a = wn and a vanishing frequency: r -> w t^3 e^{-wn t} / 6.
+    r = fr.sdof_decaying_sine_response(2.0, 1.0, 2.0, 1e-6, t)
+    np.testing.assert_allclose(r, 1e-6 * t ** 3 * np.exp(-2 * t) / 6, rtol=1e-9, atol=1e-22)
+    # No frequency, no force; the amplitude scales the response.
+    assert np.all(fr.sdof_decaying_sine_response(3.0, 0.2, 1.0, 0.0, t) == 0.0)
+    np.testing.assert_allclose(fr.sdof_decaying_sine_response(3.0, 0.2, 1.0, 2.0, t, 2.5),
+                               2.5 * fr.sdof_decaying_sine_response(3.0, 0.2, 1.0, 2.0, t))
+
+
+@pytest.mark.parametrize("load, b", [(1, np.eye(6)[0]), ("all", np.ones(6))])
+@pytest.mark.parametrize("w, tol", [(5.0, 1e-6), (1.3, 1e-6), (50.0, 2e-4)])
+def test_six_mass_modal_response_against_lsim(load, b, w, tol):
+    M, K, C = report_matrices()
+    t = np.linspace(0.0, 10.0, 20001)             # 0.5 ms: lsim's linear hold is then accurate
+    ref = lsim_reference(M, K, C, b, w, t)
+    x = fr.decaying_sine_response(vl.System(M, K, C), w, t, mass=load)
+    assert x.shape == (6, t.size)
+    assert np.abs(x - ref).max() <= tol * np.abs(ref).max()
+
+
+def test_mixed_under_and_over_damped_modes_against_lsim():
+    M, K, _ = report_matrices()
+    C = 0.1 * M + 0.6 * K                         # modes 1, 2 under-, 3 to 6 over-damped
+    s = vl.System(M, K, C)
+    assert np.sum(vl.modal_analysis(s).zeta > 1) == 4
+    t = np.linspace(0.0, 10.0, 20001)
+    for w in (1.0, 6.0):
+        ref = lsim_reference(M, K, C, np.ones(6), w, t)
+        x = fr.decaying_sine_response(s, w, t, mass="all")
+        assert np.abs(x - ref).max() <= 1e-6 * np.abs(ref).max()
+
+
+def test_several_omegas_selected_masses_and_modal_form():
+    M, K, C = report_matrices(0.3)
+    s = vl.System(M, K, C)
+    t = np.linspace(0.0, 8.0, 801)
+    w = np.array([0.7, 2.6, 9.0])
+    x = fr.decaying_sine_response(s, w, t, mass=2, decay=0.4, amplitude=3.0, of=[6, 1])
+    assert x.shape == (2, 3, t.size)
+    for k, wk in enumerate(w):
+        ref = 3.0 * lsim_reference(M, K, C, np.eye(6)[1], wk, np.linspace(0, 8.0, 16001), a=0.4)
+        np.testing.assert_allclose(x[:, k], ref[[5, 0], ::20], rtol=0,
+                                   atol=2e-6 * np.abs(ref).max())
+    omega, zeta, S = modal_reference(M, K, C)
+    y = fr.modal_decaying_sine_response(omega, 2 * zeta * omega, S, np.eye(6)[1], w, t,
+                                        decay=0.4, amplitude=3.0, of=[6, 1])
+    np.testing.assert_allclose(y, x, rtol=1e-9, atol=1e-15)
+
+
+def test_peak_displacement_against_solve_ivp():
+    M, K, C = report_matrices()
+    t = np.linspace(0.0, 20.0, 20001)
+    b = np.eye(6)[0]
+    Minv = np.linalg.inv(M)
+
+    def rhs(tt, z):
+        return np.concatenate([z[6:], Minv @ (b * np.exp(-tt) * np.sin(5.0 * tt)
+                                              - C @ z[6:] - K @ z[:6])])
+
+    sol = scipy.integrate.solve_ivp(rhs, (0, 20), np.zeros(12), t_eval=t, rtol=1e-11,
+                                    atol=1e-14, method="DOP853")
+    ref = np.abs(sol.y[0]).max()
+    assert fr.peak_displacement(vl.System(M, K, C), 5.0, mass=1, of=1, dt=0.001) == \
+        pytest.approx(ref, rel=1e-6)
+    assert ref == pytest.approx(1.8766e-3, rel=1e-4)          # the notebook's 1.8766 mm
+    # Sampled every 10 ms (the default) the peak is within 0.1 % of the true one.
+    assert fr.peak_displacement(vl.System(M, K, C), [5.0], of=1)[0] == pytest.approx(ref, rel=1e-3)
+
+
+def test_steady_state_is_the_long_time_limit():
+    M, K, C = report_matrices()
+    s = vl.System(M, K, C)
+    w = 2.0
+    Minv = np.linalg.inv(M)
+    b = np.eye(6)[0]
+
+    def rhs(tt, z):
+        return np.concatenate([z[6:], Minv @ (b * np.sin(w * tt) - C @ z[6:] - K @ z[:6])])
+
+    t = np.linspace(120.0, 125.0, 101)
+    sol = scipy.integrate.solve_ivp(rhs, (0, 125.0), np.zeros(12), t_eval=t, rtol=1e-11,
+                                    atol=1e-14, method="DOP853")
+    x = fr.steady_state(s, w, t, mass=1)
+    np.testing.assert_allclose(x, sol.y[:6], rtol=0, atol=1e-9)
+    tab = fr.steady_state_table(s, w, mass=1)
+    H = modal_sum(M, K, C, np.array([w]))[:, 0, 0]
+    np.testing.assert_allclose(tab.columns["amplitude |X| (mm)"], 1e3 * np.abs(H), rtol=1e-10)
+    lag = np.mod(-np.degrees(np.angle(H)), 360)
+    np.testing.assert_allclose(tab.columns["lag behind the force (degrees)"], lag, atol=1e-8)
+    assert tab.columns["amplitude |X| (mm)"][0] == pytest.approx(3.0139, abs=1e-4)
+
+
+def test_peak_table_columns_against_lsim():
+    M, K, C = report_matrices()
+    tab = fr.peak_table(vl.System(M, K, C), omegas=(5.0,), loads=("all",), t_max=10.0, dt=0.0005)
+    t = np.arange(20001) * 0.0005
+    ref = 1e3 * np.abs(lsim_reference(M, K, C, np.ones(6), 5.0, t)).max(axis=1)
+    np.testing.assert_allclose(tab.columns["on every mass, omega = 5 rad/s (mm)"], ref, rtol=1e-6)
+    assert tab.columns["mass"] == [1, 2, 3, 4, 5, 6]
+
+
+def test_load_vector():
+    np.testing.assert_array_equal(fr.load_vector(4, [1, 3]), [1, 0, 1, 0])
+    np.testing.assert_array_equal(fr.load_vector(3, "all"), [1, 1, 1])
+    np.testing.assert_array_equal(fr.load_vector(3, np.int64(3)), [0, 0, 1])
+
+
+# ------------------------------------------------------------------------------ bad input
+
+@pytest.mark.parametrize("call, match", [
+    (lambda s: fr.receptance(s, -1.0), "omega must be non-negative"),
+    (lambda s: fr.receptance(s, [[1.0]]), "omega must be a number or a 1-D"),
+    (lambda s: fr.receptance(s, np.nan), "omega must be finite"),
+    (lambda s: fr.receptance(s, 1.0, mass=0), "mass must be from 1 to 6"),
+    (lambda s: fr.receptance(s, 1.0, mass="two"), "mass must be a mass number"),
+    (lambda s: fr.receptance(s, 1.0, mass=1.5), "mass must be a whole number"),
+    (lambda s: fr.receptance(s, 1.0, mass=[]), "mass must name at least one"),
+    (lambda s: fr.receptance("chain", 1.0), "system must be a vibelib System"),
+    (lambda s: fr.bode(s, 1.0, of=7), "of must be from 1 to 6"),
+    (lambda s: fr.antiresonances(s, mass=True), "mass must be a whole number"),
+    (lambda s: fr.decaying_sine_response(s, 1.0, [-1.0, 0.0]), "t must be non-negative"),
+    (lambda s: fr.decaying_sine_response(s, 1.0, [[0.0, 1.0]]), "t must be a 1-D"),
+    (lambda s: fr.decaying_sine_response(s, 1.0, [0.0], decay=-1), "decay must be at least"),
+    (lambda s: fr.decaying_sine_response(s, 1.0, [0.0], of=[]), "of must name at least one"),
+    (lambda s: fr.peak_displacement(s, 1.0, dt=2.0, t_max=1.0), "dt must not exceed t_max"),
+    (lambda s: fr.peak_displacement(s, 1.0, of=[1, 2]), "of must be one mass number"),
+    (lambda s: fr.steady_state(s, [1.0, 2.0], [0.0]), "omega must be one frequency"),
+    (lambda s: fr.steady_state_table(s, [1.0, 2.0]), "omega must be one frequency"),
+])
+def test_bad_input_names_the_parameter(call, match):
+    with pytest.raises(ValueError, match=match):
+        call(report())
+
+
+def test_bad_input_sdof_and_modal_form():
+    t = [0.0, 1.0]
+    with pytest.raises(ValueError, match="omega_n must be greater than 0"):
+        fr.sdof_decaying_sine_response(0.0, 0.1, 1.0, 1.0, t)
+    with pytest.raises(ValueError, match="zeta must be at least 0"):
+        fr.sdof_decaying_sine_response(1.0, -0.1, 1.0, 1.0, t)
+    with pytest.raises(ValueError, match="w must be at least 0"):
+        fr.sdof_decaying_sine_response(1.0, 0.1, 1.0, -1.0, t)
+    with pytest.raises(ValueError, match="amplitude must be a real number"):
+        fr.sdof_decaying_sine_response(1.0, 0.1, 1.0, 1.0, t, amplitude="1")
+    with pytest.raises(ValueError, match="shapes must be"):
+        fr.modal_decaying_sine_response([1.0, 2.0], [0.1, 0.1], np.eye(3), np.ones(3), 1.0, t)
+    with pytest.raises(ValueError, match="damping_factor must be non-negative"):
+        fr.modal_decaying_sine_response([1.0], [-0.1], np.eye(1), np.ones(1), 1.0, t)
+    with pytest.raises(ValueError, match="zeta must be non-negative"):
+        fr.sdof_peak_frequency(1.0, -0.5)
+
+
+def test_non_proportional_damping_and_singular_receptance_are_refused():
+    s = vl.chain(MASSES, SPRINGS, dampers=[5, 0, 0, 0, 0, 0, 0])
+    with pytest.raises(ValueError, match="proportional"):
+        fr.decaying_sine_response(s, 1.0, [0.0, 1.0])
+    with pytest.raises(ValueError, match="natural frequency of the undamped system"):
+        fr.receptance(vl.System([[1.0]], [[4.0]]), [1.0, 2.0])

@@ -1,0 +1,387 @@
+"""Notebook 05 (other excitation): its numbers, figures, explorers and exercise checks.
+
+Every value is compared with a reference computed here without vibelib.frequency: scipy's
+eigh, solve_ivp and lsim, quad, and closed forms typed in by hand.
+"""
+
+import matplotlib
+
+matplotlib.use("Agg", force=True)
+
+import re  # noqa: E402
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+import scipy.integrate  # noqa: E402
+import scipy.linalg  # noqa: E402
+import scipy.signal  # noqa: E402
+
+import vibelib as vl  # noqa: E402
+from vibelib.exercises import ex05_excitation as ex  # noqa: E402
+from vibelib.widgets import excitation as wx  # noqa: E402
+
+MASSES = np.array([10.0, 20.0, 30.0, 20.0, 40.0, 60.0])              # kg
+SPRINGS = np.array([200.0, 200.0, 300.0, 300.0, 300.0, 400.0, 400.0])  # N/m
+EVERY = "every mass (B = I)"
+MASS1 = "mass 1 (B = e1)"
+
+
+@pytest.fixture(autouse=True)
+def _close_figures():
+    yield
+    plt.close("all")
+
+
+def matrices(fraction=1.0):
+    k = SPRINGS
+    K = np.diag(k[:-1] + k[1:]) - np.diag(k[1:-1], 1) - np.diag(k[1:-1], -1)
+    M = np.diag(MASSES)
+    return M, K, fraction * (0.1 * M + 0.2 * K)
+
+
+def modes(fraction=1.0):
+    """omega (rad/s), zeta and mass-normalised shapes, largest entry of each column positive."""
+    M, K, C = matrices(fraction)
+    w2, S = scipy.linalg.eigh(K, M)
+    idx = np.argmax(np.abs(S), axis=0)
+    S = S * np.sign(S[idx, np.arange(6)])
+    omega = np.sqrt(w2)
+    return omega, np.diag(S.T @ C @ S) / (2 * omega), S
+
+
+def lsim_x(b, w, t, fraction=1.0, a=1.0):
+    """Displacements (m) under e^{-at} sin(wt) on b, by scipy.signal.lsim (linear hold)."""
+    M, K, C = matrices(fraction)
+    Minv = np.linalg.inv(M)
+    A = np.block([[np.zeros((6, 6)), np.eye(6)], [-Minv @ K, -Minv @ C]])
+    B = np.concatenate([np.zeros(6), Minv @ b])[:, None]
+    sys = scipy.signal.StateSpace(A, B, np.hstack([np.eye(6), np.zeros((6, 6))]),
+                                  np.zeros((6, 1)))
+    _, y, _ = scipy.signal.lsim(sys, np.exp(-a * t) * np.sin(w * t), t)
+    return y.T
+
+
+def receptance_ref(w, k, fraction=1.0):
+    """Column k (0-based driven mass) of the modal-sum receptance (m/N), shape (6, len(w))."""
+    omega, zeta, S = modes(fraction)
+    w = np.atleast_1d(w)
+    den = omega[:, None] ** 2 - w[None] ** 2 + 2j * (zeta * omega)[:, None] * w[None]
+    return (S * S[k]) @ (1.0 / den)
+
+
+def ode_x(b, w, t, fraction=1.0, a=1.0):
+    M, K, C = matrices(fraction)
+    Minv = np.linalg.inv(M)
+
+    def rhs(tt, z):
+        return np.concatenate([z[6:], Minv @ (b * np.exp(-a * tt) * np.sin(w * tt)
+                                              - C @ z[6:] - K @ z[:6])])
+
+    sol = scipy.integrate.solve_ivp(rhs, (0, t[-1]), np.zeros(12), t_eval=t, method="DOP853",
+                                    rtol=1e-11, atol=1e-15)
+    assert sol.success
+    return sol.y[:6]
+
+
+def digits_of(value, n=3):
+    """The first n significant digits of value, as they would be printed."""
+    return f"{value:.{n - 1}e}".replace(".", "")[:n]
+
+
+# ------------------------------------------------------------------------ numbers of the notebook
+
+def test_impulse_of_the_decaying_sine():
+    for w, shown in ((5.0, 0.1923), (50.0, 0.0200)):
+        val, _ = scipy.integrate.quad(lambda t: np.exp(-t) * np.sin(w * t), 0, 60, limit=2000)
+        assert val == pytest.approx(w / (1 + w ** 2), rel=1e-7)
+        assert round(val, 4) == pytest.approx(shown)
+
+
+def test_modal_table_and_modal_forces():
+    s = wx.report_damped_system()
+    m = vl.modal_analysis(s)
+    omega, zeta, S = modes()
+    np.testing.assert_allclose(m.omega_n, omega, rtol=1e-12)
+    np.testing.assert_allclose(m.zeta, zeta, rtol=1e-10)
+    # The report's Table 2 (rad/s and dimensionless), typed in:
+    np.testing.assert_allclose(m.omega_n, [1.4514, 2.6591, 4.2858, 5.0976, 6.4541, 7.1167],
+                               atol=6e-5)
+    np.testing.assert_allclose(m.zeta, [0.1796, 0.2847, 0.4402, 0.5196, 0.6532, 0.7187],
+                               atol=6e-5)
+    np.testing.assert_allclose(m.S.T @ vl.frequency.load_vector(6, 1), S[0], atol=1e-12)
+    np.testing.assert_allclose(m.S.T @ vl.frequency.load_vector(6, "all"), S.sum(axis=0),
+                               atol=1e-12)
+    # The notebook's claims: mass 1 reaches mode 6 most and mode 1 least; "all" mode 1 most.
+    assert np.argmax(np.abs(S[0])) == 5 and np.argmin(np.abs(S[0])) == 0
+    assert np.argmax(np.abs(S.sum(axis=0))) == 0
+
+
+def test_peak_table_of_the_notebook():
+    tab = vl.frequency.peak_table(wx.report_damped_system(), omegas=(5.0, 50.0), loads=(1, "all"))
+    for load, b, name in ((1, np.eye(6)[0], "on mass 1"), ("all", np.ones(6), "on every mass")):
+        for w in (5.0, 50.0):
+            tf = np.linspace(0.0, 20.0, 40001)          # fine grid for lsim's linear hold
+            ref = lsim_x(b, w, tf)[:, ::20]             # sampled like the table, every 10 ms
+            np.testing.assert_allclose(tab.columns[f"{name}, omega = {w:g} rad/s (mm)"],
+                                       1e3 * np.abs(ref).max(axis=1), rtol=2e-4)
+    # The values the notebook's text quotes (mm).
+    assert tab.columns["on mass 1, omega = 5 rad/s (mm)"][0] == pytest.approx(1.8766, abs=1e-4)
+    ratio = (np.array(tab.columns["on mass 1, omega = 5 rad/s (mm)"])
+             / np.array(tab.columns["on mass 1, omega = 50 rad/s (mm)"]))
+    assert np.all((ratio > 8) & (ratio < 15))          # "about ten times smaller"
+
+
+def test_resonance_table_and_antiresonances_of_the_notebook():
+    omega, zeta, _ = modes()
+    peak = vl.frequency.sdof_peak_frequency(omega, zeta)
+    np.testing.assert_allclose(peak[:5], omega[:5] * np.sqrt(1 - 2 * zeta[:5] ** 2), rtol=1e-12)
+    assert np.isnan(peak[5]) and zeta[5] > 1 / np.sqrt(2)
+    M, K, _ = matrices()
+    held = np.sqrt(scipy.linalg.eigvalsh(K[1:, 1:], M[1:, 1:]))
+    anti = vl.frequency.antiresonances(wx.report_damped_system(), mass=1)
+    np.testing.assert_allclose(anti, held, rtol=1e-12)
+    np.testing.assert_allclose(anti, [1.6388, 2.8638, 4.4721, 5.5657, 6.6310], atol=6e-5)
+    # Static flexibility quoted in the text: (K^-1)_11 = 0.004 m/N.
+    assert np.linalg.inv(K)[0, 0] == pytest.approx(0.004, rel=1e-12)
+
+
+def test_steady_state_table_of_the_notebook():
+    tab = vl.frequency.steady_state_table(wx.report_damped_system(), 2.0, mass=1)
+    H = receptance_ref(2.0, 0)[:, 0]
+    np.testing.assert_allclose(tab.columns["amplitude |X| (mm)"], 1e3 * np.abs(H), rtol=1e-10)
+    np.testing.assert_allclose(tab.columns["lag behind the force (degrees)"],
+                               np.mod(-np.degrees(np.angle(H)), 360), atol=1e-8)
+
+
+# ------------------------------------------------------------------------ static figures
+
+def test_forcing_figure_draws_the_force_and_envelope():
+    fig = wx.forcing_figure((5.0, 50.0))
+    for ax, w in zip(fig.axes[:2], (5.0, 50.0)):
+        force = next(line for line in ax.lines if line.get_gid() == "force")
+        t, f = force.get_data()
+        np.testing.assert_allclose(f, np.exp(-t) * np.sin(w * t), atol=1e-15)
+        env = [line for line in ax.lines if line.get_gid() == "envelope"]
+        np.testing.assert_allclose(sorted(line.get_ydata()[10] for line in env),
+                                   [-np.exp(-t[10]), np.exp(-t[10])])
+        assert ax.get_ylabel() == "force F (N)"
+    assert fig.axes[1].get_xlabel() == "time t (s)"
+    with pytest.raises(ValueError, match="omegas must be greater than 0"):
+        wx.forcing_figure((0.0,))
+
+
+def test_response_figure_lines_match_lsim():
+    fig = wx.response_figure(wx.report_damped_system(), omega=5.0)
+    tf = np.linspace(0.0, 15.0, 15001)
+    for ax, b in zip(fig.axes[:2], (np.eye(6)[0], np.ones(6))):
+        ref = 1e3 * lsim_x(b, 5.0, tf)
+        for j in range(6):
+            line = next(li for li in ax.lines if li.get_gid() == f"x{j + 1}")
+            t, y = line.get_data()
+            np.testing.assert_allclose(y, np.interp(t, tf, ref[j]), atol=1e-5 * np.abs(ref).max())
+        ode = next(li for li in ax.lines if li.get_gid() == "ode-x1")
+        t, y = ode.get_data()
+        np.testing.assert_allclose(y, np.interp(t, tf, ref[0]), atol=1e-5 * np.abs(ref).max())
+        assert ax.get_ylabel() == "displacement x (mm)"
+
+
+def test_bode_figure_lines_and_markers():
+    light = wx.report_damped_system(0.01)
+    fig = wx.bode_figure({"report": wx.report_damped_system(), "light": light})
+    ax_m, ax_p = fig.axes[:2]
+    for k, fraction in enumerate((1.0, 0.01)):
+        mag = next(li for li in ax_m.lines if li.get_gid() == f"mag{k}")
+        w, y = mag.get_data()
+        H = receptance_ref(w, 0, fraction)[0]
+        np.testing.assert_allclose(y, np.abs(H), rtol=1e-8)
+        ph = next(li for li in ax_p.lines if li.get_gid() == f"phase{k}")
+        np.testing.assert_allclose(np.mod(ph.get_ydata() + 1e-9, 360),
+                                   np.mod(np.degrees(np.angle(H)) + 1e-9, 360), atol=1e-6)
+        anti = next(li for li in ax_m.lines if li.get_gid() == f"anti{k}")
+        M, K, _ = matrices()
+        held = np.sqrt(scipy.linalg.eigvalsh(K[1:, 1:], M[1:, 1:]))
+        np.testing.assert_allclose(anti.get_xdata(), held, rtol=1e-12)
+    vlines = sorted(li.get_xdata()[0] for li in ax_m.lines
+                    if (li.get_gid() or "").startswith("omega_n"))
+    np.testing.assert_allclose(vlines, modes()[0], rtol=1e-12)
+    # The light curve really dips at the anti-resonances and peaks near the resonances.
+    w, y = next(li for li in ax_m.lines if li.get_gid() == "mag1").get_data()
+    i_anti = np.searchsorted(w, held[0])
+    assert y[i_anti] < 0.1 * y[np.searchsorted(w, modes()[0][0])]
+    assert ax_m.get_ylabel() == "$|H_{11}|$ (m/N)" and "rad/s" in ax_p.get_xlabel()
+    with pytest.raises(ValueError, match="systems must be a dict"):
+        wx.bode_figure([light])
+
+
+# ------------------------------------------------------------------------ peak explorer
+
+def test_peak_explorer_omega_slider_moves_history_and_marker():
+    w = wx.peak_explorer()
+    assert w.message.value == ""
+    t = w.t
+    for omega in (5.0, 1.45, 50.0):
+        w.sliders["omega"].value = omega
+        assert w.message.value == ""
+        ref = ode_x(np.eye(6)[0], omega, t)[0]
+        np.testing.assert_allclose(w.history.get_ydata(), 1e3 * ref,
+                                   atol=1e-7 * 1e3 * np.abs(ref).max())
+        assert w.marker.get_ydata()[0] == pytest.approx(1e3 * np.abs(ref).max(), rel=1e-8)
+        assert w.vline.get_xdata()[0] == omega
+        assert w.band[0].get_ydata()[0] == pytest.approx(1e3 * np.abs(ref).max(), rel=1e-8)
+    w.close()
+
+
+def test_peak_explorer_curve_and_its_changes():
+    w = wx.peak_explorer()
+    grid, curve = w.curve.get_data()
+    np.testing.assert_allclose(grid, np.geomspace(0.5, 50.0, 121))
+    # Two points of the curve against lsim on a fine grid, sampled every 10 ms as the explorer.
+    tf = np.linspace(0.0, 20.0, 40001)
+    for k in (0, 60):
+        ref = lsim_x(np.eye(6)[0], grid[k], tf)[0, ::20]
+        assert curve[k] == pytest.approx(1e3 * np.abs(ref).max(), rel=2e-4)
+    # Largest near 3.4 rad/s (exercise 1), between modes 2 and 3, not at a natural frequency.
+    assert 2.7 < grid[np.argmax(curve)] < 4.3
+    # Watch mass 5 with the force on every mass and light damping, slow decay.
+    w.sliders["of"].value = 5
+    w.sliders["load"].value = EVERY
+    w.sliders["damping"].value = 0.05
+    w.sliders["decay"].value = 0.1
+    assert w.message.value == ""
+    grid, new = w.curve.get_data()
+    k = int(np.argmin(np.abs(grid - 1.45)))
+    ref = lsim_x(np.ones(6), grid[k], tf, fraction=0.05, a=0.1)[4, ::20]
+    assert new[k] == pytest.approx(1e3 * np.abs(ref).max(), rel=2e-4)
+    assert not np.allclose(new, curve)
+    # With light damping and a slow decay mode 1 dominates mass 5 under the uniform load.
+    assert abs(grid[np.argmax(new)] - modes()[0][0]) < 0.1
+    w.close()
+
+
+def test_peak_explorer_without_damping_shows_message_then_recovers():
+    w = wx.peak_explorer()
+    before = w.curve.get_ydata().copy()
+    w.sliders["damping"].value = 0.0
+    assert "no damping" in w.message.value.lower()
+    assert "Traceback" not in w.message.value
+    np.testing.assert_array_equal(w.curve.get_ydata(), before)      # last valid drawing kept
+    w.sliders["damping"].value = 0.5
+    assert w.message.value == ""
+    tf = np.linspace(0.0, 20.0, 40001)
+    grid = w.curve.get_xdata()
+    ref = lsim_x(np.eye(6)[0], grid[40], tf, fraction=0.5)[0, ::20]
+    assert w.curve.get_ydata()[40] == pytest.approx(1e3 * np.abs(ref).max(), rel=2e-4)
+    w.close()
+
+
+# ------------------------------------------------------------------------ steady-state explorer
+
+def test_steady_state_explorer_draws_the_steady_state():
+    w = wx.steady_state_explorer()
+    assert w.play.max == w.frames - 1 and w.play.min == 0
+    assert w.link.source == (w.play, "value") and w.link.target == (w.sliders["frame"], "value")
+    for omega, damping, load, k, b in ((2.0, 0.05, MASS1, 0, np.eye(6)[0]),
+                                       (3.3, 1.0, EVERY, None, np.ones(6))):
+        w.sliders["omega"].value = omega
+        w.sliders["damping"].value = damping
+        w.sliders["load"].value = load
+        assert w.message.value == ""
+        X = receptance_ref(omega, 0, damping)[:, 0] if k == 0 else sum(
+            receptance_ref(omega, j, damping)[:, 0] for j in range(6))
+        top = w.envelope.get_ydata().reshape(6, 3)[:, 1]
+        np.testing.assert_allclose(top, 1e3 * np.abs(X), rtol=1e-9)
+        for frame in (0, 7, 20):
+            w.sliders["frame"].value = frame
+            tk = frame * 2 * np.pi / omega / w.frames
+            np.testing.assert_allclose(w.masses.get_ydata(),
+                                       1e3 * (X * np.exp(1j * omega * tk)).imag,
+                                       atol=1e-9 * 1e3 * np.abs(X).max())
+        # Bottom panel: |H| of mass 6 for this load on the grid.
+        grid, h6 = w.receptance_lines[5].get_data()
+        H6 = (receptance_ref(grid, 0, damping)[5] if k == 0 else
+              sum(receptance_ref(grid, j, damping)[5] for j in range(6)))
+        np.testing.assert_allclose(h6, np.abs(H6), rtol=1e-8)
+        assert w.vline.get_xdata()[0] == omega
+    np.testing.assert_array_equal(w.driven.get_xdata(), [1, 2, 3, 4, 5, 6])
+    w.close()
+
+
+def test_steady_state_explorer_undamped_resonance_message():
+    w = wx.steady_state_explorer(omega=2.0, damping=0.05)
+    w.sliders["damping"].value = 0.0
+    assert w.message.value == ""                     # undamped, 2 rad/s: no resonance
+    X = receptance_ref(2.0, 0, 0.0)[:, 0]
+    np.testing.assert_allclose(w.envelope.get_ydata().reshape(6, 3)[:, 1], 1e3 * np.abs(X),
+                               rtol=1e-9)
+    w.sliders["omega"].value = 2.66                  # within 1 % of omega_2 = 2.6591 rad/s
+    assert "natural frequency" in w.message.value and "Traceback" not in w.message.value
+    w.sliders["omega"].value = 2.9
+    assert w.message.value == ""
+    X = receptance_ref(2.9, 0, 0.0)[:, 0]
+    np.testing.assert_allclose(w.envelope.get_ydata().reshape(6, 3)[:, 1], 1e3 * np.abs(X),
+                               rtol=1e-9)
+    w.close()
+
+
+def test_widgets_panel_holds_the_play_button():
+    w = wx.steady_state_explorer()
+    controls = w.widget.children[0].children
+    assert controls[0] is w.play and w.sliders["omega"] in controls
+    w.close()
+
+
+def test_bad_load_and_fraction():
+    with pytest.raises(ValueError, match="fraction must be at least 0"):
+        wx.report_damped_system(-1.0)
+    w = wx.peak_explorer()
+    with pytest.raises(ValueError, match="load must be one of"):
+        w.redraw(omega=1.0, of=1, load="mass 7", damping=1.0)
+    w.close()
+
+
+# ------------------------------------------------------------------------ exercises
+
+def test_exercise_1():
+    # Independent: peaks from lsim on a fine time grid over omega from 2.5 to 4.5 rad/s.
+    tf = np.linspace(0.0, 20.0, 8001)
+    grid = np.linspace(2.5, 4.5, 21)
+    peaks = np.array([np.abs(lsim_x(np.eye(6)[0], w, tf)[0]).max() for w in grid])
+    best = grid[np.argmax(peaks)]
+    assert ex.check_1(best)
+    assert ex.check_1(float(best) + 0.05)
+    assert peaks.max() > 1.01 * peaks[0] and peaks.max() > 1.01 * peaks[-1]   # a true maximum
+    for wrong in (1.4514, 7.1167, 50.0, 0.5, 1.0):
+        fb = ex.check_1(wrong)
+        assert not fb and "omega" in fb.reason
+        assert digits_of(best, 2) not in fb.reason.replace(".", "")
+    assert "higher" in ex.check_1(1.0).reason and "lower" in ex.check_1(20.0).reason
+    assert not ex.check_1(None) and "None" in ex.check_1(None).reason
+    assert not ex.check_1(100.0) and not ex.check_1("3.4")
+
+
+def test_exercise_2():
+    for answer in ("m/N", "m N^-1", "m·N⁻¹", "metres per newton", "s^2/kg"):
+        assert ex.check_2(answer), answer
+    for answer, word in (("N/m", "stiffness"), ("m", "per unit of force"), ("m/s/N", "mobility"),
+                         ("m/(N s^2)", "accelerance"), ("kg", "newtons into metres")):
+        fb = ex.check_2(answer)
+        assert not fb and word in fb.reason and "m/N" not in fb.reason
+    assert not ex.check_2(None) and not ex.check_2(0.001)
+
+
+def test_exercise_3():
+    expected = abs(receptance_ref(3.0, 0)[0, 0])           # m, modal sum by hand
+    assert ex.check_3(expected)
+    assert ex.check_3(expected * 1.003)
+    M, K, _ = matrices()
+    cases = {1e3 * expected: "millimetres", np.linalg.inv(K)[0, 0]: "static",
+             abs(receptance_ref(3.0, 0, 0.0)[0, 0]): "undamped",
+             abs(receptance_ref(3.0, 0)[0, 0].real): "real or the imaginary",
+             -expected: "positive", 1.3 * expected: "too large", 0.7 * expected: "too small"}
+    for answer, word in cases.items():
+        fb = ex.check_3(answer)
+        assert not fb and word in fb.reason, (answer, fb)
+        for n in (2, 3):
+            assert digits_of(expected, n) not in re.sub(r"[^0-9]", "", fb.reason)
+    assert not ex.check_3(None) and "None" in ex.check_3(None).reason

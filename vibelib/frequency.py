@@ -1,0 +1,663 @@
+"""Forced response in closed form and frequency response (report, section 6).
+
+Two kinds of forcing, both applied through an input matrix ``B`` (6.2): a force on one mass
+(``B = e_j``, ``mass=j``) or the same force on every mass (the report's identity ``B``,
+``mass="all"``).
+
+The decaying sine ``F(t) = F0 e^{-at} sin(wt)`` (6.1)
+    In modal coordinates ``x = S r``, ``S = M^-1/2 P`` (4.4), every mode obeys
+
+        r_i'' + 2 zeta_i omega_i r_i' + omega_i^2 r_i = (S^T B)_i F(t),
+
+    and the response from rest follows by Laplace transform and partial fractions. With
+    ``q = -a + i w`` (the force's pole), ``D(s) = s^2 + 2 zeta omega_n s + omega_n^2`` and
+    ``P(s) = (s + a)^2 + w^2``, the unit-modal-force response is
+
+        r(t) = F0 { Im[e^{q t} / D(q)] + w g[s1, s2] },   g(s) = e^{s t} / P(s),
+
+    where ``s1, s2`` are the roots of ``D`` and ``g[s1, s2] = (g(s1) - g(s2)) / (s1 - s2)``.
+    For an under-damped mode ``w g[s1, s2] = (w / omega_d) Im[e^{s1 t} / P(s1)]``. The first
+    term is the particular solution (it follows the force), the second the free vibration that
+    makes ``r(0) = r'(0) = 0``. This module evaluates it directly, independently of the
+    convolution kernels of :func:`vibelib.response`, so that each can check the other.
+
+Harmonic forcing ``F0 sin(w t)``: the receptance
+    The steady state is ``x(t) = Im[X e^{i w t}]`` with ``X = H(w) B F0`` and
+
+        H(w) = (K - w^2 M + i w C)^-1       (m/N),
+
+    the receptance (dynamic compliance). ``|H|`` peaks near the natural frequencies
+    (resonances) and a driving-point receptance ``H_jj`` dips to zero between them
+    (anti-resonances), at the natural frequencies of the system with mass j held fixed.
+"""
+
+import numpy as np
+import scipy.linalg
+
+from . import _checks
+from .modal import modal_analysis
+from .systems import System
+
+__all__ = ["sdof_decaying_sine_response", "decaying_sine_response",
+           "modal_decaying_sine_response", "peak_displacement",
+           "receptance", "bode", "antiresonances", "sdof_peak_frequency", "steady_state",
+           "load_vector", "peak_table", "steady_state_table"]
+
+# Where the force's pole q = -a + i w comes within this fraction of a mode's root s1, the
+# two-term formula would lose digits to cancellation (error ~ eps / this); a divided-difference
+# recursion that has no small denominator is used there instead.
+_NEAR_POLE_RTOL = 1e-3
+
+
+# --------------------------------------------------------------------------- input checks
+def load_vector(n, mass=1):
+    """The input vector ``b = B 1`` (one entry per mass) for a force on ``mass``.
+
+    Parameters
+    ----------
+    n : int
+        Number of masses.
+    mass : int, list of int or "all"
+        Mass(es) the force acts on, numbered from 1 as in the figures. ``"all"``: every mass
+        carries the same force, the report's identity ``B`` (6.2).
+
+    Returns
+    -------
+    ndarray, shape (n,)
+        Dimensionless; ``b[i] = 1`` for every mass pushed.
+
+    >>> load_vector(3, 2).tolist(), load_vector(3, "all").tolist()
+    ([0.0, 1.0, 0.0], [1.0, 1.0, 1.0])
+    """
+    if isinstance(mass, str):
+        if mass != "all":
+            raise ValueError(f"mass must be a mass number from 1 to {n}, a list of them, or "
+                             f"'all'; got {mass!r}")
+        return np.ones(n)
+    masses = list(mass) if isinstance(mass, (list, tuple, np.ndarray)) else [mass]
+    if not masses:
+        raise ValueError("mass must name at least one mass")
+    b = np.zeros(n)
+    for m in masses:
+        b[_index("mass", m, n)] += 1.0
+    return b
+
+
+def _index(name, m, n):
+    if isinstance(m, bool) or not isinstance(m, (int, np.integer)):
+        raise ValueError(f"{name} must be a whole number from 1 to {n}, got {m!r}")
+    if not 1 <= m <= n:
+        raise ValueError(f"{name} must be from 1 to {n} (masses are numbered from 1), got {m}")
+    return int(m) - 1
+
+
+def _outputs(of, n):
+    """0-based indices of the masses whose response is wanted (``of``: None, int or list)."""
+    if of is None:
+        return np.arange(n)
+    items = list(of) if isinstance(of, (list, tuple, np.ndarray)) else [of]
+    if not items:
+        raise ValueError("of must name at least one mass")
+    return np.array([_index("of", m, n) for m in items])
+
+
+def _system(system):
+    if not isinstance(system, System):
+        raise ValueError("system must be a vibelib System (vl.chain, vl.System or vl.rayleigh)")
+    return system
+
+
+def _frequencies(omega, name="omega"):
+    w = _checks.finite_array(name, omega)
+    if w.ndim > 1:
+        raise ValueError(f"{name} must be a number or a 1-D sequence of frequencies (rad/s)")
+    if np.any(w < 0):
+        raise ValueError(f"{name} must be non-negative (rad/s)")
+    return w
+
+
+def _times(t):
+    t = _checks.finite_array("t", t)
+    if np.any(t < 0):
+        raise ValueError("t must be non-negative: times (s) since the force starts at t = 0")
+    return t
+
+
+# --------------------------------------------------------------------------- decaying sine
+def _phi1(z):
+    """``(e^z - 1) / z``, exact at and near z = 0 (complex z)."""
+    z = np.asarray(z, dtype=complex)
+    small = np.abs(z) < 1e-300
+    return np.where(small, 1.0, np.expm1(z) / np.where(small, 1.0, z))
+
+
+def _dd2(x, y, t):
+    """Divided difference ``(e^{x t} - e^{y t}) / (x - y)`` without cancellation."""
+    return t * np.exp(y * t) * _phi1((x - y) * t)
+
+
+def _roots(c, w2):
+    """Roots s1 (Im >= 0, or the slower real root) and s2 of ``s^2 + c s + w2``."""
+    c = np.asarray(c, dtype=float)
+    w2 = np.asarray(w2, dtype=float)
+    disc = c * c - 4 * w2
+    sq = np.sqrt(np.abs(disc))
+    under = disc < 0
+    # Over-damped: the slow root as -2 w2 / (c + sqrt(disc)), free of cancellation.
+    fast = -(c + sq) / 2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        slow = np.where(fast != 0, w2 / np.where(fast != 0, fast, 1.0), 0.0)
+    s1 = np.where(under, -c / 2 + 0.5j * sq, slow + 0j)
+    s2 = np.where(under, -c / 2 - 0.5j * sq, fast + 0j)
+    return s1, s2
+
+
+def _near_pole_response(close, other, q, t):
+    """``f[q, close, conj q, other]`` of ``f = e^{s t}``, q next to the root ``close``.
+
+    Ordered so that no divisor is small: only ``q - close`` (and ``conj q - other`` for a
+    conjugate pair) are, and those enter through the cancellation-free ``_dd2``.
+    """
+    qb = np.conj(q)
+    d_q_c = _dd2(q, close, t)
+    d_c_qb = _dd2(close, qb, t)
+    d_qb_o = _dd2(qb, other, t)
+    upper = (d_q_c - d_c_qb) / (q - qb)
+    lower = (d_c_qb - d_qb_o) / (close - other)
+    return (upper - lower) / (q - other)
+
+
+def _exact_by_expm(s1, s2, q, t):
+    """``f[q, conj q, s1, s2]`` as the corner of ``expm(t J)``, J bidiagonal (any coincidence)."""
+    J = np.diag([q, np.conj(q), s1, s2]) + np.diag([1.0, 1.0, 1.0], 1)
+    return np.array([scipy.linalg.expm(tt * J)[0, 3] for tt in np.ravel(t)])
+
+
+_EXP_CACHE = {}
+_EXP_CACHE_SIZE = 4
+
+
+def _oscillations(w, t):
+    """``cos(w_k t_l)`` and ``sin(w_k t_l)``, shape (len(w), len(t)) each.
+
+    The last few grids are kept: a widget that redraws on the same frequencies and times
+    (changing only damping or decay) reuses them.
+    """
+    if w.size < 8:                       # cheap: not worth evicting a big grid for
+        wt = np.outer(w, t)
+        return np.cos(wt), np.sin(wt)
+    key = (w.tobytes(), t.tobytes())
+    E = _EXP_CACHE.pop(key, None)
+    if E is None:
+        wt = np.outer(w, t)
+        E = (np.cos(wt), np.sin(wt))
+        for part in E:
+            part.setflags(write=False)
+        while len(_EXP_CACHE) >= _EXP_CACHE_SIZE:
+            _EXP_CACHE.pop(next(iter(_EXP_CACHE)))
+    _EXP_CACHE[key] = E                  # most recently used last
+    return E
+
+
+def _modal_decaying_sine(c, w2, W, a, w, t):
+    """Sum over modes of ``W[j, i] r_i(t)`` for unit F0 (shape (n_out, n_w, n_t)).
+
+    c, w2 : (N,) modal damping factors (1/s) and squared natural frequencies (1/s^2).
+    W : (n_out, N) participation ``S[j, i] (S^T b)_i``.
+    """
+    s1, s2 = _roots(c, w2)                       # (N,)
+    q = -a + 1j * w                              # (n_w,)
+    n_out, N = W.shape
+    out = np.zeros((n_out, w.size, t.size))
+    live = w > 0                                 # w = 0: the force is identically zero
+    if not live.any() or t.size == 0:
+        return out
+    qq = q[None, :]                              # (1, n_w)
+    S1, S2 = s1[:, None], s2[:, None]            # (N, 1)
+    qb = np.conj(qq)
+    scale = np.maximum(np.maximum(np.abs(qq), np.abs(S1)), np.abs(S2))     # (N, n_w)
+    scale = np.where(scale > 0, scale, 1.0)
+    gap = np.minimum(np.minimum(np.abs(qq - S1), np.abs(qq - S2)),
+                     np.minimum(np.abs(qb - S1), np.abs(qb - S2)))
+    near = (gap < _NEAR_POLE_RTOL * scale) & live[None, :]
+    far = live[None, :] & ~near
+    D = qq * qq + c[:, None] * qq + w2[:, None]              # D(q), (N, n_w)
+    P1 = (S1 + a) ** 2 + w[None, :] ** 2                     # P(s1)
+    P2 = (S2 + a) ** 2 + w[None, :] ** 2                     # P(s2)
+    ok = lambda X: np.where(far, X, 1.0)                     # noqa: E731 (safe divisor)
+    # Forced part: Im[(sum_i W_ji / D_i(q)) e^{q t}].
+    alpha = W @ np.where(far, 1.0 / ok(D), 0.0)              # (n_out, n_w)
+    cos, sin = _oscillations(w[live], t)                     # e^{qt} = e^{-at} (cos + i sin)
+    al = alpha[:, live, None]
+    out[:, live, :] = np.exp(-a * t) * (al.real * sin[None] + al.imag * cos[None])
+    # Free part, w g[s1, s2]. Clearly under-damped modes: (w / omega_d) Im[e^{s1 t} / P(s1)],
+    # one complex exponential. Others (near-critical, critical, over-damped), cancellation-free:
+    # w { -(s1 + s2 + 2a) e^{s1 t} / (P(s1) P(s2)) + [(e^{s1 t} - e^{s2 t}) / (s1 - s2)] / P(s2) }.
+    osc = s1.imag > 1e-3 * np.abs(s1)
+    wd = np.where(osc, s1.imag, 1.0)[:, None]
+    A_osc = np.where(far, -1j * w[None, :] / (wd * ok(P1)), 0.0)[osc]
+    A1 = np.where(far, -w[None, :] * (S1 + S2 + 2 * a) / ok(P1 * P2), 0.0)[~osc]
+    A2 = np.where(far, w[None, :] / ok(P2), 0.0)[~osc]
+    coef = np.concatenate([A_osc, A1, A2])                            # (K, n_w)
+    Z = np.concatenate([np.exp(np.outer(s1[osc], t)), np.exp(np.outer(s1[~osc], t)),
+                        _dd2(s1[~osc, None], s2[~osc, None], t[None, :])])   # (K, n_t)
+    Wk = np.concatenate([W[:, osc], W[:, ~osc], W[:, ~osc]], axis=1)  # (n_out, K)
+    coef = Wk[:, None, :] * coef.T[None]                              # (n_out, n_w, K)
+    # einsum, not matmul: with so few modes BLAS gains nothing, and its threads stall on a
+    # busy machine.
+    out += (np.einsum("jwk,kt->jwt", coef.real, Z.real)
+            - np.einsum("jwk,kt->jwt", coef.imag, Z.imag))
+    # Force pole next to a mode's root: that mode's term from the recursion instead.
+    for i, k in zip(*np.nonzero(near)):
+        close, other = (s1[i], s2[i]) if abs(q[k] - s1[i]) <= abs(q[k] - s2[i]) else (s2[i], s1[i])
+        apart = min(abs(q[k] - np.conj(q[k])), abs(s1[i] - s2[i]), abs(q[k] - other))
+        if apart > 10 * _NEAR_POLE_RTOL * scale[i, k]:
+            r = w[k] * _near_pole_response(close, other, q[k], t).real
+        else:       # several poles together (w and omega_d both ~ 0): rare, slower
+            r = w[k] * _exact_by_expm(s1[i], s2[i], q[k], t).real
+        out[:, k, :] += W[:, i, None] * r[None, :]
+    return out
+
+
+def sdof_decaying_sine_response(omega_n, zeta, a, w, t, amplitude=1.0):
+    """Response from rest of ``r'' + 2 zeta omega_n r' + omega_n^2 r = F0 e^{-a t} sin(w t)``.
+
+    The closed form of section 6 (equation 6.1 in one modal coordinate), by Laplace transform
+    and partial fractions:
+
+        r(t) = F0 { Im[e^{q t} / D(q)] + w g[s1, s2] },   q = -a + i w,
+
+    with ``D(s) = s^2 + 2 zeta omega_n s + omega_n^2`` (roots s1, s2),
+    ``P(s) = (s + a)^2 + w^2`` and ``g[s1, s2] = (e^{s1 t}/P(s1) - e^{s2 t}/P(s2)) / (s1 - s2)``;
+    under-damped, ``w g[s1, s2] = (w / omega_d) Im[e^{s1 t} / P(s1)]``. Exact for under-,
+    critically and over-damped modes, and when the force's frequency and decay match the
+    mode's (``a = zeta omega_n``, ``w = omega_d``: the response then grows like ``t e^{-at}``).
+
+    Parameters
+    ----------
+    omega_n : float
+        Natural frequency (rad/s), > 0.
+    zeta : float
+        Damping ratio (dimensionless), >= 0.
+    a : float
+        Decay rate of the force (1/s), >= 0; the report's (6.1) has a = 1.
+    w : float
+        Angular frequency of the force (rad/s), >= 0.
+    t : array_like
+        Times since the force started (s), >= 0.
+    amplitude : float
+        F0, in units of force per unit modal mass (for a mass-normalised mode, N/kg^1/2 gives
+        r in kg^1/2 m; for a 1 kg oscillator, N gives r in m).
+
+    Returns
+    -------
+    ndarray, shape of t
+
+    Examples
+    --------
+    Undamped, not decaying: ``r = (sin wt - (w/omega_n) sin omega_n t) / (omega_n^2 - w^2)``.
+
+    >>> r = sdof_decaying_sine_response(2.0, 0.0, 0.0, 1.0, [1.0])
+    >>> float(r[0].round(6)), round(float(np.sin(1) - 0.5 * np.sin(2)) / 3, 6)
+    (0.128941, 0.128941)
+    """
+    omega_n = _checks.real_number("omega_n", omega_n, minimum=0.0, strict=True)
+    zeta = _checks.real_number("zeta", zeta, minimum=0.0)
+    a = _checks.real_number("a", a, minimum=0.0)
+    w = _checks.real_number("w", w, minimum=0.0)
+    F0 = _checks.real_number("amplitude", amplitude)
+    t = _times(t)
+    out = _modal_decaying_sine(np.array([2 * zeta * omega_n]), np.array([omega_n ** 2]),
+                               np.ones((1, 1)), a, np.array([w]), t.ravel())
+    return F0 * out[0, 0].reshape(t.shape)
+
+
+def decaying_sine_response(system, omega, t, mass=1, decay=1.0, amplitude=1.0, of=None):
+    """Displacements under ``F0 e^{-decay t} sin(omega t)`` on ``mass``, from rest (6.1-6.2).
+
+    Forced modal analysis in closed form: ``x = S r``, each ``r_i`` from
+    :func:`sdof_decaying_sine_response` with modal force ``(S^T b)_i F(t)``, where ``b = B 1``
+    is the :func:`load_vector`. Needs proportional (classical) damping, as section 6 assumes.
+
+    Parameters
+    ----------
+    system : System
+        Proportionally damped (e.g. ``vl.rayleigh(vl.report_system(), 0.1, 0.2)``).
+    omega : float or 1-D array
+        Force frequencies (rad/s), >= 0.
+    t : 1-D array
+        Times since the force started (s), >= 0.
+    mass : int, list of int or "all"
+        Where the force acts (numbered from 1); "all" is the report's identity B.
+    decay : float
+        Decay rate a (1/s), >= 0; 1 in the report.
+    amplitude : float
+        F0 (N).
+    of : int or list of int, optional
+        Masses whose displacement is returned (default: all).
+
+    Returns
+    -------
+    ndarray
+        Displacements (m): shape ``(len(of), len(t))`` for a scalar omega, else
+        ``(len(of), len(omega), len(t))``.
+
+    Examples
+    --------
+    At t = 0 everything is at rest:
+
+    >>> import vibelib as vl
+    >>> s = vl.rayleigh(vl.report_system(), 0.1, 0.2)
+    >>> decaying_sine_response(s, 5.0, [0.0, 1.0], mass="all").shape
+    (6, 2)
+    """
+    system = _system(system)
+    m = modal_analysis(system)
+    if not m.proportional:
+        raise ValueError("system must have proportional (classical) damping, e.g. from "
+                         "vl.rayleigh: the modal equations of section 6 decouple only then")
+    return modal_decaying_sine_response(m.omega_n, m.damping_factor, m.shapes,
+                                        load_vector(system.n, mass), omega, t, decay=decay,
+                                        amplitude=amplitude, of=of)
+
+
+def modal_decaying_sine_response(omega_n, damping_factor, shapes, b, omega, t, decay=1.0,
+                                 amplitude=1.0, of=None):
+    """:func:`decaying_sine_response` from the modal quantities themselves.
+
+    ``x = S r`` with ``r_i'' + c_i r_i' + omega_i^2 r_i = (S^T b)_i F0 e^{-decay t} sin(omega t)``.
+    Useful when only the damping changes (Rayleigh damping keeps the modes): no new modal
+    analysis is needed.
+
+    Parameters
+    ----------
+    omega_n : (N,) array
+        Natural frequencies (rad/s), >= 0.
+    damping_factor : (N,) array
+        ``c_i = 2 zeta_i omega_i`` (1/s), >= 0.
+    shapes : (n, N) array
+        Mass-normalised mode shapes S as columns (kg^-1/2).
+    b : (n,) array
+        Load vector ``B 1`` (see :func:`load_vector`).
+    omega, t, decay, amplitude, of
+        As for :func:`decaying_sine_response`.
+
+    Returns
+    -------
+    ndarray
+        As for :func:`decaying_sine_response` (m).
+    """
+    omega_n = _checks.finite_array("omega_n", omega_n, ndim=1)
+    c = _checks.finite_array("damping_factor", damping_factor, ndim=1)
+    S = _checks.finite_array("shapes", shapes, ndim=2)
+    b = _checks.finite_array("b", b, ndim=1)
+    if np.any(omega_n < 0):
+        raise ValueError("omega_n must be non-negative (rad/s)")
+    if np.any(c < 0):
+        raise ValueError("damping_factor must be non-negative (1/s)")
+    if c.size != omega_n.size or S.shape[1] != omega_n.size or S.shape[0] != b.size:
+        raise ValueError(f"shapes must be (n, N) = ({b.size}, {omega_n.size}) to match b and "
+                         f"omega_n, and damping_factor must have N entries; got shapes "
+                         f"{S.shape}, damping_factor {c.size}")
+    w = _frequencies(omega)
+    t = _times(t)
+    if t.ndim != 1:
+        raise ValueError("t must be a 1-D sequence of times (s)")
+    decay = _checks.real_number("decay", decay, minimum=0.0)
+    F0 = _checks.real_number("amplitude", amplitude)
+    rows = _outputs(of, b.size)
+    W = S[rows] * (S.T @ b)[None, :]
+    x = F0 * _modal_decaying_sine(c, omega_n ** 2, W, decay, np.atleast_1d(w), t)
+    return x[:, 0, :] if w.ndim == 0 else x
+
+
+def peak_displacement(system, omega, mass=1, of=1, decay=1.0, amplitude=1.0, t_max=20.0,
+                      dt=0.01):
+    """Largest ``|x_of(t)|`` for ``0 <= t <= t_max`` under the decaying sine, per omega (m).
+
+    Sampled every ``dt`` seconds (the report's forcing at omega = 5 rad/s and 50 rad/s,
+    figures 13 and 14, are two points of this curve).
+
+    Parameters
+    ----------
+    system, omega, mass, decay, amplitude
+        As for :func:`decaying_sine_response`.
+    of : int
+        The mass watched (numbered from 1).
+    t_max, dt : float
+        Time window and sampling step (s).
+
+    Returns
+    -------
+    ndarray, shape (len(omega),) (a float for scalar omega)
+    """
+    t_max = _checks.real_number("t_max", t_max, minimum=0.0, strict=True)
+    dt = _checks.real_number("dt", dt, minimum=0.0, strict=True)
+    if dt > t_max:
+        raise ValueError(f"dt must not exceed t_max ({t_max} s), got {dt}")
+    if isinstance(of, (list, tuple, np.ndarray)):
+        raise ValueError("of must be one mass number for peak_displacement")
+    t = np.arange(int(np.floor(t_max / dt + 1e-9)) + 1) * dt
+    x = decaying_sine_response(system, np.atleast_1d(_frequencies(omega)), t, mass=mass,
+                               decay=decay, amplitude=amplitude, of=of)
+    peak = np.abs(x[0]).max(axis=-1)
+    return float(peak[0]) if np.ndim(omega) == 0 else peak
+
+
+# --------------------------------------------------------------------------- receptance
+def receptance(system, omega, mass=1):
+    """Receptance ``H(omega) b = (K - omega^2 M + i omega C)^-1 b`` of every mass (m/N).
+
+    The steady state under ``F0 sin(omega t)`` on ``mass`` is
+    ``x_j(t) = F0 |H_j| sin(omega t + angle(H_j))`` (harmonic excitation, report section 6).
+
+    Parameters
+    ----------
+    system : System
+        Any damping (proportional or not).
+    omega : float or 1-D array
+        Forcing frequencies (rad/s), >= 0.
+    mass : int, list of int or "all"
+        Where the force acts (numbered from 1); "all": the same force on every mass.
+
+    Returns
+    -------
+    ndarray, complex, shape (n, len(omega))
+        Row j-1 is mass j (m/N).
+
+    Raises
+    ------
+    ValueError
+        At a natural frequency of an undamped system (or omega = 0 with a rigid-body mode):
+        the matrix is singular and the steady-state amplitude unbounded.
+
+    Examples
+    --------
+    One mass: ``H = 1 / (k - m omega^2 + i c omega)``; 2 kg, 50 N/m, 4 N s/m at 5 rad/s:
+
+    >>> import vibelib as vl
+    >>> H = receptance(vl.System([[2.0]], [[50.0]], [[4.0]]), 5.0)
+    >>> complex(H[0, 0].round(6))
+    -0.05j
+    """
+    system = _system(system)
+    w = np.atleast_1d(_frequencies(omega))
+    b = load_vector(system.n, mass)
+    A = (system.K[None] - (w ** 2)[:, None, None] * system.M[None]
+         + 1j * w[:, None, None] * system.C[None])
+    try:
+        X = np.linalg.solve(A, np.broadcast_to(b[:, None], (w.size, system.n, 1)))
+    except np.linalg.LinAlgError:
+        raise ValueError("omega hits a natural frequency of the undamped system (or 0 with a "
+                         "rigid-body mode): K - omega^2 M + i omega C is singular, so the "
+                         "steady-state amplitude is unbounded; add damping or move omega") from None
+    return X[:, :, 0].T
+
+
+def bode(system, omega, mass=1, of=1, deg=True):
+    """Magnitude (m/N) and unwrapped phase of the receptance ``H_{of, mass}(omega)``.
+
+    Parameters
+    ----------
+    system, omega, mass
+        As for :func:`receptance`.
+    of : int
+        The mass whose displacement is measured (numbered from 1); ``of == mass`` is the
+        driving-point receptance.
+    deg : bool
+        Phase in degrees (default) or radians. It starts near 0 (the mass moves with a slow
+        force) and falls by about 180 degrees through each resonance.
+
+    Returns
+    -------
+    magnitude, phase : ndarray, shape (len(omega),)
+
+    >>> import vibelib as vl
+    >>> mag, ph = bode(vl.System([[2.0]], [[50.0]], [[4.0]]), [0.0, 5.0])
+    >>> mag.round(4).tolist(), ph.round(1).tolist()
+    ([0.02, 0.05], [0.0, -90.0])
+    """
+    system = _system(system)
+    j = _index("of", of, system.n)
+    H = receptance(system, omega, mass)[j]
+    phase = np.unwrap(np.angle(H))
+    return np.abs(H), (np.degrees(phase) if deg else phase)
+
+
+def antiresonances(system, mass=1):
+    """Anti-resonance frequencies of the driving-point receptance ``H_jj`` (rad/s).
+
+    Where ``H_jj = 0`` the force on mass j does no work and mass j stands still while the rest
+    vibrates. Holding mass j fixed in the undamped system gives exactly those frequencies:
+    ``H_jj = det(K_j - w^2 M_j) / det(K - w^2 M)``, where ``K_j, M_j`` lack row and column j, so
+    the zeros of ``H_jj`` are the natural frequencies of the constrained system. They
+    interlace with the natural frequencies (one between each pair). With damping the zeros
+    become minima near these frequencies.
+
+    Parameters
+    ----------
+    system : System
+    mass : int
+        The driven (and measured) mass, numbered from 1.
+
+    Returns
+    -------
+    ndarray, shape (n - 1,)
+        Ascending (rad/s).
+
+    >>> import vibelib as vl
+    >>> antiresonances(vl.chain([1.0, 1.0], [1.0, 1.0, 1.0]), mass=1).round(6).tolist()
+    [1.414214]
+    """
+    system = _system(system)
+    j = _index("mass", mass, system.n)
+    keep = np.delete(np.arange(system.n), j)
+    if keep.size == 0:
+        return np.zeros(0)
+    lam = scipy.linalg.eigh(system.K[np.ix_(keep, keep)], system.M[np.ix_(keep, keep)],
+                            eigvals_only=True)
+    return np.sqrt(np.clip(lam, 0.0, None))
+
+
+def sdof_peak_frequency(omega_n, zeta):
+    """Where a single mode's receptance ``|1/(omega_n^2 - w^2 + 2 i zeta omega_n w)|`` peaks.
+
+    ``w_peak = omega_n sqrt(1 - 2 zeta^2)`` (rad/s), below ``omega_d = omega_n sqrt(1 - zeta^2)``;
+    for ``zeta >= 1/sqrt(2)`` there is no peak (NaN): the magnitude only falls.
+
+    >>> sdof_peak_frequency([2.0, 2.0], [0.1, 0.8]).round(4).tolist()
+    [1.9799, nan]
+    """
+    omega_n = _checks.finite_array("omega_n", omega_n)
+    zeta = _checks.finite_array("zeta", zeta)
+    if np.any(omega_n < 0):
+        raise ValueError("omega_n must be non-negative (rad/s)")
+    if np.any(zeta < 0):
+        raise ValueError("zeta must be non-negative")
+    arg = 1.0 - 2.0 * zeta ** 2
+    with np.errstate(invalid="ignore"):
+        return np.where(arg > 0, omega_n * np.sqrt(np.where(arg > 0, arg, 0.0)), np.nan)
+
+
+def steady_state(system, omega, t, mass=1, amplitude=1.0):
+    """Steady-state displacements ``x_j(t) = F0 |H_j| sin(omega t + phase_j)`` (m).
+
+    Parameters
+    ----------
+    system : System
+    omega : float
+        Forcing frequency (rad/s), >= 0.
+    t : array_like
+        Times (s).
+    mass : int, list of int or "all"
+        Where ``F0 sin(omega t)`` acts.
+    amplitude : float
+        F0 (N).
+
+    Returns
+    -------
+    ndarray, shape (n, len(t))
+
+    >>> import vibelib as vl
+    >>> x = steady_state(vl.System([[1.0]], [[4.0]]), 1.0, [np.pi / 2])
+    >>> float(x[0, 0].round(6))    # (1/(4 - 1)) sin(pi/2)
+    0.333333
+    """
+    w = _frequencies(omega)
+    if w.ndim != 0:
+        raise ValueError("omega must be one frequency (rad/s) for steady_state")
+    F0 = _checks.real_number("amplitude", amplitude)
+    t = _checks.finite_array("t", t, ndim=1) if np.ndim(t) else _checks.finite_array("t", [t])
+    H = receptance(system, float(w), mass)[:, 0]
+    return F0 * (H[:, None] * np.exp(1j * float(w) * t[None, :])).imag
+
+
+# --------------------------------------------------------------------------- tables
+def peak_table(system, omegas=(5.0, 50.0), loads=(1, "all"), decay=1.0, t_max=20.0, dt=0.01):
+    """Peak ``|x_j|`` (mm) of every mass under ``e^{-decay t} sin(omega t)``, as a Table.
+
+    One column per (load, omega), one row per mass; the peak over ``0 <= t <= t_max`` sampled
+    every ``dt`` (s).
+
+    >>> import vibelib as vl
+    >>> tab = peak_table(vl.rayleigh(vl.report_system(), 0.1, 0.2), omegas=[5.0], loads=[1])
+    >>> list(tab.columns)
+    ['mass', 'on mass 1, omega = 5 rad/s (mm)']
+    """
+    from .tables import Table
+    system = _system(system)
+    t_max = _checks.real_number("t_max", t_max, minimum=0.0, strict=True)
+    dt = _checks.real_number("dt", dt, minimum=0.0, strict=True)
+    t = np.arange(int(np.floor(t_max / dt + 1e-9)) + 1) * dt
+    cols = {"mass": list(range(1, system.n + 1))}
+    for load in loads:
+        name = "on every mass" if isinstance(load, str) else f"on mass {load}"
+        for w in np.atleast_1d(_frequencies(omegas)):
+            x = decaying_sine_response(system, float(w), t, mass=load, decay=decay)
+            cols[f"{name}, omega = {w:g} rad/s (mm)"] = 1e3 * np.abs(x).max(axis=1)
+    return Table(cols, digits=4)
+
+
+def steady_state_table(system, omega, mass=1, amplitude=1.0):
+    """Steady-state amplitude (mm) and phase lag (degrees) of every mass under ``F0 sin(omega t)``.
+
+    ``x_j(t) = |X_j| sin(omega t - lag_j)``, ``X = H(omega) b F0`` (see :func:`receptance`), with
+    the lag ``-angle(X_j)`` taken from 0 to 360 degrees: near 0 the mass moves in step with the
+    force, near 180 degrees against it.
+
+    >>> import vibelib as vl
+    >>> print(steady_state_table(vl.System([[1.0]], [[4.0]], [[1.0]]), 2.0))
+    mass  amplitude |X| (mm)  lag behind the force (degrees)
+       1            500.0000                         90.0000
+    """
+    from .tables import Table
+    F0 = _checks.real_number("amplitude", amplitude)
+    w = _frequencies(omega)
+    if w.ndim != 0:
+        raise ValueError("omega must be one frequency (rad/s) for steady_state_table")
+    X = F0 * receptance(system, float(w), mass)[:, 0]
+    lag = np.mod(-np.degrees(np.angle(X)), 360.0)
+    lag = np.where(np.isclose(lag, 360.0, rtol=0, atol=1e-9), 0.0, lag)
+    return Table({"mass": list(range(1, system.n + 1)),
+                  "amplitude |X| (mm)": 1e3 * np.abs(X),
+                  "lag behind the force (degrees)": lag}, digits=4)

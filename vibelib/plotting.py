@@ -35,7 +35,7 @@ from matplotlib.ticker import MaxNLocator
 
 __all__ = ["COLORS", "LINESTYLES", "MARKERS", "style", "use_style", "new_figure",
            "draw_system", "plot_mode_shapes", "plot_time_response", "animate_mode",
-           "animation_html", "legend_outside", "TIME_LABEL", "DISPLACEMENT_LABEL",
+           "animation_html", "legend_outside", "show", "TIME_LABEL", "DISPLACEMENT_LABEL",
            "SHAPE_LABEL"]
 
 #: Okabe-Ito colour-blind-safe palette, ordered so that the first colours contrast most on white
@@ -159,6 +159,31 @@ def new_figure(nrows=1, ncols=1, figsize=(7, 4), **kw):
     fig, axes = plt.subplots(nrows, ncols, figsize=tuple(figsize), **kw)
     _tidy_canvas(fig)
     return fig, axes
+
+
+def show(fig, dpi=100):
+    """Show a finished (static) figure as a PNG image in the notebook, and close it.
+
+    The one way notebooks show a figure that no slider changes: the same picture in
+    JupyterLab, Voila and exported HTML whatever the backend (under ``%matplotlib widget`` a
+    static figure would otherwise become a live canvas), and no figure left open. Live figures
+    are shown by their widget (:class:`vibelib.widgets.LiveFigure`).
+
+    Parameters
+    ----------
+    fig : Figure, or an Axes of it
+    dpi : float
+        Resolution of the image.
+    """
+    import io
+
+    from IPython.display import Image, display
+
+    fig = getattr(fig, "figure", fig)
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi)
+    plt.close(fig)
+    display(Image(data=buf.getvalue(), format="png"))
 
 
 def legend_outside(ax, handles=None, labels=None, title=None):

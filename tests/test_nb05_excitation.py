@@ -357,7 +357,8 @@ def test_exercise_1():
         assert digits_of(best, 2) not in fb.reason.replace(".", "")
     assert "higher" in ex.check_1(1.0).reason and "lower" in ex.check_1(20.0).reason
     assert not ex.check_1(None) and "None" in ex.check_1(None).reason
-    assert not ex.check_1(100.0) and not ex.check_1("3.4")
+    assert not ex.check_1(100.0) and not ex.check_1("three")
+    assert bool(ex.check_1("3.4")) == bool(ex.check_1(3.4))   # numeric strings count, as in every check
 
 
 def test_exercise_2():

@@ -16,6 +16,12 @@ from .modal import ModalAnalysis, modal_analysis
 from .response import METHODS, Response, response
 from .systems import Chain, System, chain, report_one_mode_system, report_system
 
+__all__ = ["Chain", "System", "chain", "report_system", "report_one_mode_system",
+           "ModalAnalysis", "modal_analysis", "rayleigh", "fit_rayleigh", "rayleigh_zeta",
+           "is_proportional", "Force", "rectangular_pulse", "half_sine_pulse", "step", "impulse",
+           "decaying_sine", "harmonic", "sampled", "report_time", "report_force_1",
+           "report_force_2", "report_force_2_continuous", "METHODS", "Response", "response"]
+
 __version__ = "0.1.0"
 
 

@@ -1,6 +1,7 @@
 """The feedback object every exercise check returns."""
 
 import html
+import numbers
 
 import numpy as np
 
@@ -29,6 +30,26 @@ class Feedback:
         word = "Right" if self.ok else "Not yet"
         return (f"<div style='color:{color};font-weight:bold'>{mark} {word}: "
                 f"<span style='font-weight:normal'>{html.escape(self.reason)}</span></div>")
+
+
+def as_number(answer):
+    """A student's answer as one finite float, or None when it is not one.
+
+    Accepts ints, floats, numpy scalars and numeric strings ("6", " 2.5e-3 "); not booleans.
+
+    >>> as_number("6"), as_number(6.0), as_number(True), as_number("six")
+    (6.0, 6.0, None, None)
+    """
+    if isinstance(answer, str):
+        try:
+            answer = float(answer.strip())
+        except ValueError:
+            return None
+    if isinstance(answer, bool) or not isinstance(answer, (numbers.Real, np.floating,
+                                                            np.integer)):
+        return None
+    x = float(answer)
+    return x if np.isfinite(x) else None
 
 
 def right(reason):

@@ -12,7 +12,6 @@ wrong and why, never the answer itself.
     the steady-state amplitude of mass 1 under ``1 N sin(3 t)`` on mass 1 (the report's damping).
 """
 
-import numbers
 import re
 
 import numpy as np
@@ -20,7 +19,7 @@ import numpy as np
 from .. import frequency as fr
 from ..damping import rayleigh
 from ..systems import report_system
-from ._feedback import close_to, right, wrong
+from ._feedback import as_number, close_to, right, wrong
 
 __all__ = ["check_1", "check_2", "check_3", "EXERCISE_1_T_MAX", "EXERCISE_3_OMEGA"]
 
@@ -31,15 +30,6 @@ EXERCISE_3_OMEGA = 3.0         # rad/s
 
 def _report():
     return rayleigh(report_system(), 0.1, 0.2)
-
-
-def _number(answer):
-    """The answer as a float, or None when it is not one real number."""
-    if isinstance(answer, bool) or not isinstance(answer, (numbers.Real, np.floating,
-                                                            np.integer)):
-        return None
-    x = float(answer)
-    return x if np.isfinite(x) else None
 
 
 def _peak(omega):
@@ -59,7 +49,7 @@ def check_1(omega):
     >>> bool(check_1(50.0))
     False
     """
-    x = _number(omega)
+    x = as_number(omega)
     if x is None:
         return wrong("omega should be a number in rad/s: put your answer in place of None"
                      if omega is None else
@@ -149,7 +139,7 @@ def check_3(amplitude):
     >>> check_3(None)
     Not yet: the amplitude should be a number in metres: put your answer in place of None
     """
-    x = _number(amplitude)
+    x = as_number(amplitude)
     if x is None:
         return wrong("the amplitude should be a number in metres: put your answer in place of "
                      "None" if amplitude is None else

@@ -16,7 +16,7 @@ import numpy as np
 from .. import friction
 from ..modal import is_proportional, modal_analysis
 from ..systems import chain, report_system
-from ._feedback import close_to, right, wrong
+from ._feedback import as_number, close_to, right, wrong
 
 __all__ = ["check_1", "check_2", "check_3", "EX1_ZETA", "EX1_MODES", "EX2"]
 
@@ -27,16 +27,6 @@ EX1_MODES = (1, 3)
 EX2 = dict(m=10.0, k=400.0, mu=0.1, x0=0.3, g=9.81)
 
 
-def _number(value):
-    if isinstance(value, bool) or value is None:
-        return None
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        return None
-    return x if np.isfinite(x) else None
-
-
 def check_1(answer):
     """Exercise 1: ``answer = (alpha, beta)`` in 1/s and s.
 
@@ -44,7 +34,7 @@ def check_1(answer):
     """
     if answer is None or isinstance(answer, str) or np.ndim(answer) != 1 or len(answer) != 2:
         return wrong("give your answer as a pair (alpha, beta): alpha in 1/s, beta in s")
-    alpha, beta = _number(answer[0]), _number(answer[1])
+    alpha, beta = as_number(answer[0]), as_number(answer[1])
     if alpha is None or beta is None:
         return wrong("alpha and beta must both be finite numbers")
     omega = modal_analysis(report_system()).omega_n[[i - 1 for i in EX1_MODES]]
@@ -72,7 +62,7 @@ def check_1(answer):
 
 def check_2(answer):
     """Exercise 2: the rest position of the mass (m), with its sign (section 7.2)."""
-    x = _number(answer)
+    x = as_number(answer)
     if x is None:
         return wrong("give the rest position as one number in metres (with its sign)")
     p = EX2

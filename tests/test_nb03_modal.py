@@ -138,8 +138,14 @@ def test_P_matches_the_report_up_to_sign_and_its_one_misprint():
     diff[4, 0] = 0.0
     assert diff.max() <= 0.5e-4 + 1e-12
     assert P[4, 0] == pytest.approx(0.4754, abs=0.5e-4)
-    # With the report's 0.4738 the first column is not a unit vector (notebook text).
-    assert np.sum(REPORT_P[:, 0] ** 2) == pytest.approx(0.9986, abs=1e-4)
+    # With the report's 0.4738 the first column is not a unit vector (the notebook computes it:
+    # 0.99854 from the printed entries, 0.99852 with the exact ones; by hand below).
+    # 0.02062096 + 0.14807104 + 0.30625156 + 0.17960644 + 0.22448644 + 0.11950849, by hand.
+    assert np.sum(REPORT_P[:, 0] ** 2) == pytest.approx(0.99854493, abs=1e-8)
+    assert round(float(np.sum(REPORT_P[:, 0] ** 2)), 4) == 0.9985
+    exact = np.abs(P[:, 0]).copy()
+    exact[4] = 0.4738
+    assert exact @ exact == pytest.approx(0.99852, abs=1e-5)
     # P is the eigenvector matrix of K_tilde from scipy, up to sign.
     w2, Q = scipy.linalg.eigh(K_REPORT / np.sqrt(np.outer(MASSES, MASSES)))
     np.testing.assert_allclose(np.abs(P.T @ Q), np.eye(6), atol=1e-10)
@@ -217,6 +223,9 @@ def test_graph_1_plots_omega_n_and_omega_d_against_a_dimensionless_zeta():
     assert "(-)" in ax.get_xlabel() and "zeta" in ax.get_xlabel()
     assert "Nm/s" not in ax.get_xlabel()
     assert ax.get_ylabel() == "frequency (rad/s)"
+    # No mode is over-damped here, so the legend does not list the no-oscillation marker.
+    texts = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert len(texts) == 2 and not any("no oscillation" in t for t in texts)
     # With beta = 2 s every mode is over-damped: omega_d = 0, drawn as crosses, no NaN lines.
     m2 = vl.modal_analysis(vl.rayleigh(vl.report_system(), ALPHA, 2.0))
     ax2 = wm.plot_graph_1(m2)
@@ -225,6 +234,8 @@ def test_graph_1_plots_omega_n_and_omega_d_against_a_dimensionless_zeta():
     assert lines2["omega_d"].get_xdata().size == 0
     for ln in ax2.get_lines():
         assert np.all(np.isfinite(np.asarray(ln.get_ydata(), float)))
+    texts2 = [t.get_text() for t in ax2.get_legend().get_texts()]
+    assert sum("no oscillation" in t for t in texts2) == 1
     with pytest.raises(ValueError, match="modal must be a ModalAnalysis"):
         wm.plot_graph_1("not a modal analysis")
 
@@ -379,7 +390,9 @@ def check_explorer(w, alpha, beta, mass, x0):
         elif abs(zi - 1) < 1e-9:
             assert k == "critical"
         else:
-            assert k == ("over-damped" if zi > 1 else "under-damped")
+            kind = "over-damped" if zi > 1 else "under-damped"
+            assert k == (kind + " (near critical)" if abs(zi - 1) < 5e-3 else kind)
+    assert f"alpha = {alpha:.4g} 1/s" in w.table.value
     t = w.line.get_xdata()
     C = alpha * M_REPORT + beta * K_REPORT
     x = expm_free(M_REPORT, K_REPORT, C, x0 * static_shape(mass), t)[mass - 1]
@@ -438,6 +451,43 @@ def test_explorer_critical_damping_of_mode_1(explorer):
     check_explorer(w, alpha, BETA, 1, 0.01)
     assert motions(w.table.value)[0] == "critical"
     np.testing.assert_allclose(w.not_oscillating.get_xdata(), [w_ref[0]], rtol=1e-10)
+
+
+def test_explorer_alpha_slider_gets_near_critical(explorer):
+    # Exercise 3 with the slider: alpha moves in steps of 0.001 1/s, and the two steps around
+    # the critical alpha (2.4816 1/s, by hand in test_exercise_3) are marked near critical.
+    w = explorer
+    assert w.sliders["alpha"].step == pytest.approx(0.001)
+    w_ref, _ = eig_reference()
+    for alpha, kind, sign in ((2.481, "under-damped", -1), (2.482, "over-damped", 1)):
+        w.sliders["alpha"].value = alpha
+        z1 = zeta_formula(w_ref[0], alpha, BETA)
+        assert 0 < sign * (z1 - 1) < 2e-4
+        check_explorer(w, alpha, BETA, 1, 0.01)
+        assert motions(w.table.value)[0] == kind + " (near critical)"
+        assert motions(w.table.value)[1:] == ["under-damped"] * 5
+    w.sliders["alpha"].value = 2.4                       # zeta_1 = 0.972: plainly under-damped
+    assert motions(w.table.value)[0] == "under-damped"
+
+
+def test_explorer_legend_is_outside_the_zeta_axes(explorer):
+    # alpha = 4 1/s, beta = 0 (the notebook's suggestion): mode 1 is over-damped at the top
+    # left of the axes, where a legend inside would hide its cross and its label.
+    w = explorer
+    w.sliders["beta"].value = 0.0
+    w.sliders["alpha"].value = 4.0
+    assert w.message.value == ""
+    check_explorer(w, 4.0, 0.0, 1, 0.01)
+    np.testing.assert_allclose(w.not_oscillating.get_xdata(), [eig_reference()[0][0]],
+                               rtol=1e-10)
+    w.fig.canvas.draw()
+    ax = w.fig.axes[0]
+    legend = ax.get_legend().get_window_extent()
+    box = ax.get_window_extent()
+    assert legend.x0 >= box.x1                                  # entirely right of the axes
+    assert legend.x1 <= w.fig.axes[1].get_window_extent().x0    # and left of the other panel
+    texts = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert any("does not" in t for t in texts) and any("critical" in t for t in texts)
 
 
 def test_explorer_mass_and_x0_sliders(explorer):
@@ -501,8 +551,9 @@ def test_exercise_1_zeta_3():
     assert bool(ex.check_1(hand)) and bool(ex.check_1(0.4402))
     placeholder = ex.check_1(None)
     assert not placeholder and "None" in placeholder.reason
+    assert bool(ex.check_1("0.4402"))            # a numeric string counts, as in every check
     for slip in (3.7735 / np.sqrt(18.3677), 3.7735 / (2 * 18.3677), 0.2847, 0.5196, 0.3, -0.44,
-                 "0.44"):
+                 "zero point four"):
         fb = ex.check_1(slip)
         assert not fb
         assert "0.44" not in fb.reason
@@ -521,6 +572,11 @@ def test_exercise_2_over_damped_modes():
         fb = ex.check_2(answer)
         assert not fb
         assert not re.search(r"[0-9]", fb.reason), fb.reason   # no mode number given away
+    # An empty list is told it listed none (not that its modes are over-damped).
+    empty = ex.check_2([]).reason
+    assert "no mode" in empty and "missed" not in empty and "your modes" not in empty
+    assert "missed at least one" in ex.check_2([5, 6]).reason
+    assert "below one" in ex.check_2([3, 4, 5, 6]).reason
 
 
 def test_exercise_3_alpha_for_critical_mode_1():
@@ -530,7 +586,7 @@ def test_exercise_3_alpha_for_critical_mode_1():
     assert bool(ex.check_3(hand)) and bool(ex.check_3(2.4816))
     # Check with the damping ratio itself: zeta_1 = 1 at that alpha.
     assert zeta_formula(w[0], hand, 0.2) == pytest.approx(1.0)
-    for slip in (None, 2 * w[0], 2 * w[0] * (1 + 0.1 * w[0]), 1.0, -2.48, 3.5, "2.48"):
+    for slip in (None, 2 * w[0], 2 * w[0] * (1 + 0.1 * w[0]), 1.0, -2.48, 3.5, "two point five"):
         fb = ex.check_3(slip)
         assert not fb
         assert "2.48" not in fb.reason

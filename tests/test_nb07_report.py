@@ -46,7 +46,8 @@ def test_check_1_right():
     (float("nan"), "in place of None"),
     (-200 / np.sqrt(200.0), "original chain"),                # m1 = 10 kg
     (-200 * np.sqrt(20 / 40), "report's product"),            # M^1/2 K M^-1/2
-    (-200 * np.sqrt(40 / 20), "masses swapped"),
+    (-282.8427, "printed value for the original chain"),      # the report's K_tilde[2,1]
+    (-200 * np.sqrt(40 / 20), "printed value for the original chain"),   # same number
     (-200.0, "K itself"),
     (-200 / 40, "geometric"),
     (-200 / 20, "geometric"),
@@ -58,6 +59,18 @@ def test_check_1_wrong(answer, says):
     fb = _wrong(ex.check_1(answer))
     assert says in fb.reason
     assert "7.07" not in fb.reason
+
+
+def test_check_1_printed_value_is_named_as_the_reports_not_as_swapped_masses():
+    # the report prints K21 sqrt(m2/m1) with m1 = 10 kg, the original chain (M^1/2 K M^-1/2)
+    printed = -200 * np.sqrt(20 / 10)
+    assert round(printed, 4) == -282.8427
+    fb = _wrong(ex.check_1(-282.8427))
+    assert "report's printed value for the original chain" in fb.reason
+    assert "swapped" not in fb.reason and "282" not in fb.reason
+    # the report's product for m1 = 40 kg, M^1/2 K M^-1/2, is a different wrong answer
+    fb = _wrong(ex.check_1(-200 * np.sqrt(20 / 40)))
+    assert "report's product" in fb.reason and "printed value" not in fb.reason
 
 
 # --- exercise 2: static deflection of mass 6 -----------------------------------------------------

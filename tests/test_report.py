@@ -284,6 +284,25 @@ def test_table_1_shares_against_independent_energy_fractions():
     assert tuple(pos) == report.TABLE_1_MASS
 
 
+def test_table_1_table_against_independent_energy_fractions():
+    omega, _, Phi = _modes()
+    E = MASSES[:, None] * Phi ** 2
+    tab = report.table_1_table()
+    cols = tab.columns
+    assert list(cols) == ["mode", "omega_n (rad/s)", "Table 1 mass", "its share (-)",
+                          "largest share: mass", "largest share (-)", "masses > 10 %"]
+    assert cols["mode"] == [1, 2, 3, 4, 5, 6]
+    assert cols["omega_n (rad/s)"] == [f"{w:.4f}" for w in omega]
+    assert cols["Table 1 mass"] == ["m5", "m6", "m4", "m3", "m2", "m1"]
+    assert np.allclose(cols["its share (-)"],
+                       [E[m - 1, j] for j, m in enumerate((5, 6, 4, 3, 2, 1))])
+    assert cols["largest share: mass"] == ["m3", "m6", "m6", "m5", "m4", "m1"]
+    assert np.allclose(cols["largest share (-)"], E.max(axis=0))
+    assert cols["masses > 10 %"] == [5, 4, 4, 5, 4, 2] == [int(v) for v in np.sum(E > 0.1, axis=0)]
+    assert "Table 1 against the kinetic-energy shares" in str(tab)
+    assert "0.002" in str(tab).splitlines()[6]               # mode 5 barely moves m2
+
+
 def test_one_mode_system_force_2():
     s = report.one_mode_system_force_2()
     assert (s.M[0, 0], s.C[0, 0], s.K[0, 0]) == (10.0, 5.213, 21.067)
@@ -369,6 +388,31 @@ def test_x1_force_2_against_lsim_of_the_full_state_space():
     x = report.x1_force_2(t)
     assert np.abs(x - y).max() < 1e-6 * np.abs(y).max()
     assert np.isclose(np.abs(y).max(), 0.0359, atol=5e-4)
+
+
+def test_peak_x1_force_2_for_each_input_against_scipy():
+    """The two Force_2 peaks the notebook shows, each for the input it names."""
+    A, B, Cout = _state_space()
+    sys = (A, B, Cout, np.zeros((1, 1)))
+    # sampled: Appendix 2's samples every 0.1 s, linear between them (scipy's lsim default,
+    # as MATLAB's); 81 * 0.1 > 8.1 in floating point, so the last nonzero sample is at 8.0 s
+    t = np.arange(501) * 0.1
+    f = (np.sin(t) * t + 0.1) * (t < 8.1)
+    assert f[80] > 8.0 and f[81] == 0.0
+    _, y, _ = scipy.signal.lsim(sys, f, t)
+    assert np.isclose(report.peak_x1_force_2("sampled"), np.abs(y).max(), rtol=1e-9)
+    assert round(np.abs(y).max(), 5) == 0.03477 and np.isclose(t[np.argmax(np.abs(y))], 8.0)
+    # continuous: t sin t + 0.1 until 8.1 s, then free vibration; fine steps, linear hold
+    t1 = np.linspace(0.0, 8.1, 81001)
+    _, y1, X1 = scipy.signal.lsim(sys, t1 * np.sin(t1) + 0.1, t1)
+    t2 = np.linspace(0.0, 1.0, 10001)
+    _, y2, _ = scipy.signal.lsim(sys, np.zeros(t2.size), t2, X0=X1[-1])
+    peak = max(np.abs(y1).max(), np.abs(y2).max())
+    assert np.isclose(report.peak_x1_force_2("continuous"), peak, rtol=1e-6)
+    assert round(peak, 5) == 0.03593
+    assert np.abs(y2).max() > np.abs(y1).max()                 # just after 8.1 s
+    with pytest.raises(ValueError, match="force must be 'sampled' or 'continuous'"):
+        report.peak_x1_force_2("half-sine")
 
 
 def test_sdof_response_exp_poly_against_lsim():
@@ -467,6 +511,8 @@ def test_plot_one_mode_comparison_draws_the_true_and_the_one_mode_responses():
         _, y1, _ = scipy.signal.lsim(scipy.signal.lti([num], list(den)), f, t)
         assert np.allclose(one.get_ydata(), y1, atol=1e-9)
         assert 2.0 < y.max() / y1.max() < 2.5
+        # the titles name the input both curves see: the sampled forces
+        assert all("sampled every 0.1 s" in ax.get_title() for ax in (a1, a2))
     finally:
         plt.close(fig)
 
@@ -482,8 +528,20 @@ def test_plot_validations_draws_the_coded_and_the_correct_curves():
         assert np.allclose(coded.get_ydata(), 0.005 * (np.cos(0.71167) - np.cos(7.1167 * t)))
         closed = [ln for ln in a1.get_lines() if ln.get_label() == "chain $x_1$, closed form"][0]
         assert np.allclose(closed.get_ydata(), report.x1_rectangular_pulse(t), atol=1e-15)
+        # the undamped 11A curve is drawn thin and light, behind the others, in its own style
+        others = [ln for ln in a1.get_lines() if ln is not coded]
+        assert coded.get_linewidth() < min(ln.get_linewidth() for ln in others if
+                                           ln.get_linestyle() != "None")
+        assert coded.get_alpha() is not None and coded.get_alpha() <= 0.6
+        assert coded.get_zorder() < min(ln.get_zorder() for ln in others)
+        assert coded.get_linestyle() not in {ln.get_linestyle() for ln in others}
+        # both panels span the same 0-30 s, and the data cover it
+        assert a1.get_xlim() == a2.get_xlim() == (0.0, 30.0)
+        for ln in a1.get_lines() + a2.get_lines():
+            assert ln.get_xdata()[0] == 0.0 and ln.get_xdata()[-1] == 30.0
         coded2 = [ln for ln in a2.get_lines() if "12A" in ln.get_label()][0]
         assert np.isclose(coded2.get_ydata()[0], 0.2 * (1 + 0.7187 / np.sqrt(1 - 0.7187 ** 2)))
+        assert "continuous" in a1.get_title() and "continuous" in a2.get_title()
         markers = [ln for ln in a2.get_lines() if "vl.response" in ln.get_label()][0]
         assert np.allclose(markers.get_ydata(), report.x1_force_2(markers.get_xdata()),
                            atol=1e-12)
@@ -495,13 +553,25 @@ def test_summary_table_lists_each_mistake_with_both_values():
     tab = report.summary_table()
     text = str(tab)
     cols = tab.columns
-    assert list(cols) == ["where", "mistake", "report", "correct"]
-    rows = dict(zip(cols["mistake"], zip(cols["report"], cols["correct"])))
+    assert list(cols) == ["where", "mistake", "report (or its model)", "correct"]
+    rows = dict(zip(cols["mistake"], zip(cols["report (or its model)"], cols["correct"])))
     assert rows["C[4,4]"] == ("126 N s/m", "122 N s/m")
     assert rows["entry [5,1]"] == ("0.4738", "0.4754")
     assert rows["omega_d1"] == ("1.4279 rad/s", "1.4278 rad/s")
     assert rows["units of zeta"] == ("Ns/m", "dimensionless")
     assert rows["units of 2 zeta omega_n"] == ("Ns/m", "1/s")
-    assert rows["peak x1, Force_1"] == ("0.00205 m", "0.00451 m")
+    # peaks the report never printed: its one-mode models, marked so, each input named
+    assert rows["peak x1, Force_1 sampled"] == ("its model: 0.00205 m", "0.00451 m")
+    assert rows["peak |x1|, Force_2 sampled"] == ("its model: 0.56670 m",
+                                                 "0.03477 m; continuous f: 0.03593 m")
+    # the one-mode models' peaks, independently: scipy's lsim of the two transfer functions
+    t = np.arange(501) * 0.1
+    f1 = np.r_[np.zeros(50), np.ones(100), np.zeros(351)]
+    f2 = (np.sin(t) * t + 0.1) * (t < 8.1)
+    for tf, f, cell in ((report.TF_FORCE_1, f1, "its model: 0.00205 m"),
+                        (report.TF_FORCE_2, f2, "its model: 0.56670 m")):
+        _, y, _ = scipy.signal.lsim(scipy.signal.lti([tf[0]], list(tf[1])), f, t)
+        assert cell == f"its model: {np.abs(y).max():.5f} m"
+    assert "k1 alone" in " ".join(cols["mistake"])
     assert "-14.1421 1/s^2" in rows["printed M^1/2 K M^-1/2"][1]
     assert "9.95 rad/s" in text and "<table>" in tab._repr_html_()

@@ -46,9 +46,9 @@ __all__ = [
     "C_tilde_as_computed", "p_differences", "reorder_as_report", "table_1_shares",
     "one_mode_system_force_2", "eq_5_7", "figure_11a_y", "eq_5_9", "figure_12a_y",
     "step_response", "rectangular_pulse_response", "x1_rectangular_pulse",
-    "sdof_response_exp_poly", "x1_force_2", "convolution_like_matlab", "convolution_error",
-    "critical_damping_frequencies", "plot_one_mode_comparison", "plot_validations",
-    "summary_table",
+    "sdof_response_exp_poly", "x1_force_2", "peak_x1_force_2", "convolution_like_matlab",
+    "convolution_error", "critical_damping_frequencies", "table_1_table",
+    "plot_one_mode_comparison", "plot_validations", "summary_table",
 ]
 
 
@@ -338,6 +338,29 @@ def table_1_shares():
         out["largest_share"].append(float(col.max()))
         out["masses_over_10pct"].append(int(np.sum(col > 0.1)))
     return out
+
+
+def table_1_table(digits=3):
+    """Table 1 against the kinetic-energy shares, mode by mode, as a :class:`~vibelib.tables.Table`.
+
+    The columns of :func:`vibelib.widgets.modes.table1_comparison` (mode, omega_n in rad/s,
+    Table 1's mass and its share, the mass with the largest share and that share, all shares
+    dimensionless) and one more: how many masses hold more than 10 % of the mode's kinetic
+    energy (:func:`table_1_shares`).
+
+    Parameters
+    ----------
+    digits : int
+        Decimals of the shares.
+
+    >>> print(table_1_table().columns["masses > 10 %"])
+    [5, 4, 4, 5, 4, 2]
+    """
+    from .widgets.modes import table1_comparison
+    tab = table1_comparison(modal_analysis(report_system()), TABLE_1_MASS, digits=digits)
+    tab.columns["masses > 10 %"] = table_1_shares()["masses_over_10pct"]
+    tab.title = "Table 1 against the kinetic-energy shares"
+    return tab
 
 
 def one_mode_system_force_2():
@@ -637,6 +660,50 @@ def x1_force_2(t):
     return x
 
 
+def peak_x1_force_2(force="sampled"):
+    """Largest |x1| (m) of the report's damped chain under Force_2 on mass 1, for one input.
+
+    Force_2 reaches the chain in two forms that differ at its end, and so do their peaks:
+
+    ``"sampled"``
+        Appendix 2's samples on ``t = 0:0.1:50`` held linearly between them, as MATLAB's
+        ``lsim`` does (:func:`vibelib.report_force_2`): the last nonzero sample is at 8.0 s
+        (8.01 N), so the 8 N drop is a ramp from 8.0 s to 8.1 s. Exact modal response
+        (``vl.response(method="modal")``) on that grid; the peak is at t = 8.0 s.
+    ``"continuous"``
+        ``t sin t + 0.1`` N up to 8.1 s, dropping to 0 at once
+        (:func:`vibelib.report_force_2_continuous`): the closed form :func:`x1_force_2` on a
+        1 ms grid over 0-30 s, refined to 1 us around the largest value; the peak is just after
+        8.1 s.
+
+    The ramp leaves out about 0.4 N s of impulse at the moment x1 peaks, so the sampled peak
+    is about 3 % lower.
+
+    Parameters
+    ----------
+    force : {"sampled", "continuous"}
+
+    Returns
+    -------
+    float
+        Peak displacement (m).
+
+    >>> round(peak_x1_force_2("sampled"), 5), round(peak_x1_force_2("continuous"), 5)
+    (0.03477, 0.03593)
+    """
+    if force == "sampled":
+        from .excitation import report_force_2, report_time
+        from .response import response
+        return float(np.abs(response(damped_system(), report_force_2(), report_time(),
+                                     method="modal").x[0]).max())
+    if force == "continuous":
+        t = np.linspace(0.0, 30.0, 30001)
+        i = int(np.argmax(np.abs(x1_force_2(t))))
+        near = np.linspace(t[max(i - 1, 0)], t[min(i + 1, t.size - 1)], 2001)   # 1 us steps
+        return float(np.abs(x1_force_2(near)).max())
+    raise ValueError(f"force must be 'sampled' or 'continuous', got {force!r}")
+
+
 def _tf_params(tf):
     """(k, omega_n, zeta) of ``tf(num, [a0 a1 a2])`` = 1 / (m s^2 + c s + k), m = a0 / num."""
     num, (a0, a1, a2) = tf
@@ -732,9 +799,9 @@ def critical_damping_frequencies(alpha=ALPHA, beta=BETA):
 # The notebook's figures and summary
 # --------------------------------------------------------------------------------------------
 
-def _new_figure(figsize):
+def _new_figure(figsize, **kw):
     from . import plotting
-    return plotting, *plotting.new_figure(1, 2, figsize=figsize)
+    return plotting, *plotting.new_figure(1, 2, figsize=figsize, **kw)
 
 
 def plot_one_mode_comparison(figsize=(11, 5)):
@@ -742,8 +809,8 @@ def plot_one_mode_comparison(figsize=(11, 5)):
 
     Left: Force_1 (1 N, 5-15 s) through ``tf(0.1, [1 10.2295 50.6474])`` and the chain.
     Right: Force_2 through ``tf(0.1, [1 0.5213 2.1067])`` and the chain. Both forces are the
-    sampled ones of Appendix 2, held linearly between samples as MATLAB's ``lsim`` does, and the
-    same for both curves of a panel.
+    sampled ones of Appendix 2 (every 0.1 s), held linearly between samples as MATLAB's ``lsim``
+    does, and the same for both curves of a panel; the titles say so.
 
     Returns
     -------
@@ -756,9 +823,11 @@ def plot_one_mode_comparison(figsize=(11, 5)):
     t = report_time()
     d = damped_system()
     panels = ((report_force_1(), report_one_mode_system(),
-               "tf(0.1, [1 10.2295 50.6474]) (mode 6)", "Force_1: rectangular pulse"),
+               "tf(0.1, [1 10.2295 50.6474]) (mode 6)",
+               "Force_1 sampled every 0.1 s: rectangular pulse"),
               (report_force_2(), one_mode_system_force_2(),
-               "tf(0.1, [1 0.5213 2.1067]) (mode 1)", "Force_2: t sin t + 0.1, t < 8.1 s"))
+               "tf(0.1, [1 0.5213 2.1067]) (mode 1)",
+               "Force_2 sampled every 0.1 s: t sin t + 0.1, t < 8.1 s"))
     for ax, (f, one, label, title) in zip(axes, panels):
         x_one = response(one, f, t, method="lsim").x[0]
         x_true = response(d, f, t, method="modal").x[0]
@@ -786,10 +855,11 @@ def _line(plotting, i, marker=False):
 def plot_validations(figsize=(11, 5.5)):
     """The report's "analytical validations" against the correct closed forms (m).
 
-    Left (5.4-5.7, Figure 11A): the coded y, the damped SDOF pulse response of the one-mode
-    model, and the chain's x1 as a sum of six modal closed forms, with
-    ``vibelib.response(method="modal")`` as markers. Right (5.8-5.9, Figure 12A): the coded y
-    and the chain's x1 under Force_2 in closed form, with the modal response as markers.
+    Left (5.4-5.7, Figure 11A): the coded y (a thin, light dotted line: it oscillates
+    undamped all the time), the damped SDOF pulse response of the one-mode model, and the
+    chain's x1 as a sum of six modal closed forms, with ``vibelib.response(method="modal")`` as
+    markers. Right (5.8-5.9, Figure 12A): the coded y and the chain's x1 under the continuous
+    Force_2 in closed form, with the modal response as markers. Both panels show 0-30 s.
 
     Returns
     -------
@@ -797,30 +867,30 @@ def plot_validations(figsize=(11, 5.5)):
     """
     from .excitation import rectangular_pulse, report_force_2_continuous
     from .response import response
-    plotting, fig, (a1, a2) = _new_figure(figsize)
+    plotting, fig, (a1, a2) = _new_figure(figsize, sharex=True)
     d = damped_system()
-    t = np.linspace(0.0, 50.0, 2001)
+    t = np.linspace(0.0, 30.0, 1201)
     k_tf, wn, zeta = _tf_params(TF_FORCE_1)
-    every = slice(0, None, 50)
+    every = slice(0, None, 40)
     thin = dict(_line(plotting, 1), linestyle=":", linewidth=1.3)
-    a1.plot(t, figure_11a_y(t), label="report, Figure 11A code", **thin)
+    faint = dict(thin, linewidth=0.8, alpha=0.5, zorder=1)
+    a1.plot(t, figure_11a_y(t), label="report, Figure 11A code (undamped, never decays)",
+            **faint)
     a1.plot(t, rectangular_pulse_response(t, wn, zeta, k=k_tf, start=5.0, stop=15.0),
             label="one-mode model, damped closed form", **_line(plotting, 2))
     a1.plot(t, x1_rectangular_pulse(t), label="chain $x_1$, closed form", **_line(plotting, 0))
     r = response(d, rectangular_pulse(1.0, 5.0, 15.0), t[every], method="modal")
     a1.plot(t[every], r.x[0], linestyle="none", marker=plotting.style(3)["marker"],
             color=plotting.style(3)["color"], label="chain $x_1$, vl.response (modal)")
-    a1.set_title("Force_1 (1 N, 5-15 s)")
-    a1.set_xlim(0, 30)
-    t2 = np.linspace(0.0, 25.0, 1001)
-    every2 = slice(0, None, 40)
-    a2.plot(t2, figure_12a_y(t2), label="report, Figure 12A code", **thin)
-    a2.plot(t2, x1_force_2(t2), label="chain $x_1$, closed form", **_line(plotting, 0))
-    r2 = response(d, report_force_2_continuous(), t2[every2], method="modal")
-    a2.plot(t2[every2], r2.x[0], linestyle="none", marker=plotting.style(3)["marker"],
+    a1.set_title("Force_1, continuous (1 N, 5-15 s)")
+    a2.plot(t, figure_12a_y(t), label="report, Figure 12A code", **thin)
+    a2.plot(t, x1_force_2(t), label="chain $x_1$, closed form", **_line(plotting, 0))
+    r2 = response(d, report_force_2_continuous(), t[every], method="modal")
+    a2.plot(t[every], r2.x[0], linestyle="none", marker=plotting.style(3)["marker"],
             color=plotting.style(3)["color"], label="chain $x_1$, vl.response (modal)")
-    a2.set_title("Force_2 (t sin t + 0.1, t < 8.1 s)")
+    a2.set_title("Force_2, continuous (t sin t + 0.1, t < 8.1 s)")
     for ax in (a1, a2):
+        ax.set_xlim(0, 30)
         ax.set_xlabel(plotting.TIME_LABEL)
         ax.set_ylabel("displacement of mass 1, $x_1$ (m)")
         _legend_below(ax)
@@ -830,7 +900,10 @@ def plot_validations(figsize=(11, 5.5)):
 def summary_table():
     """One row per mistake: where, what, the report's value and the correct one (with units).
 
-    Every "correct" entry is computed here, so the table cannot drift from the numbers.
+    Every "correct" entry is computed here, so the table cannot drift from the numbers. The
+    third column holds what the report printed or coded; the two peak displacements, which the
+    report never printed, are marked "its model:" (its one-mode transfer functions, simulated
+    here under the same sampled force as the chain). Each peak row names its input.
     """
     from .excitation import report_force_1, report_force_2, report_time
     from .response import response
@@ -841,7 +914,6 @@ def summary_table():
     t = report_time()
     x_true_1 = response(d, report_force_1(), t).x[0]
     x_one_1 = response(report_one_mode_system(), report_force_1(), t, method="lsim").x[0]
-    x_true_2 = response(d, report_force_2(), t).x[0]
     x_one_2 = response(one_mode_system_force_2(), report_force_2(), t, method="lsim").x[0]
     sh = table_1_shares()
     (row, col, p_printed, p_true), = p_differences(m.P)
@@ -864,13 +936,15 @@ def summary_table():
          f"{m.omega_d[0]:.4f} rad/s"),
         ("sect. 4", "zeta 'limit of 1'", "bounded by 1",
          f"unbounded; zeta > 1 above {hi:.2f} rad/s"),
-        ("5.1", "peak x1, Force_1", f"{x_one_1.max():.5f} m", f"{x_true_1.max():.5f} m"),
+        ("5.1", "peak x1, Force_1 sampled", f"its model: {x_one_1.max():.5f} m",
+         f"{x_true_1.max():.5f} m"),
         ("5.1", "conv(f,h)*dt error", "'accurate'",
          f"{convolution_error(0.1):.1e} m at dt=0.1 s"),
-        ("(5.7)", "undamped, k=200, t1", "constant cos arg", "damped 2-step form"),
+        ("(5.7)", "undamped, k = k1 alone, t1", "constant cos arg", "damped 2-step form"),
         ("5.2", "Force_2 called half-sine", "half-sine", "t sin t + 0.1, t<8.1 s"),
-        ("5.2", "peak |x1|, Force_2", f"{np.abs(x_one_2).max():.4f} m",
-         f"{np.abs(x_true_2).max():.4f} m"),
+        ("5.2", "peak |x1|, Force_2 sampled", f"its model: {np.abs(x_one_2).max():.5f} m",
+         f"{peak_x1_force_2('sampled'):.5f} m; continuous f: "
+         f"{peak_x1_force_2('continuous'):.5f} m"),
         ("12A", "dt used, only DT defined", "conv(f,h)*dt", "conv(f,h)*DT"),
         ("(5.9)", "static level F0/k", "0.2 m (code)",
          f"{np.linalg.solve(d.K, np.eye(6)[0])[0]:.4f} m (chain x1)"),
@@ -878,5 +952,6 @@ def summary_table():
         ("(5.9)", "y(0) (from rest: 0)", f"{float(figure_12a_y(0.0)):.4f} m", "0 m"),
     ]
     return Table({"where": [r[0] for r in rows], "mistake": [r[1] for r in rows],
-                  "report": [r[2] for r in rows], "correct": [r[3] for r in rows]},
+                  "report (or its model)": [r[2] for r in rows],
+                  "correct": [r[3] for r in rows]},
                  title="The report's mistakes (details above)")

@@ -18,7 +18,7 @@ import numpy as np
 from ..damping import rayleigh
 from ..modal import modal_analysis
 from ..systems import report_system
-from ._feedback import close_to, right, wrong
+from ._feedback import as_number, close_to, right, wrong
 
 __all__ = ["check_1", "check_2", "check_3", "EXERCISE_2_ALPHA", "EXERCISE_2_BETA",
            "EXERCISE_3_BETA"]
@@ -29,15 +29,6 @@ EXERCISE_3_BETA = 0.2                            # s
 
 def _modes(alpha, beta):
     return modal_analysis(rayleigh(report_system(), alpha, beta))
-
-
-def _number(answer):
-    """The answer as a float, or None when it is not one real number."""
-    if isinstance(answer, bool) or not isinstance(answer, (numbers.Real, np.floating,
-                                                            np.integer)):
-        return None
-    x = float(answer)
-    return x if np.isfinite(x) else None
 
 
 def check_1(zeta_3):
@@ -53,7 +44,7 @@ def check_1(zeta_3):
     >>> bool(check_1(3.7735 / 2))
     False
     """
-    x = _number(zeta_3)
+    x = as_number(zeta_3)
     if x is None:
         return wrong("zeta_3 should be a number (a damping ratio has no unit): put your answer "
                      "in place of None" if zeta_3 is None else
@@ -87,6 +78,9 @@ def check_2(modes):
     >>> check_2(None)
     Not yet: give a list of mode numbers (mode one has the lowest frequency);
     put it in place of None
+    >>> check_2([])
+    Not yet: you listed no mode, but at least one mode has a damping ratio of one or more:
+    compute zeta of every mode from its natural frequency
     """
     if modes is None:
         return wrong("give a list of mode numbers (mode one has the lowest frequency); put it "
@@ -103,6 +97,9 @@ def check_2(modes):
         chosen.add(int(k))
     m = _modes(EXERCISE_2_ALPHA, EXERCISE_2_BETA)
     expected = {i + 1 for i, z in enumerate(m.zeta) if z >= 1.0}
+    if not chosen and expected:
+        return wrong("you listed no mode, but at least one mode has a damping ratio of one or "
+                     "more: compute zeta of every mode from its natural frequency")
     if chosen == expected:
         return right("exactly those modes have zeta >= 1: they creep back without oscillating "
                      "(omega_d = 0)")
@@ -110,8 +107,8 @@ def check_2(modes):
         return wrong("at least one mode in your list has zeta below one: it still oscillates. "
                      "Compute zeta of every mode from its natural frequency (the formula "
                      "for zeta(omega) is in the text above)")
-    return wrong("your modes are over-damped, but you missed at least one more: zeta grows "
-                 "with omega once the beta term dominates")
+    return wrong("the modes you listed are over-damped, but you missed at least one more: "
+                 "zeta grows with omega once the beta term dominates")
 
 
 def check_3(alpha):
@@ -124,7 +121,7 @@ def check_3(alpha):
     >>> check_3(None)
     Not yet: alpha should be a number in 1/s: put your answer in place of None
     """
-    x = _number(alpha)
+    x = as_number(alpha)
     if x is None:
         return wrong("alpha should be a number in 1/s: put your answer in place of None"
                      if alpha is None else

@@ -19,6 +19,7 @@ __all__ = ["check_1", "check_2", "check_3", "expected_1", "expected_2", "expecte
 _MASSES = (10.0, 20.0, 30.0, 20.0, 40.0, 60.0)
 _SPRINGS = (200.0, 200.0, 300.0, 300.0, 300.0, 400.0, 400.0)
 _K21 = -200.0                    # K[2,1] (1-based) of (2.8), N/m: minus k2
+_PRINTED_K21 = -282.8427         # K_tilde[2,1] as the report prints it (original chain)
 #: Exercise 1's heavier first mass (kg).
 M1_EXERCISE = 40.0
 
@@ -53,14 +54,17 @@ def check_1(answer):
         return right("M to the power minus one half on both sides divides K's entry by the "
                      "square root of the product of the two masses, so K_tilde stays symmetric")
     m1, m2 = M1_EXERCISE, _MASSES[1]
+    # First, because with m1 = 40 kg the report's product with the masses swapped,
+    # K21 sqrt(m1/m2), happens to give the same number.
+    if _near(x, _PRINTED_K21):
+        return wrong("that is the report's printed value for the original chain (a matrix that "
+                     "is not symmetric): change the first mass, and divide K's entry by the "
+                     "square root of M on both sides")
     if _near(x, _K21 / np.sqrt(_MASSES[0] * m2)):
         return wrong("that is the entry of the original chain: change the first mass")
     if _near(x, _K21 * np.sqrt(m2 / m1)):
         return wrong("that is what the report's product (the square root of M on the left, its "
                      "inverse on the right) gives: use the inverse square root on both sides")
-    if _near(x, _K21 * np.sqrt(m1 / m2)):
-        return wrong("that is the report's product with the masses swapped: still the square "
-                     "root of M on one side; use the inverse square root on both sides")
     if _near(x, _K21):
         return wrong("that is the entry of K itself, not yet mass-normalised")
     if _near(x, _K21 / m1) or _near(x, _K21 / m2) or _near(x, _K21 / (m1 * m2)):

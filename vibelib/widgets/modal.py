@@ -26,7 +26,8 @@ import numpy as np
 from .. import _checks
 from ..damping import rayleigh
 from ..modal import modal_analysis
-from ..plotting import COLORS, DISPLACEMENT_LABEL, TIME_LABEL, new_figure, style
+from ..plotting import (COLORS, DISPLACEMENT_LABEL, TIME_LABEL, legend_outside, new_figure,
+                        style)
 from ..response import response
 from ..systems import System
 from ..tables import modal_table
@@ -34,19 +35,19 @@ from .base import LiveFigure, int_slider, show_message, slider
 
 __all__ = ["ModalFreeVibration", "modal_free_vibration", "plot_graph_1",
            "plot_modal_contributions", "RayleighExplorer", "rayleigh_explorer",
-           "NO_OSCILLATION_ZETA"]
+           "NO_OSCILLATION_ZETA", "NEAR_CRITICAL"]
 
 #: A mode with zeta at or above this (1 - rounding) does not oscillate: omega_d = 0.
 NO_OSCILLATION_ZETA = 1.0 - 1e-9
+
+#: The explorer's table marks a mode "(near critical)" when |zeta - 1| is below this but the mode
+#: is not exactly critical: a slider can only get close to zeta = 1, never onto it.
+NEAR_CRITICAL = 5e-3
 
 _REPORT_ALPHA, _REPORT_BETA = 0.1, 0.2        # 1/s and s, report section 4
 _ZETA_LABEL = r"damping ratio $\zeta$ (-)"
 _MODAL_LABEL = r"modal coordinate $r_i$ (kg$^{1/2}$ m)"
 _GREY = "#777777"
-
-
-def _legend_right(ax):
-    return ax.legend(loc="center left", bbox_to_anchor=(1.02, 0.5), borderaxespad=0.0)
 
 
 def _system(system):
@@ -175,18 +176,30 @@ def _oscillates(zeta):
     return np.asarray(zeta) < NO_OSCILLATION_ZETA
 
 
+def _near_critical(kind, zeta):
+    """``kind`` (a motion label of modal_table) with " (near critical)" when |zeta - 1| is small.
+
+    >>> _near_critical("under-damped", 0.9998), _near_critical("under-damped", 0.9)
+    ('under-damped (near critical)', 'under-damped')
+    """
+    if kind in ("under-damped", "over-damped") and abs(zeta - 1.0) < NEAR_CRITICAL:
+        return f"{kind} (near critical)"
+    return kind
+
+
 def plot_graph_1(modal, ax=None):
     """The report's Graph 1: natural and damped frequencies of each mode against its zeta.
 
     ``omega_d = omega_n sqrt(1 - zeta^2)`` (4.5). The report labelled the zeta axis "Nm/s"; zeta
-    is dimensionless. Modes with zeta >= 1 (no oscillation, omega_d = 0) get their own marker.
+    is dimensionless. Modes with zeta >= 1 (no oscillation, omega_d = 0) get their own marker,
+    and their legend entry only when there is such a mode.
 
     Parameters
     ----------
     modal : ModalAnalysis
         From :func:`vibelib.modal_analysis`.
     ax : Axes, optional
-        A new 7 x 4 inch figure if omitted.
+        A new 9 x 4 inch figure if omitted (the legend goes to the right of the axes).
 
     Returns
     -------
@@ -203,15 +216,17 @@ def plot_graph_1(modal, ax=None):
     wn = np.asarray(modal.omega_n, dtype=float)
     wd = np.asarray(modal.omega_d, dtype=float)
     if ax is None:
-        _, ax = new_figure(figsize=(7, 4))
+        _, ax = new_figure(figsize=(9, 4))
     osc = _oscillates(zeta)
     s0, s1 = style(0), style(1)
     ax.plot(zeta, wn, **s0, gid="omega_n", label=r"natural frequency $\omega_n$")
     ax.plot(zeta[osc], wd[osc], **s1, gid="omega_d",
             label=r"damped frequency $\omega_d = \omega_n\sqrt{1-\zeta^2}$")
+    # The artist always exists (gid "no_oscillation"), its legend entry only when it has points.
     ax.plot(zeta[~osc], wd[~osc], linestyle="none", marker="X", markersize=9,
-            color=COLORS[1], gid="no_oscillation",
-            label=r"$\zeta \geq 1$: no oscillation, $\omega_d = 0$")
+            color=COLORS[1], gid="no_oscillation", clip_on=False,
+            label=(r"$\zeta \geq 1$: no oscillation, $\omega_d = 0$" if np.any(~osc)
+                   else "_no_oscillation"))
     for i, (z, w) in enumerate(zip(zeta, wn), start=1):
         ax.annotate(f"{i}", (z, w), textcoords="offset points", xytext=(-4, 7), fontsize=9)
     if np.any(~osc):
@@ -220,7 +235,7 @@ def plot_graph_1(modal, ax=None):
     ax.set_ylabel("frequency (rad/s)")
     ax.set_ylim(0, 1.12 * max(wn.max(), 1e-12))
     ax.set_title("Graph 1: the modes' frequencies against their damping ratios", fontsize=11)
-    ax.legend(loc="lower right")
+    legend_outside(ax)          # inside, it would hide over-damped modes' crosses
     return ax
 
 
@@ -261,8 +276,8 @@ def plot_modal_contributions(free, mass=1):
     bottom.set_title(f"$x_{{{mass}}}(t) = \\sum_i S_{{{mass} i}}\\, r_i(t)$", fontsize=11)
     bottom.set_xlabel(TIME_LABEL)
     bottom.set_xlim(t[0], t[-1])
-    _legend_right(top)
-    _legend_right(bottom)
+    legend_outside(top)
+    legend_outside(bottom)
     return fig
 
 
@@ -283,7 +298,8 @@ class RayleighExplorer(LiveFigure):
     Attributes
     ----------
     table : ipywidgets.HTML
-        Table 2 for the current alpha, beta.
+        Table 2 for the current alpha, beta; a mode with |zeta - 1| < :data:`NEAR_CRITICAL`
+        (but not exactly 1) is marked "(near critical)".
     curve, oscillating, not_oscillating, line, reference : Line2D
         The artists updated in place.
     initial_shapes : ndarray, shape (n, n)
@@ -321,7 +337,9 @@ class RayleighExplorer(LiveFigure):
         ref = rayleigh(self.system, _REPORT_ALPHA, _REPORT_BETA)
         self._reference = np.stack([response(ref, t=self.t, x0=self.initial_shapes[:, j]).x[j]
                                     for j in range(n)])
-        sliders = {"alpha": slider("alpha", alpha, 0.0, 4.0, 0.01, unit="1/s"),
+        # alpha in steps of 0.001 1/s: fine enough to bring mode 1 within 2e-4 of zeta = 1.
+        sliders = {"alpha": slider("alpha", alpha, 0.0, 4.0, 0.001, unit="1/s",
+                                   readout_format=".3f"),
                    "beta": slider("beta", beta, 0.0, 2.0, 0.01, unit="s"),
                    "mass": int_slider("mass", mass, 1, n),
                    "x0": slider("x0", x0, -0.02, 0.02, 0.001, unit="m")}
@@ -349,7 +367,9 @@ class RayleighExplorer(LiveFigure):
         ax_z.set_xlim(0.0, self.omega_grid[-1])
         ax_z.set_xlabel(r"natural frequency $\omega$ (rad/s)")
         ax_z.set_ylabel(_ZETA_LABEL)
-        ax_z.legend(loc="upper left", fontsize=8.5)
+        # Outside the axes: inside, it would hide modes (mode 1 at alpha = 4 1/s, beta = 0).
+        for text in legend_outside(ax_z).get_texts():
+            text.set_fontsize(8.5)
         s1 = style(6)
         self.reference, = ax_x.plot(self.t, np.zeros_like(self.t), color=_GREY,
                                     linestyle=s1["linestyle"], linewidth=1.6, gid="reference",
@@ -369,8 +389,11 @@ class RayleighExplorer(LiveFigure):
         d = rayleigh(self.system, alpha, beta)
         m = modal_analysis(d)
         self.modal = m
-        self.table.value = modal_table(
-            m, title=f"Table 2 for alpha = {alpha:.3g} 1/s, beta = {beta:.3g} s")._repr_html_()
+        table = modal_table(m, title=f"Table 2 for alpha = {alpha:.4g} 1/s, "
+                                     f"beta = {beta:.3g} s")
+        table.columns["motion"] = [_near_critical(kind, z) for kind, z in
+                                   zip(table.columns["motion"], m.zeta)]
+        self.table.value = table._repr_html_()
 
         # zeta(omega): finite on the grid (omega > 0); the modes as markers on it.
         w = self.omega

@@ -103,6 +103,7 @@ def test_mode_panels_show_each_shape_once():
         assert y[np.argmax(np.abs(y))] > 0                   # the suite's sign convention
         assert f"{w[j]:.4f} rad/s" in ax.get_title()
     assert fig._supylabel.get_text().endswith("(kg$^{-1/2}$)")
+    assert fig._supxlabel.get_text() == "mass number"
     # Mode j changes sign j-1 times along the chain (the notebook's question).
     for j in range(6):
         assert np.count_nonzero(np.diff(np.sign(V[:, j]))) == j
@@ -122,6 +123,7 @@ def test_participation_heat_map_and_tables():
         t1 = next(p for p in ax.patches if p.get_gid() == f"table1-{j + 1}")
         assert round(t1.get_y() + t1.get_height() / 2) == [5, 6, 4, 3, 2, 1][j]
     assert [t.get_text() for t in ax.texts][:2] == [f"{E[0, 0]:.2f}", f"{E[0, 1]:.2f}"]
+    assert ax.get_ylabel() == "mass number"
 
     t = modes.participation_table(m)
     for j in range(6):
@@ -237,6 +239,90 @@ def test_switching_to_a_spring_resets_the_value_slider():
         w.close()
 
 
+def _label_boxes(w):
+    w.fig.canvas.draw()
+    renderer = w.fig.canvas.get_renderer()
+    return [t.get_window_extent(renderer) for t in w.mode_labels]
+
+
+def test_frequency_axis_fits_each_move_and_labels_do_not_overlap():
+    w = modes.mode_explorer(element="m1")
+    try:
+        omega0 = eigh_modes()[0]
+        lo, hi = w.ax_freq.get_xlim()
+        assert lo == 0 and omega0.max() < hi < 1.5 * omega0.max()
+        w.sliders["value"].value = 0.05                  # m1 very light: omega6 near 89 rad/s
+        masses = MASSES.copy()
+        masses[0] = 0.05
+        omega = eigh_modes(masses)[0]
+        assert omega[-1] == pytest.approx(np.sqrt(400 / 0.05), rel=0.01)   # m1 alone on k1, k2
+        assert omega.max() < w.ax_freq.get_xlim()[1] < 1.5 * omega.max()
+        for boxes in (_label_boxes(w),):
+            for a in range(6):
+                for b in range(a + 1, 6):
+                    assert not boxes[a].overlaps(boxes[b]), (a + 1, b + 1)
+        w.sliders["value"].value = 10.0                  # restored: the axis shrinks back
+        assert w.ax_freq.get_xlim() == (lo, hi)
+        w.sliders["element"].value = "k4"
+        w.sliders["value"].value = 0.0                   # the reviewer's "12 345" case
+        springs = SPRINGS.copy()
+        springs[3] = 0.0
+        omega = eigh_modes(springs=springs)[0]
+        assert w.ax_freq.get_xlim()[1] < 1.5 * omega0.max()
+        np.testing.assert_allclose([t.get_position()[0] for t in w.mode_labels], omega,
+                                   rtol=1e-10)
+        boxes = _label_boxes(w)
+        for a in range(6):
+            for b in range(a + 1, 6):
+                assert not boxes[a].overlaps(boxes[b]), (a + 1, b + 1)
+    finally:
+        w.close()
+
+
+def test_label_levels_stagger_close_labels():
+    assert modes._label_levels([1.0, 1.1, 1.2, 1.3, 5.0], span=10.0, gap=0.05) == [0, 1, 2, 0, 0]
+    assert modes._label_levels([1.0, 3.0, 5.0], span=10.0, gap=0.05) == [0, 0, 0]
+
+
+def test_rigid_body_mode_gets_a_neutral_note():
+    # Left end free: k1 joins m1 and m2, k6 holds m6 to the right wall.
+    s = vl.chain(MASSES, SPRINGS[1:], left="free")
+    w = modes.mode_explorer(s, element="k1")
+    try:
+        assert w.message.value == ""
+        w.sliders["value"].value = 0.0                   # m1 joined to nothing
+        assert "rigid-body mode at 0 rad/s" in w.message.value
+        assert "font-weight:bold" not in w.message.value.replace(" ", "")   # not an error
+        assert w.last_error is None
+        # By hand: m1 free (0 rad/s) plus the fixed-free chain m2..m6.
+        k = SPRINGS[2:]
+        M = np.diag(MASSES[1:])
+        K = np.diag(np.append(0.0, k[:-1]) + k) - np.diag(k[:-1], 1) - np.diag(k[:-1], -1)
+        rest = np.sqrt(scipy.linalg.eigh(K, M, eigvals_only=True))
+        np.testing.assert_allclose(explorer_state(w)[0], np.concatenate([[0.0], rest]),
+                                   atol=1e-6)
+        w.sliders["value"].value = 100.0                 # joined again: the note goes
+        assert w.message.value == ""
+        w.sliders["value"].value = 0.0
+        w.sliders["element"].value = "m1"                # switching resets k1: no note
+        assert w.message.value == ""
+    finally:
+        w.close()
+
+
+def test_shape_and_share_legends_are_outside_their_axes():
+    w = modes.mode_explorer()
+    try:
+        w.fig.canvas.draw()
+        renderer = w.fig.canvas.get_renderer()
+        for ax in (w.ax_shape, w.ax_share):
+            legend = ax.get_legend()
+            assert legend.get_window_extent(renderer).x0 >= ax.get_window_extent(renderer).x1
+            assert ax.get_xlabel() == "mass number"
+    finally:
+        w.close()
+
+
 def test_explorer_bad_arguments():
     with pytest.raises(ValueError, match="element must be one of"):
         modes.mode_explorer(element="m9")
@@ -259,9 +345,17 @@ def test_check_1_all_masses_doubled():
     assert ex.check_1(expected)
     assert ex.check_1(np.sqrt(scipy.linalg.eigh(matrices()[1], 2 * matrices()[0],
                                                 eigvals_only=True)[0]))
-    for bad in (None, "fast", 1.4514, 1.4514 / 2, 2 * 1.4514, 0.9, expected / (2 * np.pi), -1):
+    for good in (1.026, 1.0263, "1.026", np.float32(1.0263)):      # rounded: within 0.1 %
+        assert ex.check_1(good), good
+    for bad in (None, "fast", True, 1.4514, 1.4514 / 2, 2 * 1.4514, 0.9, expected / (2 * np.pi),
+                -1, 1.0, 1.05):
         fb = ex.check_1(bad)
         assert not fb and fb.reason and not _reveals(fb.reason, expected)
+    # Within 5 %: a rounding slip, told so, with no physics hint; beyond: the direction.
+    for near in (1.02, 1.0, 1.06):
+        assert "rounding" in ex.check_1(near).reason
+    assert "too small" in ex.check_1(0.9).reason
+    assert "more slowly" in ex.check_1(1.4514).reason
 
 
 def test_check_2_mode_least_changed_by_m5():
@@ -272,10 +366,13 @@ def test_check_2_mode_least_changed_by_m5():
     assert answer == 6
     # The energy shares predict it: m5 holds the least of mode 6's kinetic energy.
     assert int(np.argmin(eigh_modes()[2][4])) + 1 == answer
-    assert ex.check_2(answer)
-    for bad in (None, 2.0, 0, 7, 1, 2, 3, 4, 5):
+    for good in (answer, float(answer), str(answer), f" {answer} ", np.int64(answer)):
+        assert ex.check_2(good), repr(good)
+    for bad in (None, 2.0, "2", 0, 7, 1, 2, 3, 4, 5, answer + 0.5, "six", True):
         fb = ex.check_2(bad)
         assert not fb and fb.reason and str(answer) not in fb.reason
+    assert "mode 2's frequency changes more" in ex.check_2("2").reason
+    assert "whole number" in ex.check_2(answer + 0.5).reason
 
 
 def test_check_3_fixed_free_lowest_frequency():
@@ -283,7 +380,33 @@ def test_check_3_fixed_free_lowest_frequency():
     k = SPRINGS[:6]
     K = np.diag(np.append(k[:-1] + k[1:], k[-1])) - np.diag(k[1:], 1) - np.diag(k[1:], -1)
     w = np.sqrt(scipy.linalg.eigh(K, M, eigvals_only=True))
-    assert ex.check_3(w[0])
-    for bad in (None, "x", REPORT_OMEGA[0], w[1], w[0] ** 2, w[0] / (2 * np.pi), 0.3, 0.7):
+    assert w[0] == pytest.approx(0.59989, abs=1e-5)
+    for good in (w[0], 0.6, 0.5999, "0.6"):                       # rounded: within 0.1 %
+        assert ex.check_3(good), good
+    for bad in (None, "x", REPORT_OMEGA[0], w[1], w[0] ** 2, w[0] / (2 * np.pi), 0.3, 0.7,
+                0.59, 0.61, -0.6):
         fb = ex.check_3(bad)
         assert not fb and fb.reason and not _reveals(fb.reason, w[0])
+    for near in (0.59, 0.61, 0.62):                               # within 5 %: no physics hint
+        reason = ex.check_3(near).reason
+        assert "rounding" in reason and "softer" not in reason and "spring" not in reason
+    assert "softer" in ex.check_3(0.7).reason
+    assert "every mass on a spring" in ex.check_3(0.5).reason
+
+
+def test_stored_animation_is_labelled_and_small():
+    import json
+    import pathlib
+    nb = json.loads((pathlib.Path(__file__).parents[1] / "notebooks"
+                     / "02_natural_frequencies_and_modes.ipynb").read_text())
+    cell = next(c for c in nb["cells"] if "animate_mode" in "".join(c["source"]))
+    src = "".join(cell["source"])
+    assert "show_labels=True" in src and "dpi=90" in src
+    html = "".join(cell["outputs"][0]["data"]["text/html"])
+    assert 100_000 < len(html) < 400_000
+    # The frames as stored hold the labels: the drawing has m1..m6 written on the boxes.
+    anim = vl.plotting.animate_mode(vl.report_system(), vl.modal_analysis(vl.report_system()),
+                                    5, frames=4, show_labels=True)
+    assert [t.get_text() for t in anim.drawing.mass_labels] == \
+        [f"m{i} = {m:g} kg" for i, m in enumerate(MASSES, start=1)]
+    assert "<img" in vl.plotting.animation_html(anim, dpi=20).data      # renders, then closes

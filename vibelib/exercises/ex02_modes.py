@@ -7,36 +7,57 @@ answer. The expected values are computed here from the report's chain, not store
 Not yet: the frequency should be a number in rad/s, got None
 """
 
-import numbers
-
 import numpy as np
 
-from ..modal import kinetic_energy_fractions, modal_analysis
+from ..modal import modal_analysis
 from ..systems import chain, report_system
-from ._feedback import close_to, right, wrong
+from ._feedback import as_number, close_to, right, wrong
 
-__all__ = ["check_1", "check_2", "check_3"]
+__all__ = ["RTOL", "NEAR", "check_1", "check_2", "check_3"]
+
+#: Relative tolerance of the numeric answers (0.1 %: four significant digits are enough).
+RTOL = 1e-3
+#: Beyond RTOL but within this relative distance an answer is "close": a rounding slip, not a
+#: wrong idea, so no physics hint is given.
+NEAR = 0.05
 
 
 def _report_modal():
     return modal_analysis(report_system())
 
 
+def _number(answer, what):
+    """The answer as a float, or the Feedback saying it is not a number."""
+    a = as_number(answer)
+    if a is None:
+        return None, wrong(f"{what} should be a number in rad/s, got {answer!r}")
+    return a, None
+
+
+def _compare(a, expected, what, hint_low=None, hint_high=None):
+    """Right within :data:`RTOL`; "close" within :data:`NEAR`; else the physics hints."""
+    if np.isclose(a, expected, rtol=RTOL, atol=0.0):
+        return close_to(a, expected, rtol=RTOL, what=what, unit="rad/s")
+    if abs(a - expected) <= NEAR * abs(expected):
+        return wrong(f"close, but not within 0.1 %: check your rounding and give {what} to "
+                     "four significant digits")
+    return close_to(a, expected, rtol=RTOL, what=what, unit="rad/s", hint_low=hint_low,
+                    hint_high=hint_high)
+
+
 def check_1(omega):
     """Exercise 1: the lowest natural frequency (rad/s) once every mass is doubled.
 
     From ``(K - omega^2 M) phi = 0``: doubling M halves every omega^2, so every omega is divided
-    by sqrt(2); the shapes do not change.
+    by sqrt(2); the shapes do not change. Accepted within :data:`RTOL` (0.1 %); a number,
+    or a numeric string.
     """
-    if omega is None or isinstance(omega, bool):
-        return wrong(f"the frequency should be a number in rad/s, got {omega!r}")
-    try:
-        a = float(omega)
-    except (TypeError, ValueError):
-        return wrong(f"the frequency should be a number in rad/s, got {omega!r}")
+    a, bad = _number(omega, "the frequency")
+    if bad is not None:
+        return bad
     w1 = _report_modal().omega_n[0]
     expected = w1 / np.sqrt(2.0)
-    if not np.isfinite(a) or a <= 0:
+    if a <= 0:
         return wrong("the frequency must be a positive number of rad/s")
     if np.isclose(a, w1, rtol=1e-3):
         return wrong("that is the frequency of the original chain: heavier masses vibrate "
@@ -48,7 +69,7 @@ def check_1(omega):
         return wrong("heavier masses on the same springs vibrate more slowly, not faster")
     if np.isclose(a, expected / (2 * np.pi), rtol=1e-3):
         return wrong("that is in Hz: the answer is wanted in rad/s")
-    return close_to(a, expected, rtol=1e-4, what="the new lowest frequency", unit="rad/s")
+    return _compare(a, expected, "the new lowest frequency")
 
 
 #: Exercise 2 changes mass 5 from 40 kg to this (kg).
@@ -68,19 +89,24 @@ def _ex2_changes():
 def check_2(mode):
     """Exercise 2: with m5 doubled (40 kg to 80 kg), which mode's frequency changes least?
 
-    The answer is a mode number (1 = lowest frequency). The mode in which m5 holds the smallest
+    The answer is a mode number (1 = lowest frequency): an int, an integral float (``6.0``) or
+    a numeric string (``"6"``). The mode in which m5 holds the smallest
     share of the kinetic energy changes least: to first order (Rayleigh's quotient)
     ``d omega_j / omega_j = -e_5j dm_5 / (2 m_5)``.
     """
     # The wrong-answer reasons use no digits but the student's own: the answer is one digit.
     change = _ex2_changes()
     n = change.size
-    if isinstance(mode, bool) or not isinstance(mode, (numbers.Integral, np.integer)):
+    a = as_number(mode)
+    if a is None:
         return wrong("give the mode number as a whole number (1 is the lowest frequency), "
                      f"got {mode!r}")
-    if not 1 <= int(mode) <= n:
+    if a != round(a):
+        return wrong("a mode number is a whole number: modes are counted 1, 2, ... upwards "
+                     "from the lowest frequency")
+    mode = int(round(a))
+    if not 1 <= mode <= n:
         return wrong("the chain has six modes, numbered upwards from 1 (the lowest frequency)")
-    mode = int(mode)
     if mode == int(np.argmin(change)) + 1:
         return right(f"mode {mode} hardly moves: m5 holds almost none of its kinetic energy, "
                      "so m5's inertia hardly matters to it")
@@ -92,16 +118,16 @@ def check_3(omega):
     """Exercise 3: the lowest natural frequency (rad/s) of the report's chain without k7.
 
     The right wall and its spring k7 are removed: ``vl.chain(masses, springs[:6], right="free")``.
+    Accepted within :data:`RTOL` (0.1 %).
     """
     s = report_system()
     free = modal_analysis(chain(s.masses, s.springs[:-1], right="free")).omega_n
     fixed = modal_analysis(s).omega_n
-    if omega is None or isinstance(omega, bool):
-        return wrong(f"the frequency should be a number in rad/s, got {omega!r}")
-    try:
-        a = float(omega)
-    except (TypeError, ValueError):
-        return wrong(f"the frequency should be a number in rad/s, got {omega!r}")
+    a, bad = _number(omega, "the frequency")
+    if bad is not None:
+        return bad
+    if a <= 0:
+        return wrong("the frequency must be a positive number of rad/s")
     if np.isclose(a, fixed[0], rtol=1e-3):
         return wrong("that is the lowest frequency with both walls: remove the right wall "
                      "(right=\"free\") and its spring k7")
@@ -111,6 +137,6 @@ def check_3(omega):
         return wrong("that is a natural frequency of the free-ended chain, but not the lowest")
     if np.isclose(a, free[0] ** 2, rtol=1e-3):
         return wrong("that is omega squared: take the square root")
-    return close_to(a, free[0], rtol=1e-4, what="the lowest frequency", unit="rad/s",
+    return _compare(a, free[0], "the lowest frequency",
                     hint_low="too low: is every mass on a spring?",
                     hint_high="too high: with the right wall gone the chain is softer")

@@ -16,6 +16,7 @@ mass; this module shows how much. It holds:
     the chosen shape and its kinetic-energy shares move in place.
 """
 
+import html
 import math
 
 import ipywidgets as widgets
@@ -24,13 +25,14 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Rectangle
 
 from ..modal import kinetic_energy_fractions, modal_analysis
-from ..plotting import COLORS, SHAPE_LABEL, new_figure, plot_mode_shapes, style
+from ..plotting import COLORS, SHAPE_LABEL, legend_outside, new_figure, plot_mode_shapes, style
 from ..systems import chain, report_system
 from ..tables import Table
 from .base import LiveFigure, int_slider, slider
 
 __all__ = ["REPORT_TABLE1_MASS", "plot_mode_panels", "plot_participation",
-           "participation_table", "table1_comparison", "ModeExplorer", "mode_explorer"]
+           "participation_table", "table1_comparison", "rigid_body_note", "ModeExplorer",
+           "mode_explorer"]
 
 #: The mass that the report's Table 1 gives to modes 1..6 (ascending frequency): 1.4514 rad/s to
 #: m5, 2.6591 to m6, 4.2858 to m4, 5.0976 to m3, 6.4541 to m2, 7.1167 to m1. It is the position
@@ -40,6 +42,8 @@ REPORT_TABLE1_MASS = (5, 6, 4, 3, 2, 1)
 _GREY = "#777777"
 _SHARE_LABEL = "share of the mode's kinetic energy (-)"
 _OMEGA_LABEL = r"natural frequency $\omega_n$ (rad/s)"
+_MASS_LABEL = "mass number"
+_NOTE_COLOR = "#444444"          # the neutral note (not an error): dark grey, not bold
 
 
 def _modal(modal):
@@ -91,7 +95,7 @@ def plot_mode_panels(modal, ncols=3, figsize=None):
         ax.set_title(f"mode {j}: {modal.omega_n[j - 1]:.4f} rad/s")
         ax.set_ylabel("")
         ax.set_xlabel("")
-    fig.supxlabel("mass")
+    fig.supxlabel(_MASS_LABEL)
     fig.supylabel(SHAPE_LABEL)
     return fig
 
@@ -156,7 +160,7 @@ def plot_participation(modal, ax=None, table1=REPORT_TABLE1_MASS):
                   [f"{j}\n{w:.2f}" for j, w in enumerate(modal.omega_n, start=1)])
     ax.set_yticks(np.arange(1, n + 1), [f"m{i}" for i in range(1, n + 1)])
     ax.set_xlabel(r"mode (and $\omega_n$ in rad/s)")
-    ax.set_ylabel("mass")
+    ax.set_ylabel(_MASS_LABEL)
     ax.figure.colorbar(im, ax=ax, label=_SHARE_LABEL, shrink=0.9)
     ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncols=2)
     return ax
@@ -215,6 +219,56 @@ def _nice_step(x):
     return min((1, 2, 5, 10), key=lambda f: abs(math.log(f * e / x))) * e
 
 
+def _axis_top(x):
+    """A round upper limit a little above ``x`` > 0: 7.1 -> 9, 89 -> 120 (rad/s)."""
+    x = 1.15 * float(x)
+    if not x > 0:
+        return 1.0
+    step = _nice_step(x / 6.0)
+    return math.ceil(x / step - 1e-9) * step
+
+
+def _label_levels(x, span, gap=0.025, n_levels=3):
+    """Stagger labels at ascending positions ``x`` so that neighbours do not overlap.
+
+    Each label goes on the first level (0 = nearest the markers) whose last label is at least
+    ``gap * span`` to its left; when none is, on the level whose last label is furthest left.
+
+    >>> _label_levels([1.0, 1.1, 1.2, 5.0, 9.0], span=10.0, gap=0.05)
+    [0, 1, 2, 0, 0]
+    """
+    ends = [-math.inf] * n_levels
+    levels = []
+    for xi in np.asarray(x, dtype=float) / float(span):
+        level = next((k for k in range(n_levels) if xi - ends[k] >= gap),
+                     int(np.argmin(ends)))
+        ends[level] = xi
+        levels.append(level)
+    return levels
+
+
+def rigid_body_note(omega):
+    """The neutral note for natural frequencies ``omega`` (rad/s) holding rigid-body modes.
+
+    A mode at 0 rad/s appears when a spring of 0 N/m leaves part of the chain joined to no
+    wall: that part can move as a whole without stretching a spring. Returns ``""`` if there
+    is none.
+
+    >>> rigid_body_note([0.0, 2.0, 3.5])
+    'rigid-body mode at 0 rad/s: part of the chain is joined to no wall and moves without stretching a spring'
+    >>> rigid_body_note([1.0, 2.0])
+    ''
+    """
+    w = np.asarray(omega, dtype=float)
+    top = float(np.max(w)) if w.size else 0.0
+    count = int(np.count_nonzero(w <= 1e-6 * max(top, 1e-300)))
+    if count == 0:
+        return ""
+    head = "rigid-body mode at 0 rad/s" if count == 1 else f"{count} rigid-body modes at 0 rad/s"
+    return (f"{head}: part of the chain is joined to no wall and moves without stretching a "
+            "spring")
+
+
 class ModeExplorer(LiveFigure):
     """Change one mass or spring of a chain and watch its frequencies and a mode shape move.
 
@@ -233,7 +287,14 @@ class ModeExplorer(LiveFigure):
     freq_line, base_freq_line, selected, links, mode_labels : artists of the frequency axis
     shape_line, base_shape_line, element_patch : artists of the shape axes
     bars, base_share_line : artists of the energy axes
+    note : str
+        The neutral note shown under the sliders (``""``, or "rigid-body mode at 0 rad/s..."
+        when a spring of 0 N/m leaves part of the chain joined to no wall).
     """
+
+    #: Heights (data units of the frequency axis) of the mode-number labels, staggered when
+    #: two frequencies are too close for their labels to sit side by side.
+    LABEL_Y = (-0.42, -0.7, -0.98)
 
     def __init__(self, system, sliders):
         self.base = system
@@ -247,6 +308,7 @@ class ModeExplorer(LiveFigure):
             hi = _nice_ceil(2.5 * max(float(np.max(values)), 1e-12))
             self._ranges[kind] = (0.0, hi, _nice_step(hi / 250.0), unit)
         self._switching = False
+        self.note = ""
         self.system, self.modal = system, self.base_modal
         super().__init__(sliders, nrows=2, ncols=2, figsize=(10, 6.4),
                          gridspec_kw={"height_ratios": [1.0, 2.2]})
@@ -277,6 +339,14 @@ class ModeExplorer(LiveFigure):
         if not self._switching:
             super()._on_change(change)
 
+    def update(self):
+        """Redraw; after a valid move, show the rigid-body note (neutral, not an error)."""
+        ok = super().update()
+        if ok and self.note:
+            self.message.value = (f'<span style="color:{_NOTE_COLOR}">'
+                                  f"{html.escape(self.note)}</span>")
+        return ok
+
     # -- LiveFigure ---------------------------------------------------------------------------
     def setup(self):
         fig = self.fig
@@ -300,11 +370,11 @@ class ModeExplorer(LiveFigure):
         self.selected, = ax.plot([w0[0]], [0.0], linestyle="none", marker="o", markersize=17,
                                  markerfacecolor="none", markeredgecolor=COLORS[1],
                                  markeredgewidth=2.5, gid="selected", label="chosen mode")
-        self.mode_labels = [ax.text(w, -0.5, str(j), ha="center", va="center", fontsize=9)
+        self.mode_labels = [ax.text(w, self.LABEL_Y[0], str(j), ha="center", va="center",
+                                    fontsize=9, gid=f"label{j}")
                             for j, w in enumerate(w0, start=1)]
-        self._w_hi = 1.3 * float(w0.max()) if w0.max() > 0 else 1.0
-        ax.set_xlim(0.0, self._w_hi)
-        ax.set_ylim(-0.9, 1.5)
+        ax.set_xlim(0.0, _axis_top(w0.max()))
+        ax.set_ylim(-1.15, 1.5)
         ax.set_yticks([0, 1], ["changed", "original"])
         ax.set_xlabel(_OMEGA_LABEL)
         ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), borderaxespad=0.0)
@@ -322,9 +392,9 @@ class ModeExplorer(LiveFigure):
                                    label="changed")
         ax.set_xlim(0.4, n + 0.6)
         ax.set_xticks(mass)
-        ax.set_xlabel("mass")
+        ax.set_xlabel(_MASS_LABEL)
         ax.set_ylabel(SHAPE_LABEL)
-        self._shape_legend = ax.legend(loc="upper right", fontsize=9)
+        self._shape_legend = legend_outside(ax)
 
         ax = self.ax_share
         self.bars = list(ax.bar(mass, np.zeros(n), width=0.6, color=COLORS[2],
@@ -336,9 +406,9 @@ class ModeExplorer(LiveFigure):
         ax.set_xlim(0.4, n + 0.6)
         ax.set_ylim(0.0, 1.0)
         ax.set_xticks(mass)
-        ax.set_xlabel("mass")
+        ax.set_xlabel(_MASS_LABEL)
         ax.set_ylabel(_SHARE_LABEL)
-        ax.legend(loc="upper right", fontsize=9)
+        legend_outside(ax)
 
         self.sliders["element"].observe(self._on_element, names="value")
 
@@ -376,12 +446,13 @@ class ModeExplorer(LiveFigure):
         ys = np.full(3 * n, np.nan)
         ys[0::3], ys[1::3] = 1.0, 0.0
         self.links.set_data(links, ys)
-        for k, t in enumerate(self.mode_labels):
-            t.set_x(w[k])
+        # The axis fits this move's frequencies (it shrinks back when a change is undone).
+        top = _axis_top(max(float(w.max()), float(w0.max())))
+        self.ax_freq.set_xlim(0.0, top)
+        for k, (t, level) in enumerate(zip(self.mode_labels, _label_levels(w, top))):
+            t.set_position((w[k], self.LABEL_Y[level]))
             t.set_fontweight("bold" if k == j else "normal")
-        if w.max() > 0.97 * self._w_hi:
-            self._w_hi = 1.25 * float(w.max())
-            self.ax_freq.set_xlim(0.0, self._w_hi)
+        self.note = rigid_body_note(w)
         self.ax_freq.set_title(f"{element} = {value:g} {unit} (original {self.base_value(element):g}"
                                f" {unit})", fontsize=11)
 
@@ -434,7 +505,9 @@ def mode_explorer(system=None, mode=1, element="m5", value=None):
     -------
     ModeExplorer
         Displays as its panel. ``.sliders["mode"]``, ``["element"]`` (a Dropdown) and
-        ``["value"]`` drive it; a mass of 0 kg shows a message instead of a figure update.
+        ``["value"]`` drive it; a mass of 0 kg shows a message instead of a figure update,
+        and a rigid-body mode (a spring of 0 N/m leaving part of the chain joined to no wall)
+        a neutral note. The frequency axis is refitted on every move.
     """
     if system is None:
         system = report_system()

@@ -434,3 +434,41 @@ def test_substitute_checks_values():
         lagrange.substitute(d.C, dampers=[1, -2, 3])
     with pytest.raises(ValueError, match="springs must be finite"):
         lagrange.substitute(d.K, springs=[1, np.nan, 3])
+
+
+# --- equations_of_motion differentiates only the terms that hold each coordinate ----------
+
+def _euler_lagrange_by_sympy(T, V, D, q):
+    """An independent route: sympy's own Euler-Lagrange equations of L = T - V, plus dD/dq'.
+
+    sympy.calculus.euler.euler_equations gives dL/dq - d/dt dL/dq' = 0, so the left-hand side
+    of (2.1) is minus that, plus the dissipation term.
+    """
+    from sympy.calculus.euler import euler_equations
+    eqs = euler_equations(T - V, q, t)
+    return [-eq.lhs + sp.sympify(D).diff(qi.diff(t)) for eq, qi in zip(eqs, q)]
+
+
+@pytest.mark.parametrize("n, left, right", [(8, "fixed", "free"), (8, "free", "free"),
+                                            (7, "fixed", "fixed"), (1, "free", "fixed")])
+def test_equations_of_motion_equal_sympys_euler_lagrange(n, left, right):
+    T, V, D, q = lagrange.chain_energies(n, left, right)
+    eom = lagrange.equations_of_motion(T, V, D, q)
+    ref = _euler_lagrange_by_sympy(T, V, D, q)
+    assert all(sp.expand(a - b) == 0 for a, b in zip(eom, ref))
+    # The last mass, by hand: its inner spring, plus the wall spring at a fixed right end.
+    last = {(8, "fixed", "free"): sym("k8"), (8, "free", "free"): sym("k7"),
+            (7, "fixed", "fixed"): sym("k7") + sym("k8"), (1, "free", "fixed"): sym("k1")}
+    assert lagrange.matrices(eom, q)[2][n - 1, n - 1] == last[(n, left, right)]
+
+
+def test_equations_of_motion_of_a_nonlinear_system_equal_sympys():
+    # A double pendulum-like T and V (not a chain): every term holds several coordinates.
+    x1, x2 = x(1), x(2)
+    m, g, L = sym("m"), sym("g"), sym("L")
+    T = m * L**2 * (x1.diff(t) ** 2 + x1.diff(t) * x2.diff(t) * sp.cos(x1 - x2)) / 2
+    V = -m * g * L * (sp.cos(x1) + sp.cos(x2))
+    D = sym("c") * (x2.diff(t) - x1.diff(t)) ** 2 / 2
+    eom = lagrange.equations_of_motion(T, V, D, [x1, x2])
+    ref = _euler_lagrange_by_sympy(T, V, D, [x1, x2])
+    assert all(sp.simplify(a - b) == 0 for a, b in zip(eom, ref))

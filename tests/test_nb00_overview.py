@@ -124,12 +124,42 @@ def test_road_map_lists_the_eight_notebooks_in_order(notebook):
 
 def test_notebook_says_how_to_run_it(notebook):
     text = _markdown(notebook)
-    for command in ("./suite lab", "./suite test", ".venv/bin/voila notebooks/"):
+    for command in ("./suite lab", "./suite test", "./suite voila notebooks/", "./suite bench"):
         assert command in text
+    assert ".venv/bin/voila" not in text          # ./suite voila does the set-up too
     for words in ("arrow keys", "message"):
         assert words in text
     suite = (NOTEBOOK.parents[1] / "suite").read_text()
-    assert re.search(r"^lab\)", suite, re.M) and re.search(r"^test\)", suite, re.M)
+    for command in ("lab", "test", "voila", "bench"):
+        assert re.search(rf"^{command}\)", suite, re.M), command
+
+
+def test_static_figures_are_shown_as_images(notebook):
+    sources = ["".join(c["source"]) for c in notebook["cells"] if c["cell_type"] == "code"]
+    text = "\n".join(sources)
+    assert text.count("vl.plotting.show(vl.plotting.draw_system(") == 2
+    assert "plt.ioff" not in text and ".canvas" not in text
+    for cell in notebook["cells"]:
+        if "vl.plotting.show(" in "".join(cell["source"]):
+            kinds = [set(o.get("data", {})) for o in cell["outputs"]]
+            assert kinds == [{"image/png", "text/plain"}]          # a PNG, no live canvas
+            assert "nbval-ignore-output" not in cell["metadata"].get("tags", [])
+
+
+def test_drawing_labels_are_explained_in_the_text(notebook):
+    text = _markdown(notebook)
+    # the drawing's plain-text labels and the symbols of the text, tied together
+    assert "`m1 = 10 kg` is $m_1 = 10$ kg" in text and "`x1` is $x_1$" in text
+
+
+def test_exercise_2_does_not_point_at_the_answer_before_the_check(notebook):
+    cells = notebook["cells"]
+    i = next(k for k, c in enumerate(cells) if "".join(c["source"]).startswith("**Exercise 2.**"))
+    question = "".join(cells[i]["source"])
+    assert "Table 2" not in question and "N s/m" not in question
+    assert "".join(cells[i + 1]["source"]) == "ex.check_2(None)"
+    after = "".join(cells[i + 2]["source"])
+    assert "Table 2" in after and "07_checking_the_report" in after
 
 
 def test_exercise_cells_call_the_checks_with_placeholders(notebook):
@@ -162,15 +192,24 @@ def test_check_1_reasons_point_at_the_slip():
 # --- exercise 2: unit of a damper coefficient (N s/m = kg/s) --------------------------------
 
 @pytest.mark.parametrize("answer", ["N s/m", "Ns/m", "N*s/m", "N·s/m", "kg/s", "kg s^-1",
-                                    "kg*s**-1", "N s m⁻¹", " kg / s "])
+                                    "kg*s**-1", "N s m⁻¹", " kg / s ",
+                                    # parentheses are honoured: a force per velocity
+                                    "N/(m/s)", "N/(m s^-1)", "(N s)/m", "(kg/s)", "kg^2/(kg s)",
+                                    "N/(m/s)^1"])
 def test_check_2_right(answer):
     assert ex.check_2(answer)
 
 
 @pytest.mark.parametrize("answer, hint", [
     ("N/m", "stiffness"), ("1/s", "rate"), ("", "could not read"), ("N", "force"),
-    ("Nm/s", "power"), ("kg", "powers"), ("m/s", "powers"), ("abc", "could not read"),
-    (None, "no answer"), (3, "could not read"), ("-", "could not read")])
+    ("Nm/s", "power"), ("kg", "powers"), ("m/s", "velocity"), ("abc", "could not read"),
+    (None, "no answer"), (3, "could not read"), ("-", "could not read"),
+    # N/(m s) = kg s^-3 and N/m/s = (N/m)/s: honoured as written, not a force per velocity
+    ("N/(m s)", "powers"), ("N/m/s", "powers"), ("kg/(s m s)", "powers"), ("kg/(s m^0 s)", "stiffness"),
+    # more than one factor after '/' without parentheses: refused, not guessed
+    ("N/m s", "ambiguous"), ("N/m*s", "ambiguous"), ("kg m/s m", "ambiguous"),
+    ("(kg m", "not closed"), ("kg m)/s", "no matching"), ("kg/()", "holds no unit"),
+    ("kg m/", "at the end")])
 def test_check_2_wrong_with_reason(answer, hint):
     fb = ex.check_2(answer)
     assert not fb
@@ -195,3 +234,27 @@ def test_parse_unit_dimensions_by_hand():
         ex.parse_unit("furlong")
     with pytest.raises(ValueError, match="empty"):
         ex.parse_unit("  ")
+
+
+def test_parse_unit_honours_parentheses_and_powers_of_groups():
+    # By hand: N = kg m s^-2, so N/(m/s) = kg m s^-2 m^-1 s = kg s^-1, and so on.
+    assert ex.parse_unit("N/(m/s)") == (1, 0, -1)
+    assert ex.parse_unit("N/(m s)") == (1, 0, -3)
+    assert ex.parse_unit("(N s)/m") == (1, 0, -1)
+    assert ex.parse_unit("N/m/s") == (1, 0, -3)            # (N/m)/s, left to right
+    assert ex.parse_unit("kg/(m s^2)") == (1, -1, -2)      # a pascal
+    assert ex.parse_unit("(m/s)^2") == (0, 2, -2)
+    assert ex.parse_unit("kg (m/s)^2") == (1, 2, -2)       # a joule
+    assert ex.parse_unit("1/(s^2)") == (0, 0, -2)
+    assert ex.parse_unit("((kg))") == (1, 0, 0)
+    assert ex.parse_unit("N/(kg (m/s^2))") == (0, 0, 0)
+
+
+@pytest.mark.parametrize("text, words", [
+    ("N/m s", "ambiguous"), ("kg/m*s", "ambiguous"), ("N/ms", "ambiguous"),
+    ("(N", "not closed"), ("N)", "no matching"), ("()", "holds no unit"),
+    ("/s", "each side"), ("N//m", "each side"), ("N/", "at the end")])
+def test_parse_unit_refuses_what_it_cannot_read_unambiguously(text, words):
+    with pytest.raises(ValueError, match="text") as info:
+        ex.parse_unit(text)
+    assert words in str(info.value) and words in info.value.reason

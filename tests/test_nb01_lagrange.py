@@ -231,13 +231,18 @@ def test_explorer_rederives_three_masses_fixed_free(explorer):
     assert w.message.value == ""
 
 
-def test_free_free_gives_a_message_and_the_next_move_clears_it(explorer):
+def test_free_free_gives_a_neutral_note_and_the_next_move_clears_it(explorer):
     w = explorer
     w.sliders["n"].value = 3
     w.sliders["left"].value = "free"
-    assert w.message.value == ""
+    assert w.info.value == "" and w.message.value == ""
     w.sliders["right"].value = "free"
-    assert "rigid-body" in w.message.value and "singular" in w.message.value
+    # A free-free chain is information, not an error: the note is on the neutral info line, in
+    # grey, and the error line stays empty.
+    assert "rigid-body" in w.info.value and "singular" in w.info.value
+    assert "#444444" in w.info.value and "bold" not in w.info.value
+    assert w.message.value == "" and w.last_error is None
+    assert w.info in w.widget.children and w.message is not w.info
     k1, k2 = sym("k1"), sym("k2")
     K = sp.Matrix([[k1, -k1, 0], [-k1, k1 + k2, -k2], [0, -k2, k2]])
     assert w.derivation.K == K
@@ -247,11 +252,44 @@ def test_free_free_gives_a_message_and_the_next_move_clears_it(explorer):
     assert not [p for p in ax.patches if (p.get_gid() or "").startswith("wall")]
     assert len(gids(ax, r"spring\d+", "lines")) == 2
     w.sliders["n"].value = 1
-    assert "K = 0" in w.message.value
+    assert "K = 0" in w.info.value and w.message.value == ""
     assert w.derivation.K == sp.zeros(1, 1)
     w.sliders["right"].value = "fixed"
-    assert w.message.value == ""
+    assert w.info.value == "" and w.message.value == ""
     assert w.derivation.K == sp.Matrix([[sym("k1")]])
+
+
+def test_an_error_still_uses_the_message_line(explorer):
+    w = explorer
+    w.sliders["left"].value = "free"
+    w.sliders["right"].value = "free"
+    # Bypass the slider's own range to reach a value redraw refuses.
+    w.sliders["n"].max = wl.MAX_MASSES + 1
+    w.sliders["n"].value = wl.MAX_MASSES + 1
+    assert "number of masses" in w.message.value and w.last_error is not None
+    assert w.info.value == ""                     # no stale note beside the error
+    w.sliders["n"].value = 4
+    assert w.message.value == ""
+    assert "rigid-body" in w.info.value
+    assert w.derivation.K * sp.ones(4, 1) == sp.zeros(4, 1)
+
+
+@pytest.mark.parametrize("n, left, right", [(8, "free", "free"), (8, "fixed", "free"),
+                                            (1, "fixed", "free"), (6, "fixed", "fixed")])
+def test_every_label_fits_inside_the_figure(n, left, right):
+    w = wl.lagrange_explorer(n=n, left=left, right=right)
+    try:
+        ax = visible_ax(w)
+        renderer = w.fig.canvas.get_renderer()
+        fig_box = w.fig.bbox
+        texts = gids(ax, r"(mass|arrow|spring|damper)\d+-label", "texts")
+        assert len(texts) == 2 * n + 2 * (n - 1 + (left == "fixed") + (right == "fixed"))
+        for t in texts:
+            box = t.get_window_extent(renderer)
+            assert fig_box.x0 <= box.x0 and box.x1 <= fig_box.x1, (t.get_text(), box)
+            assert fig_box.y0 <= box.y0 and box.y1 <= fig_box.y1, (t.get_text(), box)
+    finally:
+        w.close()
 
 
 def test_revisiting_a_chain_reuses_its_drawing(explorer):
@@ -272,6 +310,28 @@ def test_explorer_rejects_bad_arguments(kw, word):
         wl.lagrange_explorer(**kw)
     with pytest.raises(ValueError, match=word):
         wl.matrices_latex(**{"n": 2, **kw})
+
+
+def test_notebook_explorer_does_not_show_exercise_3(notebook):
+    (cell,) = [c for c in notebook["cells"] if c["cell_type"] == "code"
+               and "lagrange_explorer(" in "".join(c["source"])
+               and "import" not in "".join(c["source"])]
+    call = re.search(r"lagrange_explorer\((.*?)\)", "".join(cell["source"])).group(1)
+    assert call == 'n=6, left="fixed", right="fixed"'
+    w = wl.lagrange_explorer(n=6, left="fixed", right="fixed")
+    try:
+        # Exercise 3 is three masses free at the left: not what the explorer first shows.
+        assert w.derivation.C.shape == (6, 6)
+        assert w.sliders["left"].value == "fixed"
+    finally:
+        w.close()
+
+
+def test_notebook_text_about_the_explorer(notebook):
+    text = "\n".join("".join(c["source"]) for c in notebook["cells"]
+                     if c["cell_type"] == "markdown")
+    assert "about a second" not in text and "grey note" in text
+    assert "check your answer with the explorer above" not in text
 
 
 def test_rigid_body_note_only_without_walls():

@@ -6,8 +6,9 @@ and the matrices M, C, K that :func:`vibelib.lagrange.derive` finds from T, V an
 section 2, equations 2.2-2.7). Every change re-derives them with sympy (results are cached, so a
 combination seen before comes back at once) and redraws the chain on the same figure.
 
-A chain free at both ends is allowed: it is drawn and derived, and the message line says that its
-K is singular (a rigid-body mode at 0 rad/s).
+A chain free at both ends is allowed: it is drawn and derived, and a note (the neutral
+``.info`` line, not the ``.message`` line kept for errors) says that its K is singular (a
+rigid-body mode at 0 rad/s).
 
 >>> import matplotlib; matplotlib.use("Agg")
 >>> w = lagrange_explorer(n=2, left="fixed", right="free")
@@ -20,6 +21,7 @@ k2 + k3
 """
 
 import functools
+import html
 
 import ipywidgets as widgets
 import numpy as np
@@ -28,7 +30,7 @@ import sympy as sp
 from .. import lagrange as _lagrange
 from ..plotting import draw_system
 from ..systems import chain
-from .base import LiveFigure, int_slider, show_message
+from .base import LiveFigure, int_slider
 
 __all__ = ["MAX_MASSES", "ENDS", "LagrangeExplorer", "lagrange_explorer", "matrices_latex",
            "rigid_body_note"]
@@ -38,7 +40,10 @@ MAX_MASSES = 8
 #: End conditions, as in :func:`vibelib.chain`.
 ENDS = ("fixed", "free")
 
-_LABEL_SIZE = 11
+_LABEL_SIZE = 9.5            # points, every label of every chain
+_NOTE_COLOR = "#444444"          # dark grey: information, unlike the vermillion of an error
+#: Room (drawing units) kept right of the last mass's coordinate label "x_n" at a free end.
+_LABEL_ROOM = 0.9
 
 
 @functools.lru_cache(maxsize=64)
@@ -89,6 +94,13 @@ def rigid_body_note(n, left, right):
             "rigid-body mode at 0 rad/s, all masses moving together with no spring stretched.")
 
 
+def _note_html(note):
+    """The note as a neutral (grey, not bold) line of HTML; "" for no note."""
+    if not note:
+        return ""
+    return f'<span style="color:{_NOTE_COLOR}">&#9432; {html.escape(note)}</span>'
+
+
 def _check(n, left, right):
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or not 1 <= n <= MAX_MASSES:
         raise ValueError(f"n (the number of masses) must be a whole number from 1 to "
@@ -115,7 +127,10 @@ class LagrangeExplorer(LiveFigure):
     matrices_view : ipywidgets.HTMLMath
         The LaTeX of M, C and K.
     message : ipywidgets.HTML
-        The rigid-body note for a free-free chain, else empty.
+        Empty, or what is wrong with the values (never a traceback).
+    info : ipywidgets.HTML
+        A neutral note about the chain shown: the rigid-body note for a free-free chain, else
+        empty.
     """
 
     def __init__(self, n=6, left="fixed", right="fixed", figsize=(9.0, 1.9)):
@@ -123,6 +138,7 @@ class LagrangeExplorer(LiveFigure):
         self.matrices_view = widgets.HTMLMath(value="", layout=widgets.Layout(width="100%"))
         self.derivation = None
         self.note = ""
+        self.info = widgets.HTML(value="", layout=widgets.Layout(min_height="1.6em"))
         self._outer = None
         self._drawings = {}          # (n, left, right) -> the Axes holding that chain's drawing
         n_slider = int_slider("number of masses n", n, 1, MAX_MASSES)
@@ -151,6 +167,7 @@ class LagrangeExplorer(LiveFigure):
         return self._drawings.get(self._key)
 
     def redraw(self, n, left, right):
+        self.info.value = ""             # a refused move leaves only its error message
         n, left, right = _check(n, left, right)
         d = _lagrange.derive(n, left, right)
         self.matrices_view.value = matrices_latex(n, left, right)
@@ -165,6 +182,7 @@ class LagrangeExplorer(LiveFigure):
         for key, ax in self._drawings.items():
             ax.set_visible(key == self._key)
         self.note = rigid_body_note(n, left, right)
+        self.info.value = _note_html(self.note)
 
     @staticmethod
     def _draw_chain(ax, n, left, right):
@@ -175,10 +193,10 @@ class LagrangeExplorer(LiveFigure):
         draw_system(s, ax=ax, show_labels=False)
         boxes = {p.get_gid(): p for p in ax.patches if p.get_gid()}
         lines = {ln.get_gid(): ln for ln in ax.lines if ln.get_gid()}
-        # Wide chains are drawn smaller: shrink the labels with them (the report's chain, about
-        # 22 drawing units wide, keeps the full size).
-        x0, x1 = ax.get_xlim()
-        kw = dict(fontsize=float(np.clip(_LABEL_SIZE * 22.0 / (x1 - x0), 7.0, _LABEL_SIZE)))
+        # One font size for every chain: matplotlib keeps the last 50 parsed math labels, and
+        # the 34 labels of all chains ($m_{1}$ .. $c_{9}$) at one size stay in it, so showing a
+        # chain again costs only the rendering (several sizes would parse them again each time).
+        kw = dict(fontsize=_LABEL_SIZE)
         for i in range(1, n + 1):
             b = boxes[f"mass{i}"]
             ax.text(b.get_x() + b.get_width() / 2, b.get_y() + b.get_height() / 2,
@@ -188,6 +206,10 @@ class LagrangeExplorer(LiveFigure):
             xc, y = datum.get_xdata()[0], np.mean(datum.get_ydata())
             ax.text(xc + 0.6 * b.get_width(), y, _symbol_label("x", i), ha="left",
                     va="center", gid=f"arrow{i}-label", **kw)
+        # At a free right end nothing lies beyond the last mass, and its label "x_n" would
+        # stick out of the drawing: keep room for it.
+        lo, hi = ax.get_xlim()
+        ax.set_xlim(lo, max(hi, xc + 0.6 * b.get_width() + _LABEL_ROOM))
         top = max(boxes[f"mass{i}"].get_y() + boxes[f"mass{i}"].get_height()
                   for i in range(1, n + 1))
         for j in range(1, ne + 1):
@@ -200,17 +222,12 @@ class LagrangeExplorer(LiveFigure):
         lo, hi = ax.get_ylim()
         ax.set_ylim(min(lo, -0.7), hi)
 
-    def update(self):
-        ok = super().update()
-        if ok and self.note:
-            show_message(self.message, self.note)
-        return ok
-
     @property
     def widget(self):
-        """Controls, message, figure, and the matrices below them."""
+        """Controls, message, figure, the note and the matrices below them."""
         if self._outer is None:
-            self._outer = widgets.VBox([LiveFigure.widget.fget(self), self.matrices_view],
+            self._outer = widgets.VBox([LiveFigure.widget.fget(self), self.info,
+                                        self.matrices_view],
                                        layout=widgets.Layout(width="100%"))
         return self._outer
 
@@ -219,6 +236,7 @@ class LagrangeExplorer(LiveFigure):
         if self._outer is not None:
             self._outer.close()
         self.matrices_view.close()
+        self.info.close()
 
 
 def lagrange_explorer(n=6, left="fixed", right="fixed", figsize=(9.0, 1.9)):

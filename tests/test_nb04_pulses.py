@@ -153,6 +153,29 @@ def test_notebook_follows_the_suite_conventions(notebook):
     assert "widgets" not in notebook["metadata"]                  # nbstripout removed the state
     md = " ".join("".join(c["source"]) for c in notebook["cells"] if c["cell_type"] == "markdown")
     assert "07_checking_the_report" in md and "not a half-sine" in md
+    # (5.8): the phase is wrong, not only its sign; the correct one is +arccos(zeta)
+    assert "+\\arccos\\zeta$ is needed" in md and "phase sign" not in md
+    # the after-pulse half-sine amplitude is an absolute value as a whole (negative for r = 0.4)
+    assert "\\left|\\dfrac{2r\\cos\\big(\\pi/(2r)\\big)}{r^2 - 1}\\right|" in md
+    assert " era" not in md
+
+
+def test_static_figures_are_shown_as_images(notebook):
+    figures = 0
+    for c in notebook["cells"]:
+        src = "".join(c["source"])
+        if c["cell_type"] != "code" or "shock.plot_" not in src:
+            continue
+        figures += 1
+        assert "vl.plotting.show(" in src, src
+        kinds = [o["output_type"] for o in c["outputs"]]
+        assert kinds == ["display_data"] and "image/png" in c["outputs"][0]["data"]
+        assert "application/vnd.jupyter.widget-view+json" not in c["outputs"][0]["data"]
+    assert figures == 5
+    for c in notebook["cells"]:
+        if c["cell_type"] == "code":
+            last = "".join(c["source"]).rstrip().splitlines()[-1].strip()
+            assert last not in ("fig", "fig.canvas") and "plt.ioff" not in "".join(c["source"])
 
 
 def test_force_2_sign_changes_and_final_value(notebook):
@@ -184,6 +207,10 @@ def test_error_table_against_independent_convolution(notebook):
                                rtol=6e-3)
     assert rows[("Force_1.m", "lsim")] == ["<", "1e-12"] * 6
     assert rows[("Force_2.m", "lsim")] == ["<", "1e-12"] * 6
+    # the fourth method, solve_ivp, is run on the half-sine only and agrees with the modal one
+    assert [key for key in rows if key[1] == "ode"] == [("half-sine", "ode")]
+    assert rows[("half-sine", "ode")] == ["<", "1e-12"] * 6
+    assert len(rows) == 7
     # the half-sine sampled and held linearly: lsim's error is second order but not zero
     hs_lsim = [float(v) for v in rows[("half-sine", "lsim")]]
     assert all(1e-7 < v < 1e-5 for v in hs_lsim)
@@ -192,15 +219,25 @@ def test_error_table_against_independent_convolution(notebook):
 def test_one_mode_numbers(notebook):
     t = np.arange(501) * 0.1
     u = np.where((t >= 5.0 - 1e-9) & (t < 15.0 - 1e-9), 1.0, 0.0)
-    full = np.abs(lsim_full(u, t)).max()
+    # The peaks fall between the 0.1 s samples: the references are on a 1 ms grid (lsim with
+    # zero hold is exact for this pulse) and in closed form (the one-mode step overshoot).
+    fine = np.arange(50001) * 1e-3
+    u = np.where((fine >= 5.0 - 1e-9) & (fine < 15.0 - 1e-9), 1.0, 0.0)
+    full = np.abs(lsim_full(u, fine)).max()
     w = np.sqrt(50.6474)
     z = 10.2295 / (2 * w)
-    one = np.abs(0.1 * (step_sdof(t - 5, w, z) - step_sdof(t - 15, w, z))).max()
+    one = 0.1 / 50.6474 * (1 + np.exp(-z * np.pi / np.sqrt(1 - z * z)))
+    assert one == pytest.approx(np.abs(0.1 * (step_sdof(fine - 5, w, z)
+                                              - step_sdof(fine - 15, w, z))).max(), rel=1e-6)
     text = output_of(notebook, "one.peak_full")
-    assert f"full system:    {1e3 * full:.4f} mm" in text
-    assert f"one-mode model: {1e3 * one:.4f} mm" in text
-    assert f"ratio full / one-mode:        {full / one:.3f}" in text
-    assert 2.15 < full / one < 2.25
+    shown = [float(v) for v in re.findall(r":\s+([0-9.]+)", text)]
+    assert len(shown) == 3
+    # four significant figures each: 4.512 mm, 2.051 mm, 2.199
+    assert [len(v.replace(".", "")) for v in re.findall(r":\s+([0-9.]+)", text)] == [4, 4, 4]
+    assert shown[0] == pytest.approx(1e3 * full, abs=5.01e-4)
+    assert shown[1] == pytest.approx(1e3 * one, abs=5.01e-4)
+    assert shown[2] == pytest.approx(full / one, abs=5.01e-4)
+    assert text.splitlines()[1].endswith("2.051 mm") and text.splitlines()[2].endswith("2.199")
 
 
 def test_convolution_errors_shown(notebook):
@@ -383,6 +420,11 @@ def test_check_static_deflection():
         for digits in ("0.004", "4e-3", "4e-03", "0.0040"):
             assert digits not in fb.reason
     assert "None" in ex.check_static_deflection(None).reason
+    for negative in (-answer, -1 / 200.0, -1.0):             # the sign, not the springs
+        fb = ex.check_static_deflection(negative)
+        assert not fb and "sign" in fb.reason and "spring" not in fb.reason
+        assert "0.004" not in fb.reason and "4e-3" not in fb.reason
+    assert "not zero" in ex.check_static_deflection(0.0).reason
     assert not ex.check_static_deflection("four")
     assert not ex.check_static_deflection(np.nan)
 
@@ -391,6 +433,16 @@ def test_check_short_pulse_peak():
     answer = 2 * np.sin(np.pi / 5)
     assert ex.check_short_pulse_peak(answer)
     assert ex.check_short_pulse_peak(round(answer, 3))
+    assert ex.check_short_pulse_peak(round(answer, 2))          # 1.18: three significant figures
+    assert ex.check_short_pulse_peak(answer * (1 - 4.5e-3))
+    # within a few per cent: "close", with no physics hint (those are for answers far off)
+    for near in (answer * 1.012, answer * 0.985, answer * 1.025):
+        fb = ex.check_short_pulse_peak(near)
+        assert not fb and "close" in fb.reason and "3 decimals" in fb.reason
+        assert "too small" not in fb.reason and "too large" not in fb.reason
+        assert "1.17" not in fb.reason and "1.18" not in fb.reason
+    assert "too small" in ex.check_short_pulse_peak(answer * 0.9).reason
+    assert "too large" in ex.check_short_pulse_peak(1.5).reason
     for bad in (2.0, 1 - np.cos(2 * np.pi / 5), 2 * np.sin(2 * np.pi / 5), 2 * np.sin(0.2),
                 0.5, 1.5, answer / 2):
         fb = ex.check_short_pulse_peak(bad)
@@ -402,6 +454,13 @@ def test_check_short_pulse_peak():
 def test_check_impulse():
     answer = 1.0 * (15.0 - 5.0)                                 # N s
     assert ex.check_impulse(answer) and ex.check_impulse(10)
+    # the "Right" message also answers the second question: 10 s is not short
+    M, K, _ = matrices()
+    slowest = 2 * np.pi / np.sqrt(scipy.linalg.eigh(K, M, eigvals_only=True)[0])     # s
+    assert slowest == pytest.approx(4.33, abs=5e-3)
+    reason = ex.check_impulse(answer).reason
+    assert "not short" in reason and f"{10 / slowest:.1f} times" in reason
+    assert f"{slowest:.2f} s" in reason and "not an impulse" in reason
     for bad in (1.0, 100.0, 5.0, 20.0, 15.0, 9.0):
         fb = ex.check_impulse(bad)
         assert not fb and "10" not in fb.reason

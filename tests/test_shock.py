@@ -119,13 +119,16 @@ def sdof_peak_ode(ratio, zeta, shape):
 
 
 def half_sine_undamped(ratio):
-    """Textbook undamped half-sine spectrum: (forced-era max, residual amplitude), r = Tn/(2 td)."""
+    """Textbook undamped half-sine spectrum: (max during the pulse, residual amplitude).
+
+    r = T_n / (2 t_d).
+    """
     r = 1 / (2 * ratio)
     if np.isclose(r, 1.0):
         residual = np.pi / 2
     else:
         residual = 2 * r * abs(np.cos(np.pi / (2 * r))) / abs(r * r - 1)
-    # Forced era: x = (sin(pi t/td) - r sin(w t)) / (1 - r^2); its extrema are where
+    # During the pulse: x = (sin(pi t/td) - r sin(w t)) / (1 - r^2); its extrema are where
     # cos(pi t/td) = cos(w t), w t = 2 pi l / (1 + r) or 2 pi l / (1 - r).
     forced = 0.0
     for denom in (1 + r, 1 - r):
@@ -149,14 +152,14 @@ def test_rectangular_undamped_matches_classical_result():
     np.testing.assert_allclose(R, expected, rtol=0, atol=1e-12)
 
 
-def test_half_sine_undamped_matches_textbook_eras():
+def test_half_sine_undamped_matches_textbook_phases():
     ratios = np.array([0.05, 0.1, 0.2, 0.3, 0.4, 0.45, 0.5, 0.55, 0.7, 0.8, 1.0, 1.5, 2.0,
                        2.5, 3.0, 4.0, 5.5])
     R = shock.shock_spectrum(ratios, 0.0, "half-sine")
     for ratio, value in zip(ratios, R):
         forced, residual = half_sine_undamped(ratio)
         assert value == pytest.approx(max(forced, residual), abs=1e-9), ratio
-        # the era that governs: after the pulse up to t_d = T_n/2, during it beyond
+        # the phase that governs: after the pulse up to t_d = T_n/2, during it beyond
         if ratio < 0.5:
             assert residual > forced
         elif ratio > 0.5:
@@ -291,6 +294,40 @@ def test_half_sine_methods_against_ode(system):
     assert 1e-7 < c.errors["hs"]["lsim"].max() < 2e-5
 
 
+def test_extra_methods_for_one_input_against_independent_ode(system):
+    t = np.arange(501) * 0.1
+    hs = vl.half_sine_pulse(1.0, 5.0, 2.0)
+    c = shock.compare_methods(system, {"F1": vl.report_force_1(hold="zero"), "hs": hs}, t,
+                              extra={"hs": ["ode", "lsim"]})
+    assert list(c.errors["F1"]) == ["lsim", "convolution"]
+    assert list(c.errors["hs"]) == ["lsim", "convolution", "ode"]      # no duplicate lsim
+    assert c.methods == ["lsim", "convolution", "ode"]
+    ref = ode_response(t, lambda s: np.sin(np.pi * (s - 5) / 2) if 5 <= s < 7 else 0.0, [5, 7])
+    np.testing.assert_allclose(c.responses["hs"]["ode"].x, ref, rtol=0, atol=1e-11)
+    assert c.errors["hs"]["ode"].max() < 1e-11
+    lines = str(c.table()).splitlines()
+    assert [ln.split()[:2] for ln in lines[2:]] == [
+        ["F1", "lsim"], ["F1", "convolution"], ["hs", "lsim"], ["hs", "convolution"],
+        ["hs", "ode"]]
+    fig = shock.plot_method_comparison(c)
+    assert [len(ax.lines) for ax in fig.axes] == [3, 4]
+    texts = [tx.get_text() for tx in fig.axes[0].get_legend().get_texts()]
+    assert texts[-1] == shock.METHOD_LABELS["ode"] + " (hs only)" and len(texts) == 4
+    # a method keeps its colour and dash in every panel
+    style = lambda ln: (ln.get_color(), str(ln.get_linestyle()))        # noqa: E731
+    assert [style(ln) for ln in fig.axes[0].lines] == [style(ln) for ln in fig.axes[1].lines[:3]]
+    with pytest.raises(ValueError, match="extra names the input 'x'"):
+        shock.compare_methods(system, {"hs": hs}, t, extra={"x": ["ode"]})
+    with pytest.raises(ValueError, match=r"extra\['hs'\]"):
+        shock.compare_methods(system, {"hs": hs}, t, extra={"hs": ["euler"]})
+    with pytest.raises(ValueError, match=r"extra\['hs'\] must be a sequence"):
+        shock.compare_methods(system, {"hs": hs}, t, extra={"hs": "ode"})
+    with pytest.raises(ValueError, match="extra must be a dict"):
+        shock.compare_methods(system, {"hs": hs}, t, extra=["ode"])
+    with pytest.raises(ValueError, match="methods must be a sequence"):
+        shock.compare_methods(system, {"hs": hs}, t, methods="ode")
+
+
 def test_compare_methods_bad_input(system):
     t = np.arange(11) * 0.1
     with pytest.raises(ValueError, match="inputs"):
@@ -333,12 +370,27 @@ def test_one_mode_against_closed_form_and_full_state_space(system):
     _, y, _ = scipy.signal.lsim((A, B, np.eye(12)[:1], np.zeros((1, 1))), u, t, interp=False)
     np.testing.assert_allclose(one.one_mode.x[0], x_one, atol=1e-15)
     np.testing.assert_allclose(one.full.x[0], y, atol=1e-12)
-    assert one.peak_one_mode == pytest.approx(np.abs(x_one).max(), rel=1e-12)
-    assert one.peak_full == pytest.approx(np.abs(y).max(), rel=1e-10)
-    assert one.ratio == pytest.approx(np.abs(y).max() / np.abs(x_one).max(), rel=1e-10)
     assert 2.0 < one.ratio < 2.4
+    # The peaks are not the 0.1 s grid's: the one-mode model's is the closed-form overshoot of
+    # a step, x_st (1 + exp(-zeta pi / sqrt(1 - zeta^2))), at t = 5 + pi/wd (between samples).
+    overshoot = 0.1 / 50.6474 * (1 + np.exp(-z * np.pi / np.sqrt(1 - z * z)))
+    assert one.peak_one_mode == pytest.approx(overshoot, rel=1e-9)
+    assert one.peak_one_mode > np.abs(x_one).max() * (1 + 1e-3)      # the coarse grid is 0.13 % low
+    assert one.peak_dt == pytest.approx(1e-3)
+    # the full system's: scipy's lsim (zero hold, exact for this pulse) on a 1 ms grid
+    fine = np.arange(50001) * 1e-3
+    uf = np.where((fine >= 5.0 - 1e-9) & (fine < 15.0 - 1e-9), 1.0, 0.0)
+    _, yf, _ = scipy.signal.lsim((A, B, np.eye(12)[:1], np.zeros((1, 1))), uf, fine, interp=False)
+    assert one.peak_full == pytest.approx(np.abs(yf).max(), rel=2e-7)
+    assert one.peak_full >= np.abs(yf).max() * (1 - 1e-12)           # refined, never below the grid
+    assert one.ratio == pytest.approx(np.abs(yf).max() / overshoot, rel=2e-7)
+    assert round(one.ratio, 3) == 2.199
+    # the returned responses stay on the times asked for
+    assert one.full.t.size == t.size and one.one_mode.x.shape == (1, t.size)
     with pytest.raises(ValueError, match="one_mode"):
         shock.compare_one_mode(system, system, vl.step(), t)
+    with pytest.raises(ValueError, match="peak_dt"):
+        shock.compare_one_mode(system, vl.report_one_mode_system(), vl.step(), t, peak_dt=0.0)
 
 
 def test_convolution_error_orders_against_independent_convolution(system):

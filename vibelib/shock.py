@@ -8,7 +8,8 @@ MATLAB's ``impulse``, ``lsim`` and ``conv(f, h)*dt``. This module holds what not
 
 * :func:`compare_methods` -- responses by several methods of :func:`vibelib.response` and their
   largest differences from the exact modal solution, per mass (:class:`MethodComparison`);
-* :func:`compare_one_mode` -- the report's one-mode transfer function against the full system;
+* :func:`compare_one_mode` -- the report's one-mode transfer function against the full system,
+  with the peaks found on a fine grid (the modal solution is exact at any time);
 * :func:`convolution_errors` and :func:`observed_order` -- how the error of ``conv(f, h)*dt``
   falls with the time step;
 * :func:`shock_spectrum` -- the peak response of a single-degree-of-freedom oscillator to a
@@ -28,7 +29,7 @@ also called peak factors or dynamic load factors). Undamped, the classical resul
 * rectangular pulse: ``2 sin(pi t_d / T_n)`` for ``t_d / T_n < 1/2`` (the peak comes after the
   pulse) and 2 for ``t_d / T_n >= 1/2`` (the step response's first overshoot, during it);
 * half-sine pulse, with ``r = T_n / (2 t_d)``: after the pulse the oscillator swings with
-  amplitude ``2 r cos(pi / (2 r)) / |r^2 - 1|`` (``pi/2`` at ``r = 1``), the peak for
+  amplitude ``|2 r cos(pi / (2 r)) / (r^2 - 1)|`` (``pi/2`` at ``r = 1``), the peak for
   ``t_d / T_n <= 1/2``; for longer pulses the peak comes during the pulse, at the velocity zeros
   ``omega_n t = 2 pi l / (1 + r)``: ``max_l sin(2 pi l r / (1 + r)) / (1 - r)`` over the
   ``l = 1, 2, ...`` with ``t <= t_d``.
@@ -130,9 +131,11 @@ class MethodComparison:
 
     @property
     def methods(self):
-        """The methods compared with the modal solution."""
-        first = next(iter(self.errors.values()))
-        return list(first)
+        """The methods compared with the modal solution (for at least one input), in order."""
+        out = []
+        for per in self.errors.values():
+            out += [m for m in per if m not in out]
+        return out
 
     def table(self, digits=3, floor=1e-12):
         """Largest difference from the exact modal solution, per input, method and mass (m).
@@ -161,7 +164,7 @@ class MethodComparison:
                                  f"{self.t[-1]:g} s, force on mass {self.mass}")
 
 
-def compare_methods(system, inputs, t, mass=1, methods=("lsim", "convolution")):
+def compare_methods(system, inputs, t, mass=1, methods=("lsim", "convolution"), extra=None):
     """Solve ``M x'' + C x' + K x = b f(t)`` by several methods and compare them (section 5).
 
     The report computes its responses with MATLAB's ``lsim`` and with ``conv(f, h)*dt`` (5.3);
@@ -180,7 +183,10 @@ def compare_methods(system, inputs, t, mass=1, methods=("lsim", "convolution")):
     mass : int
         The mass pushed (1-based).
     methods : sequence of str
-        Methods compared with ``"modal"``.
+        Methods compared with ``"modal"`` for every input: "lsim", "convolution", "ode".
+    extra : dict, optional
+        label -> sequence of further methods for that input only (e.g. ``{"half-sine":
+        ["ode"]}``: ``solve_ivp`` takes about a second per input, so it may be run on one).
 
     Returns
     -------
@@ -203,15 +209,30 @@ def compare_methods(system, inputs, t, mass=1, methods=("lsim", "convolution")):
     inputs = _inputs(inputs)
     t = _checks.time_vector(t)
     _mass_index(mass, system.n)
+    if isinstance(methods, str):
+        raise ValueError(f"methods must be a sequence of method names, got the string "
+                         f"{methods!r}; write ({methods!r},)")
     methods = list(methods)
     for m in methods:
         _checks.choice("methods", m, ("lsim", "convolution", "ode"))
+    extra = {} if extra is None else extra
+    if not isinstance(extra, dict):
+        raise ValueError("extra must be a dict: input label -> sequence of further methods")
+    for label, more in extra.items():
+        if label not in inputs:
+            raise ValueError(f"extra names the input {label!r}, which is not in inputs "
+                             f"({', '.join(map(repr, inputs))})")
+        if isinstance(more, str):
+            raise ValueError(f"extra[{label!r}] must be a sequence of method names, "
+                             f"e.g. [{more!r}]")
+        for m in more:
+            _checks.choice(f"extra[{label!r}]", m, ("lsim", "convolution", "ode"))
     responses, errors = {}, {}
     for label, (force, hold) in inputs.items():
         ref = response(system, force, t, mass=mass, method="modal", hold=hold)
         responses[label] = {"modal": ref}
         errors[label] = {}
-        for m in methods:
+        for m in methods + [m for m in extra.get(label, ()) if m not in methods]:
             r = response(system, force, t, mass=mass, method=m, hold=hold)
             responses[label][m] = r
             errors[label][m] = np.abs(r.x - ref.x).max(axis=1)
@@ -237,11 +258,15 @@ class OneModeComparison:
     Attributes
     ----------
     full, one_mode : Response
-        Responses of the full system and of the one-mode system.
+        Responses of the full system and of the one-mode system, on the times asked for.
     mass : int
         The mass watched (and pushed) in the full system.
     peak_full, peak_one_mode : float
-        Largest ``|x|`` of that mass (m).
+        Largest ``|x|`` of that mass (m) over the whole time window, found on a grid of step
+        ``peak_dt`` and refined by a parabola through the three grid points around the largest
+        one (so not limited to the coarse times of ``full.t``).
+    peak_dt : float
+        Step of the grid the peaks were searched on (s).
     ratio : float
         ``peak_full / peak_one_mode`` (dimensionless).
     """
@@ -250,19 +275,39 @@ class OneModeComparison:
     mass: int
     peak_full: float
     peak_one_mode: float
+    peak_dt: float = np.nan
 
     @property
     def ratio(self):
         return self.peak_full / self.peak_one_mode
 
 
-def compare_one_mode(system, one_mode, force, t, mass=1, hold=None):
+def _peak(system, force, t0, t1, mass, hold, dt):
+    """max |x_mass| over [t0, t1] (m): exact modal solution on a grid of step <= dt, refined."""
+    steps = max(2, int(np.ceil((t1 - t0) / dt - 1e-9)))
+    tf = np.linspace(t0, t1, steps + 1)
+    a = np.abs(response(system, force, tf, mass=mass, method="modal", hold=hold).x[mass - 1])
+    k = int(np.argmax(a))
+    best = float(a[k])
+    if 0 < k < steps:
+        y0, y1, y2 = a[k - 1], a[k], a[k + 1]
+        curv = y0 - 2 * y1 + y2
+        if curv < 0:                       # a parabola through the three points: its vertex
+            best = max(best, float(y1 - (y2 - y0) ** 2 / (8 * curv)))
+    return best
+
+
+def compare_one_mode(system, one_mode, force, t, mass=1, hold=None, peak_dt=1e-3):
     """The peak of ``mass`` in ``system`` against a single-degree-of-freedom model of it.
 
     Section 5.1 models mass 1 by ``tf(0.1, [1 10.2295 50.6474])``
     (:func:`vibelib.report_one_mode_system`): mode 6's modal damping and stiffness with
     ``1/m1`` as the input gain. The mode is mass-normalised, so its force is
     ``S[0, 5] F``, not ``F / m1``, and modes 1-5 are left out.
+
+    The responses are returned on ``t``; the peaks are searched on a finer grid (step
+    ``peak_dt``) over ``t[0] .. t[-1]``, since the modal solution is exact at any time: on the
+    report's 0.1 s grid the one-mode peak would be 0.13 % low.
 
     Parameters
     ----------
@@ -276,10 +321,24 @@ def compare_one_mode(system, one_mode, force, t, mass=1, hold=None):
     mass : int
         The mass pushed and watched in ``system`` (1-based).
     hold : {"linear", "zero"}
+    peak_dt : float
+        Largest step (s) of the grid on which the peaks are searched.
 
     Returns
     -------
     OneModeComparison
+
+    Examples
+    --------
+    The one-mode model (zeta = 0.7187) overshoots its static deflection 0.1/50.6474 m once,
+    by ``exp(-zeta pi / sqrt(1 - zeta^2))``, long before Force_1 ends:
+
+    >>> import vibelib as vl
+    >>> s = vl.rayleigh(vl.report_system(), 0.1, 0.2)
+    >>> c = compare_one_mode(s, vl.report_one_mode_system(), vl.report_force_1(hold="zero"),
+    ...                      vl.report_time())
+    >>> round(1e3 * c.peak_one_mode, 4), round(1e3 * c.peak_full, 4)     # mm
+    (2.0512, 4.5116)
     """
     _check_system(system)
     _check_system(one_mode)
@@ -288,11 +347,14 @@ def compare_one_mode(system, one_mode, force, t, mass=1, hold=None):
     if not isinstance(force, Force):
         raise ValueError("force must be a vibelib Force")
     t = _checks.time_vector(t)
-    i = _mass_index(mass, system.n)
+    _mass_index(mass, system.n)
+    peak_dt = _checks.real_number("peak_dt", peak_dt, minimum=0.0, strict=True)
     full = response(system, force, t, mass=mass, method="modal", hold=hold)
     one = response(one_mode, force, t, mass=1, method="modal", hold=hold)
-    return OneModeComparison(full, one, int(mass), float(np.abs(full.x[i]).max()),
-                             float(np.abs(one.x[0]).max()))
+    dt = min(peak_dt, float(np.min(np.diff(t))))
+    return OneModeComparison(full, one, int(mass),
+                             _peak(system, force, t[0], t[-1], int(mass), hold, dt),
+                             _peak(one_mode, force, t[0], t[-1], 1, hold, dt), dt)
 
 
 def convolution_errors(system, force, dts, t_end=50.0, mass=1):
@@ -474,7 +536,7 @@ def shock_spectrum(ratios, zeta=0.0, shape="rectangular", per_period=17):
         R(t_d / T_n, zeta) = max_(t >= 0) |x(t)| / (F0 / k),
 
     the largest displacement during the pulse or after it. The response is in closed form in
-    both eras: during the pulse (the step response, or the half sine's steady-state part plus the
+    both phases: during the pulse (the step response, or the half sine's steady-state part plus the
     free vibration that starts it from rest) its maxima are found by Newton's method on
     ``x' = 0`` from a fine grid; after the pulse the free vibration's largest excursion is at
     the end of the pulse or at its first velocity zero (later ones decay). Report section 5
@@ -572,7 +634,7 @@ def plot_inputs(t, inputs, figsize=(8, 3.2)):
 
     A sampled force is drawn as it is held ("zero": steps; "linear": straight segments).
     """
-    from .plotting import TIME_LABEL, _legend_outside
+    from .plotting import TIME_LABEL, legend_outside
     inputs = _inputs(inputs)
     t = _checks.time_vector(t)
     fig, ax = _figure(figsize=figsize)
@@ -582,7 +644,7 @@ def plot_inputs(t, inputs, figsize=(8, 3.2)):
     ax.set_xlabel(TIME_LABEL)
     ax.set_ylabel("force f(t) on mass 1 (N)")
     ax.set_xlim(t[0], t[-1])
-    _legend_outside(ax)
+    legend_outside(ax)
     return fig
 
 
@@ -598,25 +660,39 @@ def plot_impulse_responses(h, figsize=(8, 3.5)):
 
 
 def plot_method_comparison(comparison, mass=1, figsize=(8, 7)):
-    """``x_mass`` by every method, one panel per input of a :class:`MethodComparison`."""
-    from .plotting import TIME_LABEL, _legend_outside
+    """``x_mass`` by every method, one panel per input of a :class:`MethodComparison`.
+
+    Each method has the same colour and line style in every panel; the legend (beside the
+    first panel) names the inputs a method was run on when it was not run on all of them.
+    """
+    from .plotting import TIME_LABEL, legend_outside
     if not isinstance(comparison, MethodComparison):
         raise ValueError("comparison must come from compare_methods")
     labels = comparison.labels
     fig, axes = _figure(len(labels), 1, figsize=figsize, sharex=True, squeeze=False)
-    i = None
+    order = ["modal"] + comparison.methods      # one style per method, the same in every panel
+    handles = {}
     for ax, label in zip(axes[:, 0], labels):
         res = comparison.responses[label]
         i = _mass_index(mass, res["modal"].system.n)
-        for k, method in enumerate(["modal"] + comparison.methods):
+        for k, method in enumerate(order):
+            if method not in res:
+                continue
             r = res[method]
-            ax.plot(r.t, 1e3 * r.x[i], label=METHOD_LABELS[method],
-                    **_line_style(k, r.t.size))
+            line, = ax.plot(r.t, 1e3 * r.x[i], label=METHOD_LABELS[method],
+                            **_line_style(k, r.t.size))
+            handles.setdefault(method, line)
         ax.set_ylabel(f"x{mass} (mm)")
         ax.set_title(label, fontsize="medium")
     axes[-1, 0].set_xlabel(TIME_LABEL)
     axes[-1, 0].set_xlim(comparison.t[0], comparison.t[-1])
-    _legend_outside(axes[0, 0])
+
+    def legend_label(method):            # a method run on some inputs only says which
+        where = [lb for lb in labels if method in comparison.responses[lb]]
+        only = "" if len(where) == len(labels) else f" ({', '.join(where)} only)"
+        return METHOD_LABELS[method] + only
+
+    legend_outside(axes[0, 0], [handles[m] for m in order], [legend_label(m) for m in order])
     return fig
 
 

@@ -14,8 +14,9 @@ it never shows the expected value.
 
 import numpy as np
 
+from ..modal import modal_analysis
 from ..systems import report_system
-from ._feedback import close_to, wrong
+from ._feedback import close_to, right, wrong
 
 __all__ = ["check_static_deflection", "check_short_pulse_peak", "check_impulse"]
 
@@ -45,6 +46,11 @@ def check_static_deflection(answer):
     value = _number(answer, "the static deflection x1", "m")
     if not isinstance(value, float):
         return value
+    if value == 0:
+        return wrong("a steady force on a mass held only by springs moves it: x1 is not zero")
+    if value < 0:
+        return wrong("check the sign: a steady push on mass 1 moves it the way the force acts, "
+                     "so x1 has the sign of the 1 N force (K^-1 has a positive diagonal)")
     chain = report_system()
     K = chain.K
     expected = np.linalg.solve(K, np.eye(K.shape[0])[:, 0])[0]
@@ -75,6 +81,7 @@ def check_short_pulse_peak(answer):
         return value
     ratio = 0.2
     expected = 2 * np.sin(np.pi * ratio)
+    rtol = 5e-3                          # three significant figures are enough
     if np.isclose(value, 2.0, rtol=1e-3):
         return wrong("that is the long-pulse value, reached only when the pulse lasts at least "
                      "half a natural period. This one ends sooner.")
@@ -84,7 +91,10 @@ def check_short_pulse_peak(answer):
     if np.isclose(value, 2 * np.sin(2 * np.pi * ratio), rtol=1e-3) or \
             np.isclose(value, 2 * np.sin(ratio), rtol=1e-3):
         return wrong("check the argument of the sine: it is pi t_d / T_n (radians)")
-    return close_to(value, expected, rtol=2e-3, what="the peak factor",
+    if not np.isclose(value, expected, rtol=rtol) and np.isclose(value, expected, rtol=0.03):
+        return wrong("close, but not within 0.5 %: give 3 decimals, and keep full precision "
+                     "until the end (do not round the sine first)")
+    return close_to(value, expected, rtol=rtol, what="the peak factor",
                     hint_low="too small: use the amplitude of the free vibration after the "
                              "pulse, sqrt(x^2 + (v/omega_n)^2) at its end",
                     hint_high="too large: a pulse this short cannot reach the step response's "
@@ -102,6 +112,13 @@ def check_impulse(answer):
                      "(N s)")
     if np.isclose(value, 100.0, rtol=1e-6):
         return wrong("that counts samples; multiply by the time step dt, not by 1")
-    return close_to(value, expected, rtol=1e-3, what="the impulse", unit="N s",
-                    hint_low="too small: integrate over the whole pulse, 5 s to 15 s",
-                    hint_high="too large: the force is zero outside 5 s to 15 s")
+    fb = close_to(value, expected, rtol=1e-3, what="the impulse", unit="N s",
+                  hint_low="too small: integrate over the whole pulse, 5 s to 15 s",
+                  hint_high="too large: the force is zero outside 5 s to 15 s")
+    if not fb:
+        return fb
+    slowest = 2 * np.pi / modal_analysis(report_system()).omega_n[0]           # s
+    return right(f"{fb.reason}. And it is not short: it lasts {15.0 - 5.0:g} s, about "
+                 f"{(15.0 - 5.0) / slowest:.1f} times the slowest natural period "
+                 f"({slowest:.2f} s), so the chain feels a rectangular pulse (it settles "
+                 f"on the static deflection while the force is on), not an impulse")

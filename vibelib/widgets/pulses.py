@@ -20,7 +20,7 @@ import numpy as np
 from .. import shock
 from ..damping import rayleigh
 from ..excitation import half_sine_pulse, rectangular_pulse
-from ..plotting import COLORS, TIME_LABEL, _legend_outside, style
+from ..plotting import COLORS, TIME_LABEL, legend_outside, style
 from ..response import response
 from ..systems import System, report_system
 from .base import LiveFigure, int_slider, slider
@@ -75,8 +75,8 @@ class PulseExplorer(LiveFigure):
         for ax in (ax_f, ax_x):
             ax.yaxis.set_label_coords(-0.12, 0.5)
         ax_x.set_xlim(t[0], t[-1])
-        _legend_outside(ax_x)
-        _legend_outside(ax_f)
+        legend_outside(ax_x)
+        legend_outside(ax_f)
 
     def redraw(self, amplitude, start, duration, shape, pushed, watched, alpha, beta):
         if start + duration > self.t_end + 1e-9:
@@ -187,7 +187,7 @@ class ShockSpectrumExplorer(LiveFigure):
                   for shape in shock.SHAPES}
         self.lines = dict(zip(shock.SHAPES, shock.plot_shock_spectrum(ax, self.ratios, damped)))
         ax.set_ylim(0, 2.1)
-        _legend_outside(ax)
+        legend_outside(ax)
 
     def redraw(self, zeta):
         if not 0 <= zeta < 1:

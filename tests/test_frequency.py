@@ -286,6 +286,40 @@ def test_peak_displacement_against_solve_ivp():
     assert fr.peak_displacement(vl.System(M, K, C), [5.0], of=1)[0] == pytest.approx(ref, rel=1e-3)
 
 
+def test_refined_peaks_are_the_true_maxima():
+    # Reference: solve_ivp's dense output, maximised between samples by scipy.optimize.
+    M, K, C = report_matrices()
+    Minv = np.linalg.inv(M)
+    s = vl.System(M, K, C)
+    for w, of in ((50.0, 1), (50.0, 3), (5.0, 1)):
+        b = np.eye(6)[0]
+
+        def rhs(tt, z, w=w):
+            return np.concatenate([z[6:], Minv @ (b * np.exp(-tt) * np.sin(w * tt)
+                                                  - C @ z[6:] - K @ z[:6])])
+
+        sol = scipy.integrate.solve_ivp(rhs, (0, 20), np.zeros(12), rtol=1e-12, atol=1e-16,
+                                        method="DOP853", dense_output=True)
+        t = np.linspace(0.0, 20.0, 20001)
+        a = np.abs(sol.sol(t)[of - 1])
+        k = int(np.argmax(a))
+        res = scipy.optimize.minimize_scalar(lambda tt: -abs(sol.sol(tt)[of - 1]),
+                                             bounds=(t[k - 1], t[k + 1]), method="bounded",
+                                             options={"xatol": 1e-10})
+        ref = -res.fun
+        assert fr.peak_displacement(s, w, of=of, refine=True) == pytest.approx(ref, rel=1e-7)
+        col = fr.peak_table(s, omegas=(w,), loads=(1,)).columns[f"on mass 1, omega = {w:g} rad/s (mm)"]
+        assert col[of - 1] == pytest.approx(1e3 * ref, rel=1e-7)
+        # 10 ms samples alone are low at 50 rad/s (by up to (omega dt)^2 / 8 = 0.3 %).
+        sampled = fr.peak_displacement(s, w, of=of)
+        assert sampled <= ref * (1 + 1e-9)
+        if w == 50.0 and of == 1:
+            assert sampled < ref * (1 - 1e-3)
+    # Several omegas at once, refined each.
+    both = fr.peak_displacement(s, [5.0, 50.0], refine=True)
+    assert both.shape == (2,) and both[1] == pytest.approx(1.9568e-4, rel=1e-4)
+
+
 def test_steady_state_is_the_long_time_limit():
     M, K, C = report_matrices()
     s = vl.System(M, K, C)
@@ -311,7 +345,8 @@ def test_steady_state_is_the_long_time_limit():
 
 def test_peak_table_columns_against_lsim():
     M, K, C = report_matrices()
-    tab = fr.peak_table(vl.System(M, K, C), omegas=(5.0,), loads=("all",), t_max=10.0, dt=0.0005)
+    tab = fr.peak_table(vl.System(M, K, C), omegas=(5.0,), loads=("all",), t_max=10.0, dt=0.0005,
+                        refine=False)
     t = np.arange(20001) * 0.0005
     ref = 1e3 * np.abs(lsim_reference(M, K, C, np.ones(6), 5.0, t)).max(axis=1)
     np.testing.assert_allclose(tab.columns["on every mass, omega = 5 rad/s (mm)"], ref, rtol=1e-6)
@@ -343,6 +378,9 @@ def test_load_vector():
     (lambda s: fr.decaying_sine_response(s, 1.0, [0.0], of=[]), "of must name at least one"),
     (lambda s: fr.peak_displacement(s, 1.0, dt=2.0, t_max=1.0), "dt must not exceed t_max"),
     (lambda s: fr.peak_displacement(s, 1.0, of=[1, 2]), "of must be one mass number"),
+    (lambda s: fr.peak_displacement(s, 1.0, refine="yes"), "refine must be True or False"),
+    (lambda s: fr.peak_table(s, refine=1), "refine must be True or False"),
+    (lambda s: fr.peak_table(s, dt=0.0), "dt must be greater than 0"),
     (lambda s: fr.steady_state(s, [1.0, 2.0], [0.0]), "omega must be one frequency"),
     (lambda s: fr.steady_state_table(s, [1.0, 2.0]), "omega must be one frequency"),
 ])

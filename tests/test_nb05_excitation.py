@@ -15,6 +15,7 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 import scipy.integrate  # noqa: E402
 import scipy.linalg  # noqa: E402
+import scipy.optimize  # noqa: E402
 import scipy.signal  # noqa: E402
 
 import vibelib as vl  # noqa: E402
@@ -117,16 +118,46 @@ def test_modal_table_and_modal_forces():
     assert np.argmax(np.abs(S.sum(axis=0))) == 0
 
 
+def true_peaks(b, w, t_max=20.0):
+    """max |x_j(t)| over [0, t_max] (m), from solve_ivp's dense output maximised between samples."""
+    M, K, C = matrices()
+    Minv = np.linalg.inv(M)
+
+    def rhs(tt, z):
+        return np.concatenate([z[6:], Minv @ (b * np.exp(-tt) * np.sin(w * tt)
+                                              - C @ z[6:] - K @ z[:6])])
+
+    sol = scipy.integrate.solve_ivp(rhs, (0, t_max), np.zeros(12), method="DOP853", rtol=1e-12,
+                                    atol=1e-16, dense_output=True)
+    t = np.linspace(0.0, t_max, 20001)                  # 1 ms
+    a = np.abs(sol.sol(t)[:6])
+    out = []
+    for j in range(6):
+        best = a[j].max()
+        y = a[j]
+        local = np.nonzero((y[1:-1] >= y[:-2]) & (y[1:-1] >= y[2:]) & (y[1:-1] > 0.9 * best))[0]
+        for k in local + 1:                             # every sampled maximum near the top
+            lo, hi = t[max(k - 1, 0)], t[min(k + 1, t.size - 1)]
+            res = scipy.optimize.minimize_scalar(lambda tt: -abs(sol.sol(tt)[j]), bounds=(lo, hi),
+                                                 method="bounded", options={"xatol": 1e-10})
+            best = max(best, -res.fun)
+        out.append(best)
+    return np.array(out)
+
+
 def test_peak_table_of_the_notebook():
     tab = vl.frequency.peak_table(wx.report_damped_system(), omegas=(5.0, 50.0), loads=(1, "all"))
     for load, b, name in ((1, np.eye(6)[0], "on mass 1"), ("all", np.ones(6), "on every mass")):
         for w in (5.0, 50.0):
-            tf = np.linspace(0.0, 20.0, 40001)          # fine grid for lsim's linear hold
-            ref = lsim_x(b, w, tf)[:, ::20]             # sampled like the table, every 10 ms
             np.testing.assert_allclose(tab.columns[f"{name}, omega = {w:g} rad/s (mm)"],
-                                       1e3 * np.abs(ref).max(axis=1), rtol=2e-4)
-    # The values the notebook's text quotes (mm).
+                                       1e3 * true_peaks(b, w), rtol=1e-6)
+    # The values the notebook shows (mm): the true maxima, not 10 ms samples (0.1951, 0.2661).
     assert tab.columns["on mass 1, omega = 5 rad/s (mm)"][0] == pytest.approx(1.8766, abs=1e-4)
+    assert tab.columns["on mass 1, omega = 50 rad/s (mm)"][0] == pytest.approx(0.1957, abs=1e-4)
+    assert tab.columns["on every mass, omega = 50 rad/s (mm)"][0] == pytest.approx(0.2666, abs=1e-4)
+    sampled = vl.frequency.peak_table(wx.report_damped_system(), omegas=(50.0,), loads=(1,),
+                                      refine=False)
+    assert sampled.columns["on mass 1, omega = 50 rad/s (mm)"][0] == pytest.approx(0.1951, abs=1e-4)
     ratio = (np.array(tab.columns["on mass 1, omega = 5 rad/s (mm)"])
              / np.array(tab.columns["on mass 1, omega = 50 rad/s (mm)"]))
     assert np.all((ratio > 8) & (ratio < 15))          # "about ten times smaller"
@@ -137,6 +168,11 @@ def test_resonance_table_and_antiresonances_of_the_notebook():
     peak = vl.frequency.sdof_peak_frequency(omega, zeta)
     np.testing.assert_allclose(peak[:5], omega[:5] * np.sqrt(1 - 2 * zeta[:5] ** 2), rtol=1e-12)
     assert np.isnan(peak[5]) and zeta[5] > 1 / np.sqrt(2)
+    tab = vl.frequency.resonance_table(vl.modal_analysis(wx.report_damped_system()))
+    col = tab.columns["peak of one mode (rad/s)"]
+    np.testing.assert_allclose(col[:5], omega[:5] * np.sqrt(1 - 2 * zeta[:5] ** 2), rtol=1e-12)
+    assert col[5] == "no peak (zeta >= 0.7071)" and "nan" not in str(tab)
+    np.testing.assert_allclose(tab.columns["omega_d (rad/s)"], omega * np.sqrt(1 - zeta ** 2))
     M, K, _ = matrices()
     held = np.sqrt(scipy.linalg.eigvalsh(K[1:, 1:], M[1:, 1:]))
     anti = vl.frequency.antiresonances(wx.report_damped_system(), mass=1)
@@ -210,6 +246,10 @@ def test_bode_figure_lines_and_markers():
     i_anti = np.searchsorted(w, held[0])
     assert y[i_anti] < 0.1 * y[np.searchsorted(w, modes()[0][0])]
     assert ax_m.get_ylabel() == "$|H_{11}|$ (m/N)" and "rad/s" in ax_p.get_xlabel()
+    # The legend explains every kind of mark: both curves, both sets of triangles, the dotted lines.
+    labels = [t.get_text() for t in ax_m.get_legend().get_texts()]
+    assert labels == ["report", "anti-resonances, report", "light", "anti-resonances, light",
+                      r"natural frequencies $\omega_n$"]
     with pytest.raises(ValueError, match="systems must be a dict"):
         wx.bode_figure([light])
 
@@ -235,10 +275,14 @@ def test_peak_explorer_omega_slider_moves_history_and_marker():
 def test_peak_explorer_curve_and_its_changes():
     w = wx.peak_explorer()
     grid, curve = w.curve.get_data()
-    np.testing.assert_allclose(grid, np.geomspace(0.5, 50.0, 121))
-    # Two points of the curve against lsim on a fine grid, sampled every 10 ms as the explorer.
+    base = np.geomspace(0.5, 50.0, 121)
+    assert np.all(np.isin(base, grid)) and np.all(np.diff(grid) > 0) and grid.size > base.size
+    np.testing.assert_array_equal(grid, w.omegas)
+    # Points of the curve (base grid and refined) against lsim on a fine grid, sampled every
+    # 10 ms as the explorer.
     tf = np.linspace(0.0, 20.0, 40001)
-    for k in (0, 60):
+    refined = np.nonzero(~np.isin(grid, base))[0]
+    for k in (0, int(np.searchsorted(grid, base[60])), int(refined[0])):
         ref = lsim_x(np.eye(6)[0], grid[k], tf)[0, ::20]
         assert curve[k] == pytest.approx(1e3 * np.abs(ref).max(), rel=2e-4)
     # Largest near 3.4 rad/s (exercise 1), between modes 2 and 3, not at a natural frequency.
@@ -253,9 +297,43 @@ def test_peak_explorer_curve_and_its_changes():
     k = int(np.argmin(np.abs(grid - 1.45)))
     ref = lsim_x(np.ones(6), grid[k], tf, fraction=0.05, a=0.1)[4, ::20]
     assert new[k] == pytest.approx(1e3 * np.abs(ref).max(), rel=2e-4)
-    assert not np.allclose(new, curve)
+    assert new.size != curve.size or not np.allclose(new, curve)
     # With light damping and a slow decay mode 1 dominates mass 5 under the uniform load.
     assert abs(grid[np.argmax(new)] - modes()[0][0]) < 0.1
+    w.close()
+
+
+def test_peak_explorer_draws_light_damped_peaks_at_full_height():
+    # Light damping, slow decay, mass 1: the sharp peak near mode 6. Independent: lsim scanned
+    # finely in omega around it. The curve's top must reach the true top (a 60-per-decade grid
+    # alone is 3 % low there, which put the exact marker above the curve).
+    w = wx.peak_explorer()
+    w.sliders["damping"].value = 0.05
+    w.sliders["decay"].value = 0.05
+    grid, curve = w.curve.get_data()
+    tf = np.linspace(0.0, 20.0, 4001)
+    ws = np.linspace(7.10, 7.28, 37)
+    ref = 1e3 * np.array([np.abs(lsim_x(np.eye(6)[0], x, tf, fraction=0.05, a=0.05)[0]).max()
+                          for x in ws])
+    assert ref.argmax() not in (0, ws.size - 1)                       # a true maximum
+    assert curve.max() == pytest.approx(ref.max(), rel=5e-3)
+    coarse = np.isin(grid, w.omega_grid)
+    assert curve[coarse].max() < 0.98 * ref.max()                     # the grid alone is low
+    # The marker at the curve's top sits on the curve.
+    w.sliders["omega"].value = round(float(grid[np.argmax(curve)]), 2)
+    assert w.marker.get_ydata()[0] <= 1.002 * curve.max()
+    w.close()
+
+
+def test_peak_explorer_history_axis_follows_its_own_data_and_line_stays_visible():
+    w = wx.peak_explorer()
+    for omega in (50.0, 5.0, 0.5):
+        w.sliders["omega"].value = omega
+        ref = 1e3 * np.abs(ode_x(np.eye(6)[0], omega, w.t)[0]).max()
+        lo, hi = w.axes[1].get_ylim()
+        assert hi == pytest.approx(1.15 * ref, rel=1e-6) and lo == pytest.approx(-hi)
+        xlo, xhi = w.axes[0].get_xlim()
+        assert xlo < omega < xhi                                          # not on the frame
     w.close()
 
 
@@ -304,6 +382,36 @@ def test_steady_state_explorer_draws_the_steady_state():
         np.testing.assert_allclose(h6, np.abs(H6), rtol=1e-8)
         assert w.vline.get_xdata()[0] == omega
     np.testing.assert_array_equal(w.driven.get_xdata(), [1, 2, 3, 4, 5, 6])
+    w.close()
+
+
+def test_steady_state_explorer_says_how_play_shows_the_motion():
+    w = wx.steady_state_explorer()
+    loop = w.play.interval * w.frames / 1000.0        # s for one period when playing
+    assert loop == pytest.approx(1.92)
+    for omega, words in ((2.0, "sped up 1.6x"), (0.3, "sped up 10.9x"), (10.0, "slowed 3.1x"),
+                         (15.0, "slowed 4.6x"), (3.27, "about real time")):
+        w.sliders["omega"].value = omega
+        title = w.axes[0].get_title(loc="left")
+        assert words in title, title
+        assert w.speed == pytest.approx(2 * np.pi / omega / loop)
+        xlo, xhi = w.axes[1].get_xlim()
+        assert xlo < omega < xhi                                          # the line stays visible
+    w.close()
+
+
+def test_steady_state_explorer_labels_what_it_draws():
+    w = wx.steady_state_explorer()
+    ax_h = w.axes[1]
+    assert ax_h.get_ylabel() == r"amplitude per newton $|X_j|/F_0$ (m/N)"
+    assert ax_h.get_legend().get_title().get_text() == r"$|X_j|/F_0 = |H_{j1}|$"
+    w.sliders["load"].value = EVERY
+    assert ax_h.get_legend().get_title().get_text() == r"$|X_j|/F_0 = |\sum_k H_{jk}|$"
+    grid, h1 = w.receptance_lines[0].get_data()
+    np.testing.assert_allclose(h1, np.abs(sum(receptance_ref(grid, k, 0.05)[0] for k in range(6))),
+                               rtol=1e-8)
+    w.sliders["load"].value = MASS1
+    assert ax_h.get_legend().get_title().get_text() == r"$|X_j|/F_0 = |H_{j1}|$"
     w.close()
 
 
@@ -362,12 +470,23 @@ def test_exercise_1():
 
 
 def test_exercise_2():
-    for answer in ("m/N", "m N^-1", "m·N⁻¹", "metres per newton", "s^2/kg"):
+    for answer in ("m/N", "m N^-1", "m·N⁻¹", "metres per newton", "s^2/kg", "kg^-1 s^2",
+                   "1/(N/m)", "s²·kg⁻¹", "(N/m)^-1", "m*N**-1", "m / (kg m / s^2)", "kg^(-1).s^2",
+                   "s2/kg", "mN-1", "meters/newton", "N^-1 m"):
         assert ex.check_2(answer), answer
-    for answer, word in (("N/m", "stiffness"), ("m", "per unit of force"), ("m/s/N", "mobility"),
-                         ("m/(N s^2)", "accelerance"), ("kg", "newtons into metres")):
+    for answer, word in (("N/m", "stiffness"), ("kg s^-2", "stiffness"), ("N m^-1", "stiffness"),
+                         ("m", "per unit of force"), ("m/s/N", "mobility"),
+                         ("m/(N s)", "mobility"), ("s/kg", "mobility"),
+                         ("m/(N s^2)", "accelerance"), ("1/kg", "accelerance"),
+                         ("kg", "newtons into metres"), ("N", "a force"),
+                         ("kg m s^-2", "a force"), ("m/m", "no unit")):
         fb = ex.check_2(answer)
-        assert not fb and word in fb.reason and "m/N" not in fb.reason
+        assert not fb and word in fb.reason and "m/N" not in fb.reason, (answer, fb)
+    for answer in ("Hz", "(m/N", "m/N)", "m^", "", "m/2"):
+        fb = ex.check_2(answer)
+        assert not fb and "could not read" in fb.reason and "m/N" not in fb.reason, answer
+    assert ex.parse_unit("m/(N s^2)") == (0, -1, 0) and ex.parse_unit("m/s/N") == (0, -1, 1)
+    assert ex.parse_unit("kg m/s^2") == (1, 1, -2) and ex.parse_unit("J/m") == (1, 1, -2)
     assert not ex.check_2(None) and not ex.check_2(0.001)
 
 

@@ -41,7 +41,7 @@ from .systems import System
 __all__ = ["sdof_decaying_sine_response", "decaying_sine_response",
            "modal_decaying_sine_response", "peak_displacement",
            "receptance", "bode", "antiresonances", "sdof_peak_frequency", "steady_state",
-           "load_vector", "peak_table", "steady_state_table"]
+           "load_vector", "peak_table", "resonance_table", "steady_state_table"]
 
 # Where the force's pole q = -a + i w comes within this fraction of a mode's root s1, the
 # two-term formula would lose digits to cancellation (error ~ eps / this); a divided-difference
@@ -411,12 +411,51 @@ def modal_decaying_sine_response(omega_n, damping_factor, shapes, b, omega, t, d
     return x[:, 0, :] if w.ndim == 0 else x
 
 
+def _refined_peak(evaluate, t, y, levels=2, points=21, candidates=6):
+    """Largest ``|x|`` of a smooth signal sampled as ``y`` at times ``t``, refined between samples.
+
+    ``evaluate(tt)`` returns the exact signal at the times ``tt``. The sampled maximum can lie
+    up to half a step from the true one, and is then low by about ``(omega dt)^2 / 8`` of the
+    peak for a component at omega (0.3 % at 50 rad/s and 10 ms). Every sampled local maximum
+    of ``|y|`` within 10 % of the largest (at most ``candidates`` of them) is re-evaluated on
+    ``points`` times across its two neighbouring steps, ``levels`` times, each zoom a tenth of
+    the last: the result is exact to about ``(omega dt)^2 10^(-2 levels) / 8``.
+    """
+    a = np.abs(y)
+    if a.size < 3:
+        return float(a.max())
+    inner = np.r_[a[0] >= a[1], (a[1:-1] >= a[:-2]) & (a[1:-1] >= a[2:]), a[-1] >= a[-2]]
+    idx = np.nonzero(inner & (a >= 0.9 * a.max()))[0]
+    idx = idx[np.argsort(a[idx])[::-1][:candidates]]
+    best = float(a.max())
+    for k in idx:
+        lo, hi = t[max(k - 1, 0)], t[min(k + 1, t.size - 1)]
+        for _ in range(levels):
+            tt = np.linspace(lo, hi, points)
+            v = np.abs(evaluate(tt))
+            i = int(np.argmax(v))
+            best = max(best, float(v[i]))
+            step = tt[1] - tt[0]
+            lo, hi = max(tt[i] - step, t[0]), min(tt[i] + step, t[-1])
+    return best
+
+
+def _time_grid(t_max, dt):
+    t_max = _checks.real_number("t_max", t_max, minimum=0.0, strict=True)
+    dt = _checks.real_number("dt", dt, minimum=0.0, strict=True)
+    if dt > t_max:
+        raise ValueError(f"dt must not exceed t_max ({t_max} s), got {dt}")
+    return np.arange(int(np.floor(t_max / dt + 1e-9)) + 1) * dt
+
+
 def peak_displacement(system, omega, mass=1, of=1, decay=1.0, amplitude=1.0, t_max=20.0,
-                      dt=0.01):
+                      dt=0.01, refine=False):
     """Largest ``|x_of(t)|`` for ``0 <= t <= t_max`` under the decaying sine, per omega (m).
 
     Sampled every ``dt`` seconds (the report's forcing at omega = 5 rad/s and 50 rad/s,
-    figures 13 and 14, are two points of this curve).
+    figures 13 and 14, are two points of this curve); with ``refine=True`` each sampled
+    maximum is then refined by evaluating the closed form (05.1) on finer and finer grids
+    around it, so that the result is the true maximum (to about 1e-6 of it), not a sample.
 
     Parameters
     ----------
@@ -426,21 +465,40 @@ def peak_displacement(system, omega, mass=1, of=1, decay=1.0, amplitude=1.0, t_m
         The mass watched (numbered from 1).
     t_max, dt : float
         Time window and sampling step (s).
+    refine : bool
+        Refine the sampled maxima (slower: a few extra evaluations per omega).
 
     Returns
     -------
     ndarray, shape (len(omega),) (a float for scalar omega)
+
+    Examples
+    --------
+    At 50 rad/s a 10 ms sampling misses the top of mass 1's largest swing by 0.3 %:
+
+    >>> import vibelib as vl
+    >>> s = vl.rayleigh(vl.report_system(), 0.1, 0.2)
+    >>> round(1e3 * peak_displacement(s, 50.0), 4), round(1e3 * peak_displacement(s, 50.0, refine=True), 4)
+    (0.1951, 0.1957)
     """
-    t_max = _checks.real_number("t_max", t_max, minimum=0.0, strict=True)
-    dt = _checks.real_number("dt", dt, minimum=0.0, strict=True)
-    if dt > t_max:
-        raise ValueError(f"dt must not exceed t_max ({t_max} s), got {dt}")
+    t = _time_grid(t_max, dt)
     if isinstance(of, (list, tuple, np.ndarray)):
         raise ValueError("of must be one mass number for peak_displacement")
-    t = np.arange(int(np.floor(t_max / dt + 1e-9)) + 1) * dt
-    x = decaying_sine_response(system, np.atleast_1d(_frequencies(omega)), t, mass=mass,
-                               decay=decay, amplitude=amplitude, of=of)
-    peak = np.abs(x[0]).max(axis=-1)
+    if not isinstance(refine, (bool, np.bool_)):
+        raise ValueError(f"refine must be True or False, got {refine!r}")
+    w = np.atleast_1d(_frequencies(omega))
+    x = decaying_sine_response(system, w, t, mass=mass, decay=decay, amplitude=amplitude,
+                               of=of)[0]
+    peak = np.abs(x).max(axis=-1)
+    if refine:
+        m = modal_analysis(system)
+        b = load_vector(system.n, mass)
+        for k, wk in enumerate(w):
+            def evaluate(tt, wk=wk):
+                return modal_decaying_sine_response(m.omega_n, m.damping_factor, m.shapes, b,
+                                                    float(wk), tt, decay=decay,
+                                                    amplitude=amplitude, of=of)[0]
+            peak[k] = _refined_peak(evaluate, t, x[k])
     return float(peak[0]) if np.ndim(omega) == 0 else peak
 
 
@@ -613,11 +671,14 @@ def steady_state(system, omega, t, mass=1, amplitude=1.0):
 
 
 # --------------------------------------------------------------------------- tables
-def peak_table(system, omegas=(5.0, 50.0), loads=(1, "all"), decay=1.0, t_max=20.0, dt=0.01):
+def peak_table(system, omegas=(5.0, 50.0), loads=(1, "all"), decay=1.0, t_max=20.0, dt=0.01,
+               refine=True):
     """Peak ``|x_j|`` (mm) of every mass under ``e^{-decay t} sin(omega t)``, as a Table.
 
-    One column per (load, omega), one row per mass; the peak over ``0 <= t <= t_max`` sampled
-    every ``dt`` (s).
+    One column per (load, omega), one row per mass: the largest ``|x_j(t)|`` over
+    ``0 <= t <= t_max``, found on a grid of step ``dt`` (s) and then, with ``refine`` (the
+    default), refined around each sampled maximum with the closed form (05.1), so that the
+    table shows the true peaks (see :func:`peak_displacement`).
 
     >>> import vibelib as vl
     >>> tab = peak_table(vl.rayleigh(vl.report_system(), 0.1, 0.2), omegas=[5.0], loads=[1])
@@ -626,16 +687,50 @@ def peak_table(system, omegas=(5.0, 50.0), loads=(1, "all"), decay=1.0, t_max=20
     """
     from .tables import Table
     system = _system(system)
-    t_max = _checks.real_number("t_max", t_max, minimum=0.0, strict=True)
-    dt = _checks.real_number("dt", dt, minimum=0.0, strict=True)
-    t = np.arange(int(np.floor(t_max / dt + 1e-9)) + 1) * dt
+    t = _time_grid(t_max, dt)
+    if not isinstance(refine, (bool, np.bool_)):
+        raise ValueError(f"refine must be True or False, got {refine!r}")
+    m = modal_analysis(system)
+    if not m.proportional:
+        raise ValueError("system must have proportional (classical) damping, e.g. from "
+                         "vl.rayleigh: the modal equations of section 6 decouple only then")
     cols = {"mass": list(range(1, system.n + 1))}
     for load in loads:
         name = "on every mass" if isinstance(load, str) else f"on mass {load}"
+        b = load_vector(system.n, load)
         for w in np.atleast_1d(_frequencies(omegas)):
-            x = decaying_sine_response(system, float(w), t, mass=load, decay=decay)
-            cols[f"{name}, omega = {w:g} rad/s (mm)"] = 1e3 * np.abs(x).max(axis=1)
+            def x_of(tt, of=None, w=float(w)):
+                return modal_decaying_sine_response(m.omega_n, m.damping_factor, m.shapes, b,
+                                                    w, tt, decay=decay, of=of)
+            x = x_of(t)
+            peaks = np.abs(x).max(axis=1)
+            if refine:
+                peaks = np.array([_refined_peak(lambda tt, j=j: x_of(tt, of=j + 1)[0], t, x[j])
+                                  for j in range(system.n)])
+            cols[f"{name}, omega = {w:g} rad/s (mm)"] = 1e3 * peaks
     return Table(cols, digits=4)
+
+
+def resonance_table(modal):
+    """Per mode: omega_n, zeta, where one mode's receptance peaks, and omega_d, as a Table.
+
+    The peak of ``|1/(omega_n^2 - w^2 + 2 i zeta omega_n w)|`` is at
+    ``omega_n sqrt(1 - 2 zeta^2)`` (:func:`sdof_peak_frequency`); a mode with
+    ``zeta >= 1/sqrt(2)`` has none, and the table says so in words instead of showing NaN.
+
+    >>> import vibelib as vl
+    >>> tab = resonance_table(vl.modal_analysis(vl.rayleigh(vl.report_system(), 0.1, 0.2)))
+    >>> tab.columns["peak of one mode (rad/s)"][5]
+    'no peak (zeta >= 0.7071)'
+    """
+    from .tables import Table
+    peak = sdof_peak_frequency(modal.omega_n, modal.zeta)
+    return Table({"mode": list(range(1, len(peak) + 1)),
+                  "omega_n (rad/s)": modal.omega_n,
+                  "zeta (-)": modal.zeta,
+                  "peak of one mode (rad/s)": [float(p) if np.isfinite(p) else
+                                               "no peak (zeta >= 0.7071)" for p in peak],
+                  "omega_d (rad/s)": modal.omega_d}, digits=4)
 
 
 def steady_state_table(system, omega, mass=1, amplitude=1.0):

@@ -14,10 +14,12 @@
     a forcing-frequency slider and a play button: the masses moving in their steady state
     ``x_j = |X_j| sin(omega t + phase_j)``, beside the receptance of every mass.
 
-Every figure is made once; the explorers update their artists in place.
+Every figure is made once. The static ones are made under ``plt.ioff()`` and returned: the
+notebook shows each with ``vl.plotting.show(fig)``. The explorers update their artists in place.
 """
 
 import ipywidgets as widgets
+import matplotlib.pyplot as plt
 import numpy as np
 
 from .. import _checks
@@ -25,7 +27,7 @@ from .. import frequency as fr
 from ..damping import rayleigh
 from ..excitation import decaying_sine
 from ..modal import modal_analysis
-from ..plotting import COLORS, TIME_LABEL, new_figure, style
+from ..plotting import COLORS, TIME_LABEL, legend_outside, new_figure, style
 from ..response import response
 from ..systems import System, report_system
 from .base import LiveFigure, int_slider, slider
@@ -43,12 +45,24 @@ FORCE_LABEL = "force F (N)"
 MM_LABEL = "displacement x (mm)"
 MM = 1e3                                    # mm per m: displacements are drawn in mm
 OMEGA_LABEL = r"forcing frequency $\omega$ (rad/s)"
-RECEPTANCE_LABEL = "receptance |H| (m/N)"
 _GREY = "#777777"
 
 
-def _legend_right(ax, **kw):
-    return ax.legend(loc="center left", bbox_to_anchor=(1.02, 0.5), borderaxespad=0.0, **kw)
+RESPONSE_LABEL = r"amplitude per newton $|X_j|/F_0$ (m/N)"
+
+
+def _receptance_title(mass):
+    """What the bottom panel's curves are, for a force on one mass or the same on all."""
+    if mass == "all":
+        return r"$|X_j|/F_0 = |\sum_k H_{jk}|$"
+    return rf"$|X_j|/F_0 = |H_{{j{mass}}}|$"
+
+
+def _static_figure(nrows, ncols=1, figsize=(7, 4), **kw):
+    """A new static figure, made under ``plt.ioff()`` so that no backend shows it by itself:
+    the notebook shows it once, with ``vl.plotting.show(fig)``."""
+    with plt.ioff():
+        return new_figure(nrows, ncols, figsize=figsize, **kw)
 
 
 def _system(system):
@@ -120,7 +134,7 @@ def forcing_figure(omegas=(5.0, 50.0), decay=1.0, t_max=6.0, figsize=(8, 4.6)):
     decay = _checks.real_number("decay", decay, minimum=0.0)
     t_max = _checks.real_number("t_max", t_max, minimum=0.0, strict=True)
     t = np.linspace(0.0, t_max, 3001)
-    fig, axes = new_figure(len(omegas), 1, figsize=figsize, sharex=True, squeeze=False)
+    fig, axes = _static_figure(len(omegas), 1, figsize=figsize, sharex=True, squeeze=False)
     for k, (w, ax) in enumerate(zip(omegas, axes[:, 0])):
         f = decaying_sine(1.0, decay, w)(t)
         env = np.exp(-decay * t)
@@ -133,7 +147,7 @@ def forcing_figure(omegas=(5.0, 50.0), decay=1.0, t_max=6.0, figsize=(8, 4.6)):
         ax.set_ylabel(FORCE_LABEL)
         ax.set_title(rf"$\omega$ = {w:g} rad/s", loc="left")
         ax.set_ylim(-1.1, 1.1)
-        _legend_right(ax)
+        legend_outside(ax)
     axes[-1, 0].set_xlabel(TIME_LABEL)
     axes[-1, 0].set_xlim(0.0, t_max)
     return fig
@@ -155,7 +169,7 @@ def response_figure(system, omega=5.0, t_max=15.0, loads=(1, "all"), check_every
     system = _system(system)
     omega = _checks.real_number("omega", omega, minimum=0.0)
     t = np.linspace(0.0, t_max, 1501)
-    fig, axes = new_figure(len(loads), 1, figsize=figsize, sharex=True, squeeze=False)
+    fig, axes = _static_figure(len(loads), 1, figsize=figsize, sharex=True, squeeze=False)
     for ax, load in zip(axes[:, 0], loads):
         x = fr.decaying_sine_response(system, omega, t, mass=load)
         for j in range(system.n):
@@ -169,13 +183,13 @@ def response_figure(system, omega=5.0, t_max=15.0, loads=(1, "all"), check_every
                 label="x1, solve_ivp")
         ax.set_ylabel(MM_LABEL)
         ax.set_title(rf"force $e^{{-t}}\sin({omega:g}t)$ N on {_load_name(load)}", loc="left")
-        _legend_right(ax)
+        legend_outside(ax)
     axes[-1, 0].set_xlabel(TIME_LABEL)
     axes[-1, 0].set_xlim(0.0, t_max)
     return fig
 
 
-def bode_figure(systems, mass=1, of=1, omega=None, figsize=(8.5, 6.0)):
+def bode_figure(systems, mass=1, of=1, omega=None, figsize=(9.5, 6.0)):
     """Bode plot of the receptance ``H_{of, mass}``: magnitude (log-log) and phase.
 
     Parameters
@@ -208,7 +222,7 @@ def bode_figure(systems, mass=1, of=1, omega=None, figsize=(8.5, 6.0)):
         omega = omega[(omega >= 0.5) & (omega <= 20.0)]
     else:
         omega = np.atleast_1d(fr._frequencies(omega))
-    fig, (ax_m, ax_p) = new_figure(2, 1, figsize=figsize, sharex=True)
+    fig, (ax_m, ax_p) = _static_figure(2, 1, figsize=figsize, sharex=True)
     for k, (label, system) in enumerate(systems.items()):
         _system(system)
         mag, phase = fr.bode(system, omega, mass=mass, of=of)
@@ -224,7 +238,7 @@ def bode_figure(systems, mass=1, of=1, omega=None, figsize=(8.5, 6.0)):
                 ma, _ = fr.bode(system, wa, mass=mass, of=of)
                 ax_m.plot(wa, ma, linestyle="none", marker="v", markersize=8, color=st["color"],
                           markeredgecolor="#000000", gid=f"anti{k}",
-                          label="anti-resonances" if k == 0 else None)
+                          label=f"anti-resonances, {label}")
     _mark_frequencies(ax_m, modal_analysis(first).omega_n)
     _mark_frequencies(ax_p, modal_analysis(first).omega_n, label=None)
     ax_m.set_ylabel(f"$|H_{{{of}{mass}}}|$ (m/N)")
@@ -234,8 +248,8 @@ def bode_figure(systems, mass=1, of=1, omega=None, figsize=(8.5, 6.0)):
     kind = "driving-point" if of == mass else "transfer"
     ax_m.set_title(f"{kind} receptance: force on mass {mass}, displacement of mass {of}",
                    loc="left")
-    _legend_right(ax_m)
-    _legend_right(ax_p)
+    legend_outside(ax_m)
+    legend_outside(ax_p)
     return fig
 
 
@@ -248,15 +262,21 @@ class PeakExplorer(LiveFigure):
 
     Build it with :func:`peak_explorer`. Sliders: ``omega`` (rad/s), ``of`` (the watched mass),
     ``load`` (mass 1 or every mass) and ``damping`` (fraction of the report's alpha, beta).
-    The curve is recomputed when of, load or damping change; moving omega only moves the marker
-    and redraws the time history.
+    The curve is recomputed when of, load, damping or decay change; moving omega only moves the
+    marker and redraws the time history (its y axis follows its own data).
+
+    The curve is drawn on ``omega_grid`` (60 points per decade) plus ``refine`` points between
+    the neighbours of each of its local maxima, so that sharp, lightly damped peaks are drawn
+    at their height, not cut off by the chord between two grid points.
 
     Artists (displacements in mm): ``curve`` (peak against omega), ``marker`` and ``vline``
     (the slider's omega), ``history`` (x_j(t)), ``band`` (two lines at +- the peak). After
-    each move ``peaks`` (on ``omega_grid``), ``x`` and ``peak`` hold the values in m.
+    each move ``omegas`` and ``peaks`` (the curve's points, rad/s and m), ``x`` and ``peak``
+    (m) hold the values drawn.
     """
 
     omega_grid = np.geomspace(0.5, 50.0, 121)       # rad/s, 60 per decade
+    refine = 8                                       # extra points each side of a local maximum
     t = np.arange(2001) * 0.01                       # s: the first 20 s, every 10 ms
 
     def setup(self):
@@ -270,10 +290,11 @@ class PeakExplorer(LiveFigure):
         modes = modal_analysis(report_system())
         self.omega_n, self.shapes = modes.omega_n, modes.shapes
         _mark_frequencies(ax_c, self.omega_n)
-        ax_c.set_xlim(self.omega_grid[0], self.omega_grid[-1])
+        # a little beyond the slider's ends, so that its line stays visible there
+        ax_c.set_xlim(self.omega_grid[0] / 1.1, self.omega_grid[-1] * 1.1)
         ax_c.set_xlabel(OMEGA_LABEL)
         ax_c.set_ylabel(r"peak $|x_j|$ (mm)")
-        _legend_right(ax_c)
+        legend_outside(ax_c)
         self.history, = ax_t.plot(self.t, np.zeros_like(self.t), color=COLORS[0],
                                   linestyle="-", gid="history", label=r"$x_j(t)$")
         self.band = [ax_t.axhline(0.0, color=COLORS[1], linestyle=":", linewidth=1.2,
@@ -282,7 +303,7 @@ class PeakExplorer(LiveFigure):
         ax_t.set_xlim(self.t[0], self.t[-1])
         ax_t.set_xlabel(TIME_LABEL)
         ax_t.set_ylabel(MM_LABEL)
-        _legend_right(ax_t)
+        legend_outside(ax_t)
         _pin_ylabels(self.axes)
         self._key = None
         self.peaks = None
@@ -306,15 +327,26 @@ class PeakExplorer(LiveFigure):
             raise ValueError(f"decay must be at least 0 (1/s), got {decay}")
         key = (of, mass, damping, decay)
         if key != self._key:
-            self.peaks = np.abs(self._modal(damping, decay, mass, of,
-                                            self.omega_grid)).max(axis=-1)    # m
-            self.curve.set_data(self.omega_grid, MM * self.peaks)
-            top = 1.1 * MM * self.peaks.max()
-            ax_c.set_ylim(0.0, top)
-            ax_t.set_ylim(-top, top)
+            grid = self.omega_grid
+            peaks = np.abs(self._modal(damping, decay, mass, of, grid)).max(axis=-1)    # m
+            # Refine between the neighbours of every local maximum of the coarse curve.
+            k = np.nonzero((peaks[1:-1] >= peaks[:-2]) & (peaks[1:-1] >= peaks[2:]))[0] + 1
+            if k.size:
+                f = np.linspace(0.0, 1.0, self.refine + 2)[1:-1]
+                extra = np.concatenate([np.concatenate([grid[i - 1] + f * (grid[i] - grid[i - 1]),
+                                                        grid[i] + f * (grid[i + 1] - grid[i])])
+                                        for i in k])
+                more = np.abs(self._modal(damping, decay, mass, of, extra)).max(axis=-1)
+                order = np.argsort(np.concatenate([grid, extra]), kind="stable")
+                grid = np.concatenate([grid, extra])[order]
+                peaks = np.concatenate([peaks, more])[order]
+            self.omegas, self.peaks = grid, peaks
+            self.curve.set_data(grid, MM * peaks)
+            ax_c.set_ylim(0.0, 1.1 * MM * peaks.max())
             self._key = key
         x = self._modal(damping, decay, mass, of, omega)
         peak = np.abs(x).max()
+        ax_t.set_ylim(-1.15 * MM * peak, 1.15 * MM * peak)     # the history's own scale
         self.history.set_ydata(MM * x)
         for line, y in zip(self.band, (peak, -peak)):
             line.set_ydata([MM * y, MM * y])
@@ -356,17 +388,20 @@ class SteadyStateExplorer(LiveFigure):
     (fraction of the report's alpha, beta), ``load`` and ``frame`` (the time within one period,
     driven by the :attr:`play` button). Top: mass j at horizontal position j moves up and down
     by ``x_j(t) = |X_j| sin(omega t + phase_j)`` (longitudinal motion drawn sideways, as mode
-    shapes are), between the grey bars ``+-|X_j|``. Bottom: ``|H_j|`` of every mass against
-    omega, the slider's omega marked.
+    shapes are), between the grey bars ``+-|X_j|``. Bottom: the amplitude per newton of every
+    mass against omega, ``|H_j1|`` for the force on mass 1 or ``|sum_k H_jk|`` for the same force
+    on every mass, the slider's omega marked. The title says how play shows the motion: one
+    period always takes :attr:`loop_seconds`, so it is slowed down or sped up (:meth:`playback`).
 
     Artists: ``masses`` (markers, mm), ``shape`` (the line through them), ``envelope`` (bars),
     ``driven`` (outline on the pushed masses), ``receptance_lines`` (one per mass, m/N),
     ``vline``. After each move ``X`` (complex amplitudes, m), ``x`` (m) and ``t`` (s) hold the
-    values drawn.
+    values drawn, and ``speed`` the period over :attr:`loop_seconds` (above 1: sped up).
     """
 
     frames = 32                                      # frames per period of the forcing
-    omega_grid = np.geomspace(0.3, 15.0, 400)        # rad/s
+    interval = 60                                    # ms per frame of the play button
+    omega_grid = np.geomspace(0.27, 16.5, 400)       # rad/s, a little beyond the slider's ends
 
     def setup(self):
         ax_s, ax_h = self.axes
@@ -389,7 +424,7 @@ class SteadyStateExplorer(LiveFigure):
         ax_s.set_xticks(j)
         ax_s.set_xlabel("mass")
         ax_s.set_ylabel(MM_LABEL)
-        _legend_right(ax_s)
+        legend_outside(ax_s)
         self.receptance_lines = []
         for k in range(n):
             st = style(k)
@@ -402,8 +437,8 @@ class SteadyStateExplorer(LiveFigure):
                                   gid="vline", label=r"slider's $\omega$")
         ax_h.set_xlim(self.omega_grid[0], self.omega_grid[-1])
         ax_h.set_xlabel(OMEGA_LABEL)
-        ax_h.set_ylabel(RECEPTANCE_LABEL)
-        _legend_right(ax_h, ncols=1)
+        ax_h.set_ylabel(RESPONSE_LABEL)
+        legend_outside(ax_h, title=_receptance_title(1))
         _pin_ylabels(self.axes)
         self._key = None
         self._point = None
@@ -429,6 +464,7 @@ class SteadyStateExplorer(LiveFigure):
                 line.set_ydata(h)
             mags = np.abs(H)
             ax_h.set_ylim(max(mags.min(), mags.max() * 1e-6) / 2, mags.max() * 2)
+            ax_h.get_legend().set_title(_receptance_title(mass))
             self._key = key
             self._point = None
         point = (omega, damping, mass)
@@ -454,9 +490,27 @@ class SteadyStateExplorer(LiveFigure):
         self.shape.set_ydata(MM * x)
         self.driven.set_ydata(MM * x[fr.load_vector(self.n, mass) > 0])
         self.x, self.t = x, t
+        self.speed = period / self.loop_seconds      # seconds of motion per second played
         ax_s.set_title(rf"1 N $\sin(\omega t)$ on {_load_name(mass)}, $\omega$ = {omega:.2f} "
-                       f"rad/s: t = {t:.2f} s of the {period:.2f} s period (motion slowed)",
-                       loc="left", fontsize="medium")
+                       f"rad/s: t = {t:.2f} s of the {period:.2f} s period "
+                       f"({self.playback(omega)})", loc="left", fontsize="medium")
+
+    @property
+    def loop_seconds(self):
+        """How long the play button takes for one period (s): frames x interval."""
+        return self.frames * self.interval / 1000.0
+
+    def playback(self, omega):
+        """How play shows the motion: "play: slowed 3.4x", "play: sped up 1.6x" or "about real time".
+
+        The period ``2 pi / omega`` is played in :attr:`loop_seconds` whatever omega is.
+        """
+        speed = 2 * np.pi / omega / self.loop_seconds
+        if abs(np.log(speed)) < np.log(1.05):
+            return "play: about real time"
+        if speed > 1:
+            return f"play: sped up {speed:.1f}x"
+        return f"play: slowed {1 / speed:.1f}x"
 
     @property
     def widget(self):
@@ -471,8 +525,8 @@ def steady_state_explorer(omega=2.0, damping=0.05, load="mass 1 (B = e1)"):
     """The forcing-frequency explorer: sliders omega (0.3-15 rad/s), damping, load, time.
 
     The time slider is linked to a play button (``.play``, an ``ipywidgets.Play``) that loops
-    through one period in about two seconds, whatever omega is: the motion is slowed (or sped
-    up) so that every frequency can be watched.
+    through one period in 32 x 60 ms = 1.92 s, whatever omega is: the motion is slowed down
+    for omega above 2 pi / 1.92 s = 3.27 rad/s and sped up below, and the title says by how much.
     """
     frames = SteadyStateExplorer.frames
     sliders = {
@@ -483,7 +537,8 @@ def steady_state_explorer(omega=2.0, damping=0.05, load="mass 1 (B = e1)"):
         "frame": int_slider("time step", 0, 0, frames - 1),
     }
     w = SteadyStateExplorer(sliders, nrows=2, figsize=(8.5, 6.6))
-    w.play = widgets.Play(value=0, min=0, max=frames - 1, step=1, interval=60, repeat=True,
+    w.play = widgets.Play(value=0, min=0, max=frames - 1, step=1,
+                          interval=SteadyStateExplorer.interval, repeat=True,
                           description="play")
     w.link = widgets.jslink((w.play, "value"), (sliders["frame"], "value"))
     return w

@@ -176,13 +176,39 @@ def test_plot_friction_decay_draws_the_exact_curve():
     matplotlib.use("Agg", force=True)
     import matplotlib.pyplot as plt
     t = np.linspace(0.0, 6.0, 601)
-    fig, ax = fr.plot_friction_decay(M1, K1, 0.05, 0.2, t)
+    fig = fr.plot_friction_decay(M1, K1, 0.05, 0.2, t)
+    ax = fig.axes[0]
     lines = {ln.get_label(): ln for ln in ax.get_lines()}
     x = lines["Coulomb friction"].get_ydata()
     D = 0.0122625
     first = t <= HALF
     np.testing.assert_allclose(x[first], D + (0.2 - D) * np.cos(OMEGA * t[first]), atol=1e-12)
     assert ax.get_xlabel() == "time t (s)" and "(m)" in ax.get_ylabel()
+    plt.close(fig)
+
+
+def test_friction_response_is_a_response_and_plot_chain_response_marks_the_rest():
+    import matplotlib
+    matplotlib.use("Agg", force=True)
+    import matplotlib.pyplot as plt
+    from vibelib.response import Response
+    s = vl.report_system()
+    t = np.linspace(0.0, 15.0, 751)
+    r = fr.friction_response(s, 0.01, t, x0=[0.2, 0, 0, 0, 0, 0])
+    assert isinstance(r, Response) and r.method == "friction" and r.system is s
+    np.testing.assert_array_equal(r.of(6), r.x[5])
+    fig = fr.plot_chain_response(r)
+    ax = fig.axes[0]
+    for i in range(6):
+        line = [ln for ln in ax.get_lines() if ln.get_gid() == f"x{i + 1}"][0]
+        np.testing.assert_array_equal(line.get_ydata(), r.x[i])
+        star = [ln for ln in ax.get_lines() if ln.get_gid() == f"rest{i + 1}"][0]
+        # The star sits at the rest time, on the position the mass keeps to the end.
+        assert star.get_xdata()[0] == r.rest_time(i + 1)
+        assert star.get_ydata()[0] == pytest.approx(r.x[i, -1], abs=1e-12)
+    assert ax.get_xlabel() == "time t (s)" and "(m)" in ax.get_ylabel()
+    with pytest.raises(ValueError, match="r must be a FrictionResponse"):
+        fr.plot_chain_response(vl.response(s, None, t, x0=np.ones(6)))
     plt.close(fig)
 
 

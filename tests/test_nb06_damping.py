@@ -12,6 +12,7 @@ matplotlib.use("Agg", force=True)
 import numpy as np  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import pytest  # noqa: E402
+import scipy.integrate  # noqa: E402
 import scipy.linalg  # noqa: E402
 
 import vibelib as vl  # noqa: E402
@@ -201,44 +202,71 @@ def no_digits_of(value, reason, places):
     return f"{value:.{places}f}" not in reason
 
 
-def test_exercise_1_alpha_beta_for_equal_zeta_at_modes_1_and_3():
-    w1, w3 = OMEGA[0], OMEGA[2]
-    alpha, beta = two_mode_hand(w1, w3, 0.05, 0.05)
+def test_exercise_1_alpha_beta_for_equal_zeta_at_modes_2_and_4():
+    w2, w4 = OMEGA[1], OMEGA[3]
+    alpha, beta = two_mode_hand(w2, w4, 0.04, 0.04)
     assert ex.check_1((alpha, beta))
     assert ex.check_1([round(alpha, 4), round(beta, 5)])          # rounded as a student would
-    for bad in [None, "0.1, 0.02", (alpha,), (np.nan, beta), (beta, alpha), (alpha, 2 * beta),
-                (0.1, 0.2), (alpha * 1.1, beta)]:
+    bad_answers = [None, "0.1, 0.02", (alpha,), (np.nan, beta), (beta, alpha), (alpha, 2 * beta),
+                   (0.1, 0.2), (alpha * 1.1, beta), two_mode_hand(OMEGA[0], OMEGA[5], 0.05, 0.05),
+                   two_mode_hand(w2, w4, 0.05, 0.05), two_mode_hand(OMEGA[0], OMEGA[2], 0.04, 0.04)]
+    for bad in bad_answers:
         fb = ex.check_1(bad)
         assert not fb
         assert no_digits_of(alpha, fb.reason, 3) and no_digits_of(beta, fb.reason, 4)
     assert "swapped" in ex.check_1((beta, alpha)).reason
-    # alpha = 0, beta = 2 zeta / w1 gives mode 1 its zeta but not mode 3.
-    assert "mode 1 gets the right zeta" in ex.check_1((0.0, 2 * 0.05 / w1)).reason
+    # alpha = 0, beta = 2 zeta / w2 gives mode 2 its zeta but not mode 4.
+    assert "mode 2 gets the right zeta" in ex.check_1((0.0, 2 * 0.04 / w2)).reason
+    # The notebook's own fit (modes 1 and 6, zeta = 0.05): the modes are what is wrong.
+    reason = ex.check_1(two_mode_hand(OMEGA[0], OMEGA[5], 0.05, 0.05)).reason
+    assert "fit for modes 1 and 6" in reason and "asks for modes 2 and 4" in reason
+    assert "solve the two equations together" not in reason
+    reason = ex.check_1(two_mode_hand(OMEGA[0], OMEGA[2], 0.04, 0.04)).reason
+    assert "fit for modes 1 and 3" in reason
+    # Right modes, the notebook's zeta = 0.05 instead of 0.04.
+    assert "not the one asked for" in ex.check_1(two_mode_hand(w2, w4, 0.05, 0.05)).reason
+
+
+def test_exercise_data_are_not_shown_by_the_widgets():
+    # The Coulomb widget cannot be set to the release point of exercise 2 ...
+    w = dm.coulomb_decay()
+    assert w.sliders["x0"].max < ex.EX2["x0"]
+    w.close()
+    # ... and exercise 1 is not the Rayleigh widget's default pair of modes and targets.
+    r = dm.rayleigh_targets()
+    assert (r.sliders["mode_a"].value, r.sliders["mode_b"].value) != tuple(ex.EX1_MODES)
+    assert r.sliders["zeta_a"].value != ex.EX1_ZETA
+    a, b = two_mode_hand(OMEGA[1], OMEGA[3], 0.04, 0.04)
+    assert f"{a:.4g}" not in r.title.get_text()
+    r.close()
 
 
 def test_exercise_2_rest_position_with_friction():
-    # D = 0.1 * 98.1 / 400 = 0.024525 m; 0.3 - 6 * 2D = 0.0057 m after six half cycles (+ side).
-    x_rest = 0.3 - 6 * 2 * 0.024525
-    assert x_rest == pytest.approx(0.0057)
-    assert ex.check_2(x_rest) and ex.check_2(0.0057)
+    # D = 0.1 * 98.1 / 400 = 0.024525 m, band |x| <= D. Turning points step in by 2D = 0.04905:
+    # 0.35, -0.30095, 0.2519, -0.20285, 0.1538, -0.10475, 0.0557 (still > D), -0.00665 (stops).
+    x_rest = -(0.35 - 7 * 2 * 0.024525)
+    assert x_rest == pytest.approx(-0.00665)
+    assert ex.check_2(x_rest) and ex.check_2(-0.00665) and ex.check_2(-0.0067)
     for bad, hint in [(None, "one number"), (-x_rest, "wrong side"),
-                      (-(x_rest + 2 * 0.024525), "turning point"), (0.1, "cannot hold"),
-                      (0.0, "inside the band")]:
+                      (0.0557, "turning point"), (0.1, "cannot hold"),
+                      (0.0, "inside the band"), (0.0057, "inside the band")]:
         fb = ex.check_2(bad)
         assert not fb and hint in fb.reason
-        assert "0057" not in fb.reason
+        assert "0066" not in fb.reason and "0067" not in fb.reason
 
 
 def test_exercise_3_proportional_dampers():
     springs = np.array([200.0, 200, 300, 300, 300, 400, 400])
     assert ex.check_3(0.05 * springs)                 # C = 0.05 K
     assert ex.check_3(list(2.0 * springs))
-    for bad, hint in [([1] * 7, "c_i / k_i"), ([1, 2, 3], "seven"), ([0] * 7, "no damping"),
-                      ([-1] * 7, "non-negative"), ("c", "seven"),
-                      (list(springs[:6] * 0.1) + [1.0], "c_i / k_i")]:
+    for bad, hint in [([1] * 7, "couple the modes"), ([1, 2, 3], "seven"),
+                      ([0] * 7, "no damping"), ([-1] * 7, "non-negative"), ("c", "seven"),
+                      (list(springs[:6] * 0.1) + [1.0], "couple the modes")]:
         fb = ex.check_3(bad)
         assert not fb and hint in fb.reason
         assert "0.05" not in fb.reason
+        # The hint does not spell out the answer (dampers in proportion to the springs).
+        assert "c_i / k_i" not in fb.reason and "proportion to" not in fb.reason
 
 
 # ------------------------------------------------------------------------------ 7.2 / 7.3 numbers
@@ -267,3 +295,41 @@ def test_notebook_friction_and_wall_numbers():
     lam = lam[np.argsort(np.abs(lam))]
     np.testing.assert_allclose(-lam.real / np.abs(lam),
                                [0.0335, 0.0492, 0.0562, 0.0694, 0.0680, 0.1480], atol=5e-5)
+
+    # The proportional approximation's error (cell after the comparison figure): 4.98 mm peak,
+    # up to 0.574 mm (11.5 %) off. Reference: solve_ivp of the discrete dampers ("ode") against
+    # the approximation built by hand from the undamped modes of the typed-in matrices.
+    w2, V = scipy.linalg.eigh(K6, M6)
+    d_diag = np.diag(V.T @ d.C @ V)
+    Cp = M6 @ V @ np.diag(d_diag) @ V.T @ M6
+    tp = np.linspace(0.0, 50.0, 2001)
+    pulse = vl.rectangular_pulse(1.0, 5.0, 15.0)
+    x_full = vl.response(d, pulse, tp, method="ode").of(1)
+    x_diag = vl.response(vl.System(M6, K6, Cp), pulse, tp, method="ode").of(1)
+    peak, gap = 1e3 * np.abs(x_full).max(), 1e3 * np.abs(x_full - x_diag).max()
+    assert round(peak, 2) == 4.98 and round(gap, 3) == 0.574
+    assert round(100 * gap / peak, 1) == 11.5
+
+
+def test_notebook_wall_energy_numbers():
+    from vibelib import supports
+    # 5 kg walls on 2000 N/m with 20 N s/m behind the end springs, released from mode 1 with
+    # the walls balanced: 9.4839 mJ at the start, 0.4817 mJ lost in 30 s (all of it in the
+    # wall dashpots). Reference: the energy balance integrated from c_w y'^2 and the hand values
+    # of the start energy x^T K x / 2 with y = k_end x_end / (k_end + k_w).
+    w = supports.compliant_walls(vl.report_system(), 2000.0, 20.0, m_wall=5.0)
+    _, V = scipy.linalg.eigh(K6, M6)
+    phi = V[:, 0] * np.sign(V[np.argmax(np.abs(V[:, 0])), 0])
+    x = 0.01 * phi / phi.max()
+    yL, yR = 200 * x[0] / 2200, 400 * x[5] / 2400
+    E0 = (0.5 * x @ K6 @ x - 200 * x[0] * yL - 400 * x[5] * yR + 0.5 * 2200 * yL ** 2
+          + 0.5 * 2400 * yR ** 2)
+    assert 1e3 * E0 == pytest.approx(9.4839, abs=5e-5)
+    t = np.linspace(0.0, 30.0, 1501)
+    r = vl.response(w, None, t, x0=np.r_[x, yL, yR], method="ode")
+    lost = scipy.integrate.trapezoid(20.0 * (r.v[6] ** 2 + r.v[7] ** 2), t)
+    assert 1e3 * lost == pytest.approx(0.4817, abs=5e-5)
+    # Effective end dashpots, by hand: 20 (200/2200)^2 and 20 (400/2400)^2 N s/m.
+    np.testing.assert_allclose([20 * (200 / 2200) ** 2, 20 * (400 / 2400) ** 2],
+                               [0.1653, 0.5556], atol=5e-5)
+    assert supports.effective_end_damping(200.0, 2000.0, 20.0) == pytest.approx(0.16529, abs=1e-5)

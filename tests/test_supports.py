@@ -1,7 +1,8 @@
 """Tests of vibelib.supports: compliant walls, energy at the walls, non-proportional damping.
 
 References: the report's matrices (2.8) typed in and solved with scipy.linalg.eigh, matrices
-assembled by hand, the state-space eigenproblem solved with scipy.linalg.eig, the long-wave
+assembled by hand, the state-space eigenproblem solved with scipy.linalg.eig, a first-order
+model of massless walls with dashpots written here and integrated with solve_ivp, the long-wave
 reflection coefficient of a dashpot, and energy balances.
 """
 
@@ -52,16 +53,18 @@ def test_zero_wall_stiffness_gives_the_free_free_chain_with_a_rigid_body_mode():
 
 
 def test_walls_in_series_with_the_end_springs_by_hand():
-    w = sp.compliant_walls(vl.report_system(), k_wall=(400.0, 1200.0), c_wall=(3.0, 7.0))
+    w = sp.compliant_walls(vl.report_system(), k_wall=(400.0, 1200.0))
     # left: 200*400/600 = 133.33 N/m; right: 400*1200/1600 = 300 N/m.
     K = K_FIXED.copy()
     K[0, 0] = 200.0 + 200.0 * 400.0 / 600.0
     K[5, 5] = 400.0 + 300.0
     np.testing.assert_allclose(w.K, K, rtol=1e-14)
-    C = np.zeros((6, 6))
-    C[0, 0], C[5, 5] = 3.0, 7.0
-    np.testing.assert_array_equal(w.C, C)
-    assert w.wall_dashpots == [("left", 0, 3.0), ("right", 5, 7.0)]
+    np.testing.assert_array_equal(w.C, np.zeros((6, 6)))
+    assert w.wall_dashpots == []
+    # A massless wall with a dashpot is first order: no second-order model, a wall mass is asked
+    # for (the old model put the dashpot on the end mass, bypassing the end spring).
+    with pytest.raises(ValueError, match="m_wall must be given for a wall with a dashpot"):
+        sp.compliant_walls(vl.report_system(), k_wall=(400.0, 1200.0), c_wall=(3.0, 7.0))
     # Frequencies fall monotonically as the walls soften, between the two limits.
     W = sp.wall_frequencies(vl.report_system(), np.geomspace(1.0, 1e6, 30))
     assert np.all(np.diff(W, axis=0) >= -1e-12)
@@ -92,7 +95,10 @@ def test_wall_mass_adds_a_degree_of_freedom_per_wall():
     np.testing.assert_allclose(vl.modal_analysis(w).omega_undamped, omegas(K, M), rtol=1e-10)
     assert w.wall_dashpots == [("left", 6, 20.0), ("right", 7, 30.0)]
     # One massive wall only: seven degrees of freedom.
-    assert sp.compliant_walls(s, 2000.0, 0.0, m_wall=(None, 5.0)).n == 7
+    assert sp.compliant_walls(vl.report_system(), 2000.0, 0.0, m_wall=(None, 5.0)).n == 7
+    # ... but not with an end damper on the massless wall (the damper would move with it).
+    with pytest.raises(ValueError, match="m_wall must be given when the chain has an end damper"):
+        sp.compliant_walls(s, 2000.0, 0.0, m_wall=(None, 5.0))
     # Very stiff walls with mass: six frequencies near the fixed ones, two of the walls.
     stiff = sp.compliant_walls(vl.report_system(), 1e9, 0.0, m_wall=5.0)
     om = vl.modal_analysis(stiff).omega_n
@@ -104,8 +110,8 @@ def test_wall_mass_adds_a_degree_of_freedom_per_wall():
 
 
 def test_wall_dashpots_make_the_damping_non_proportional():
-    w = sp.compliant_walls(vl.report_system(), k_wall=2000.0, c_wall=20.0)
-    Mi = np.linalg.inv(M6)
+    w = sp.compliant_walls(vl.report_system(), k_wall=2000.0, c_wall=20.0, m_wall=5.0)
+    Mi = np.linalg.inv(w.M)
     commutator = w.C @ Mi @ w.K - w.K @ Mi @ w.C
     assert np.abs(commutator).max() > 1.0          # N^2 s / (kg m^2), far from rounding
     assert vl.is_proportional(w) is False
@@ -159,28 +165,107 @@ def test_proportional_approximation_keeps_the_diagonal_of_the_modal_damping():
 
 
 def test_energy_leaves_only_through_the_wall_dashpots():
-    w = sp.compliant_walls(vl.report_system(), k_wall=2000.0, c_wall=20.0)
     t = np.linspace(0.0, 20.0, 4001)
     x0 = [0.01, 0.005, 0, 0, -0.004, 0.002]
-    r = vl.response(w, None, t, x0=x0)
-    E = sp.mechanical_energy(w, r)
-    # By hand at t = 0: V = x^T K x / 2, no kinetic energy.
-    assert E[0] == pytest.approx(0.5 * np.array(x0) @ w.K @ np.array(x0), rel=1e-12)
-    P = sp.wall_power(w, r)
-    np.testing.assert_allclose(P["left"], 20.0 * r.v[0] ** 2)
-    np.testing.assert_allclose(P["right"], 20.0 * r.v[5] ** 2)
-    lost = scipy.integrate.trapezoid(P["left"] + P["right"], t)
-    assert E[0] - E[-1] == pytest.approx(lost, rel=1e-5)
-    np.testing.assert_allclose(sp.damping_power(w, r), P["left"] + P["right"], rtol=1e-12,
-                               atol=1e-15)
-    # With a wall mass the power is c_w times the wall's velocity squared.
+    # Wall masses: the power is c_w times the wall's velocity squared (the dashpot is between
+    # the wall and the ground, behind the end spring).
     wm = sp.compliant_walls(vl.report_system(), 2000.0, 20.0, m_wall=5.0)
     rm = vl.response(wm, None, t, x0=x0 + [0.0, 0.0])
-    Pm = sp.wall_power(wm, rm)
-    np.testing.assert_allclose(Pm["right"], 20.0 * rm.v[7] ** 2)
+    # By hand at t = 0: V = x^T K x / 2 with the walls at 0: the chain's K_FIXED energy.
     Em = sp.mechanical_energy(wm, rm)
+    assert Em[0] == pytest.approx(0.5 * np.array(x0) @ K_FIXED @ np.array(x0), rel=1e-12)
+    Pm = sp.wall_power(wm, rm)
+    np.testing.assert_allclose(Pm["left"], 20.0 * rm.v[6] ** 2)
+    np.testing.assert_allclose(Pm["right"], 20.0 * rm.v[7] ** 2)
     lost = scipy.integrate.trapezoid(Pm["left"] + Pm["right"], t)
     assert Em[0] - Em[-1] == pytest.approx(lost, rel=1e-5)
+    np.testing.assert_allclose(sp.damping_power(wm, rm), Pm["left"] + Pm["right"], rtol=1e-10,
+                               atol=1e-15)
+    # An end dashpot (no end spring): the power is c times the end mass's velocity squared.
+    u = sp.end_dashpot(vl.report_system(), 20.0)
+    ru = vl.response(u, None, t, x0=x0)
+    Pu = sp.wall_power(u, ru)
+    np.testing.assert_allclose(Pu["right"], 20.0 * ru.v[5] ** 2)
+    Eu = sp.mechanical_energy(u, ru)
+    assert Eu[0] - Eu[-1] == pytest.approx(scipy.integrate.trapezoid(Pu["right"], t), rel=1e-5)
+
+
+def massless_walls_reference(k_wall, c_wall, x0, t):
+    """Chain with massless walls (k_w parallel c_w) behind the end springs, by solve_ivp.
+
+    State: x (6), v (6), yL, yR. Each wall point has no inertia, so the force balance on it is
+    first order: c_w y' + (k_w + k_end) y = k_end x_end. Returns x (6, nt) and the energy (J).
+    """
+    kL, kR = 200.0, 400.0
+
+    def rhs(_, z):
+        x, v, yL, yR = z[:6], z[6:12], z[12], z[13]
+        f = -K_FIXED @ x                       # K_FIXED holds kL x1^2 / 2 and kR x6^2 / 2
+        f[0] += kL * yL
+        f[5] += kR * yR
+        return np.r_[v, f / np.diag(M6), (kL * x[0] - (k_wall + kL) * yL) / c_wall,
+                     (kR * x[5] - (k_wall + kR) * yR) / c_wall]
+
+    y0 = [kL * x0[0] / (kL + k_wall), kR * x0[5] / (kR + k_wall)]     # springs balanced
+    sol = scipy.integrate.solve_ivp(rhs, (t[0], t[-1]), np.r_[x0, np.zeros(6), y0], t_eval=t,
+                                    method="Radau", rtol=1e-10, atol=1e-14)
+    x, v, yL, yR = sol.y[:6], sol.y[6:12], sol.y[12], sol.y[13]
+    E = (0.5 * np.einsum("it,ij,jt->t", v, M6, v) + 0.5 * np.einsum("it,ij,jt->t", x, K_FIXED, x)
+         - kL * x[0] * yL - kR * x[5] * yR + 0.5 * (kL + k_wall) * yL ** 2
+         + 0.5 * (kR + k_wall) * yR ** 2)
+    return x, E
+
+
+def test_light_walls_tend_to_the_first_order_massless_wall():
+    # The reviewer's case: k_w = 2000 N/m, c_w = 20 N s/m behind the end springs, the chain
+    # released from its first mode (0.01 m largest): 0.48 of 9.48 mJ lost in 30 s.
+    s = vl.report_system()
+    _, V = scipy.linalg.eigh(K_FIXED, M6)
+    phi = V[:, 0] * np.sign(V[np.argmax(np.abs(V[:, 0])), 0])
+    x0 = 0.01 * phi / phi.max()
+    t = np.linspace(0.0, 30.0, 601)
+    x_ref, E_ref = massless_walls_reference(2000.0, 20.0, x0, t)
+    assert E_ref[0] == pytest.approx(9.4839e-3, abs=5e-8)
+    assert E_ref[0] - E_ref[-1] == pytest.approx(0.4772e-3, abs=5e-8)
+    errs = []
+    for m_wall in (1.0, 0.1, 0.01):
+        w = sp.compliant_walls(s, 2000.0, 20.0, m_wall=m_wall)
+        r = vl.response(w, None, t, x0=sp.relaxed_walls(w, x0))
+        E = sp.mechanical_energy(w, r)
+        assert E[0] == pytest.approx(E_ref[0], rel=1e-12)       # same start: walls balanced
+        errs.append(np.abs(r.x[:6] - x_ref).max())
+    # The error falls in proportion to the wall mass (first order in m_w).
+    assert errs[1] < 0.2 * errs[0] and errs[2] < 0.2 * errs[1] and errs[2] < 1e-4 * 0.01
+    assert E[0] - E[-1] == pytest.approx(E_ref[0] - E_ref[-1], rel=1e-3)
+    # The notebook's 5 kg walls lose nearly the same: 0.4817 mJ, about 5 % of the energy;
+    # a dashpot bypassing the end springs (the old model) took 8.86 mJ.
+    w5 = sp.compliant_walls(s, 2000.0, 20.0, m_wall=5.0)
+    r5 = vl.response(w5, None, np.linspace(0.0, 30.0, 1501), x0=sp.relaxed_walls(w5, x0))
+    E5 = sp.mechanical_energy(w5, r5)
+    assert 1e3 * (E5[0] - E5[-1]) == pytest.approx(0.4817, abs=5e-5)
+    assert 1e3 * E5[0] == pytest.approx(9.4839, abs=5e-5)
+
+
+def test_effective_end_damping_and_relaxed_walls_by_hand():
+    # c_w (k_end / (k_end + k_w))^2: 20 (200/2200)^2 = 0.16529, 20 (400/2400)^2 = 0.55556 N s/m.
+    assert sp.effective_end_damping(200.0, 2000.0, 20.0) == pytest.approx(20.0 / 121.0)
+    assert sp.effective_end_damping(400.0, 2000.0, 20.0) == pytest.approx(20.0 / 36.0)
+    assert sp.effective_end_damping(400.0, 0.0, 20.0) == 20.0
+    # Those dashpots on the end masses (walls in series) lose what the light walls lose, to the
+    # first order in omega c_w / (k_end + k_w) (here about 0.06).
+    s = vl.report_system()
+    x0 = [0.01, 0.005, 0, 0, -0.004, 0.002]
+    t = np.linspace(0.0, 30.0, 601)
+    approx = vl.chain(s.masses, [200 * 2000 / 2200, 200, 300, 300, 300, 400, 400 * 2000 / 2400],
+                      dampers=[20.0 / 121.0, 0, 0, 0, 0, 0, 20.0 / 36.0])
+    Ea = sp.mechanical_energy(approx, vl.response(approx, None, t, x0=x0))
+    w = sp.compliant_walls(s, 2000.0, 20.0, m_wall=0.01)
+    Ew = sp.mechanical_energy(w, vl.response(w, None, t, x0=sp.relaxed_walls(w, x0)))
+    assert Ew[0] - Ew[-1] == pytest.approx(Ea[0] - Ea[-1], rel=0.05)
+    # Relaxed walls: y = k_end x_end / (k_end + k_w).
+    y = sp.relaxed_walls(w, x0)
+    np.testing.assert_allclose(y, x0 + [200 * 0.01 / 2200, 400 * 0.002 / 2400], rtol=1e-14)
+    np.testing.assert_array_equal(sp.relaxed_walls(sp.compliant_walls(s, 1e3), x0), x0)
 
 
 def test_matched_dashpot_absorbs_long_waves():
@@ -194,7 +279,11 @@ def test_matched_dashpot_absorbs_long_waves():
     t = np.array([0.0, 110.0])                       # reflected, back in the middle
     kept = {}
     for c in (0.0, 1.0 / 3.0, 1.0, 3.0):
-        s = sp.compliant_walls(u, (np.inf, 0.0), (0.0, c))
+        s = sp.end_dashpot(u, c)                     # the end spring replaced by the dashpot
+        K = u.K.copy()
+        K[-1, -1] -= k
+        np.testing.assert_array_equal(s.K, K)
+        assert s.C[-1, -1] == c and np.count_nonzero(s.C) == (c > 0)
         r = vl.response(s, None, t, x0=f, v0=v0, method="lsim")
         E = sp.mechanical_energy(s, r)
         kept[c] = E[1] / E[0]
@@ -216,7 +305,7 @@ def test_decay_time_is_shortest_near_the_matched_dashpot():
     assert 10.0 / 1.3 <= best <= 10.0 * 1.3
     assert T[0] > 5 * T.min() and T[-1] > 5 * T.min()
     # Hand check of one decay time: the energy at that time is 1 % of the start.
-    s = sp.compliant_walls(u, (np.inf, 0.0), (0.0, 10.0))
+    s = sp.end_dashpot(u, 10.0)
     td = sp.energy_decay_time(s, x0, t_max=60.0, nt=4001)
     r = vl.response(s, None, np.array([0.0, td]), x0=x0)
     E = sp.mechanical_energy(s, r)
@@ -228,23 +317,40 @@ def test_figures_label_their_axes():
     matplotlib.use("Agg", force=True)
     import matplotlib.pyplot as plt
     s = vl.report_system()
-    fig, ax = sp.plot_wall_frequencies(s, np.geomspace(1.0, 1e5, 7))
+    fig = sp.plot_wall_frequencies(s, np.geomspace(1.0, 1e5, 7))
+    ax = fig.axes[0]
     assert "(N/m)" in ax.get_xlabel() and "(rad/s)" in ax.get_ylabel()
+    labels = [ln.get_label() for ln in ax.get_lines()]
+    assert any("k_w = 0" in lb and "left edge" in lb for lb in labels)
+    free = [ln for ln in ax.get_lines() if "k_w = 0" in ln.get_label()][0]
+    np.testing.assert_allclose(free.get_ydata(), omegas(K_FREE, M6), atol=1e-6)
     line = ax.get_lines()[0]
     np.testing.assert_allclose(line.get_ydata(),
                                [omegas(sp.compliant_walls(s, k).K, M6)[0]
                                 for k in np.geomspace(1.0, 1e5, 7)], rtol=1e-9)
-    w = sp.compliant_walls(s, 2000.0, 20.0)
-    r = vl.response(w, None, np.linspace(0, 5, 101), x0=[0.01, 0, 0, 0, 0, 0])
-    fig2, axes = sp.plot_wall_energy(w, r)
-    assert axes[0].get_ylabel() == "energy (J)" and "(W)" in axes[1].get_ylabel()
-    fig3, ax3 = sp.plot_decay_times([1.0, 10.0], [5.0, 1.0], matched=10.0)
+    w = sp.compliant_walls(s, 2000.0, 20.0, m_wall=5.0)
+    r = vl.response(w, None, np.linspace(0, 5, 101), x0=[0.01, 0, 0, 0, 0, 0, 0, 0])
+    fig2 = sp.plot_wall_energy(w, r)
+    axes = fig2.axes
+    assert axes[0].get_ylabel() == "energy (mJ)" and "(mW)" in axes[1].get_ylabel()
+    np.testing.assert_allclose(axes[1].get_lines()[0].get_ydata(), 1e3 * 20.0 * r.v[6] ** 2)
+    fig3 = sp.plot_decay_times([1.0, 10.0], [5.0, 1.0], matched=10.0)
+    ax3 = fig3.axes[0]
     assert "(N s/m)" in ax3.get_xlabel() and "(s)" in ax3.get_ylabel()
     d = vl.chain(s.masses, s.springs, dampers=[20, 5, 5, 5, 5, 5, 20])
-    fig4, ax4, (exact, approx) = sp.plot_proportional_comparison(
-        d, vl.rectangular_pulse(1.0, 5.0, 15.0), np.linspace(0, 50, 201))
-    np.testing.assert_allclose(ax4.get_lines()[0].get_ydata(), exact.of(1))
-    # The two damping models differ, but little (light damping).
+    t = np.linspace(0, 50, 201)
+    exact, approx = sp.proportional_responses(d, vl.rectangular_pulse(1.0, 5.0, 15.0), t)
+    fig4 = sp.plot_proportional_comparison(exact, approx)
+    top, bottom = fig4.axes[:2]
+    np.testing.assert_allclose(top.get_lines()[0].get_ydata(), 1e3 * exact.of(1))
+    np.testing.assert_allclose(bottom.get_lines()[0].get_ydata(),
+                               1e3 * (exact.of(1) - approx.of(1)))
+    assert "(mm)" in top.get_ylabel() and "(mm)" in bottom.get_ylabel()
+    # The exact one is the lsim solution (another method) of the discrete dampers.
+    np.testing.assert_allclose(exact.of(1), vl.response(d, vl.rectangular_pulse(1.0, 5.0, 15.0),
+                                                        t, method="ode").of(1), atol=1e-8)
+    # The two damping models differ, but little (light damping): the notebook's 0.574 mm of a
+    # 4.98 mm peak on a 2001-point grid.
     diff = np.abs(exact.of(1) - approx.of(1)).max()
     assert 0 < diff < 0.3 * np.abs(exact.of(1)).max()
     plt.close("all")
@@ -257,6 +363,9 @@ def test_figures_label_their_axes():
     ((1.0, -2.0), "c_wall must be non-negative"),
     ((1.0, 0.0, 0.0), "m_wall must be positive"),
     ((np.inf, 0.0, 5.0), "k_wall must be finite for a wall with a mass"),
+    ((np.inf, 2.0), "k_wall must be finite for a wall with a mass or a dashpot"),
+    ((1000.0, 2.0), "m_wall must be given for a wall with a dashpot"),
+    ((0.0, 2.0), "m_wall must be given for a wall with a dashpot"),
     (("stiff",), "k_wall must be a number"),
 ])
 def test_bad_wall_input_names_the_parameter(args, match):
@@ -277,7 +386,16 @@ def test_bad_input_elsewhere():
         sp.wall_power(vl.report_system(), vl.response(vl.report_system(), None, [0.0, 1.0]))
     with pytest.raises(ValueError, match="r must be a response of this system"):
         sp.mechanical_energy(vl.report_system(), object())
+    r = vl.response(vl.report_system(), vl.step(1.0), [0.0, 1.0])
     with pytest.raises(ValueError, match="show must be the number"):
-        sp.plot_proportional_comparison(vl.report_system(), vl.step(1.0), [0.0, 1.0], show=7)
+        sp.plot_proportional_comparison(r, r, show=7)
+    with pytest.raises(ValueError, match="exact must be a response"):
+        sp.plot_proportional_comparison(vl.report_system(), r)
+    with pytest.raises(ValueError, match="m_wall must be given when the chain has an end damper"):
+        sp.compliant_walls(vl.report_system(dampers=[1.0] * 7), 100.0)
+    with pytest.raises(ValueError, match="chain must have a fixed right end"):
+        sp.end_dashpot(vl.chain([1.0, 1.0], [1.0, 1.0], right="free"), 1.0)
+    with pytest.raises(ValueError, match="x_chain must have one entry per chain mass"):
+        sp.relaxed_walls(sp.compliant_walls(vl.report_system(), 1.0, 0.0, 1.0), [0.0])
     with pytest.raises(ValueError, match="side must be one of"):
         sp.dashpot_decay_times(vl.report_system(), [1.0], np.ones(6), side="top")

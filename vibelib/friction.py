@@ -25,11 +25,12 @@ import dataclasses
 import numpy as np
 
 from . import _checks
-from .response import _initial, _loads
+from .response import Response, _initial, _loads
 from .systems import System
 
 __all__ = ["FrictionResponse", "friction_response", "coulomb_oscillator", "decay_per_cycle",
-           "stick_band", "equivalent_viscous_zeta", "turning_points", "plot_friction_decay"]
+           "stick_band", "equivalent_viscous_zeta", "turning_points", "plot_friction_decay",
+           "plot_chain_response"]
 
 #: Standard gravity (m/s^2).
 G = 9.81
@@ -39,15 +40,14 @@ _MAX_EVENTS = 20000
 
 
 @dataclasses.dataclass
-class FrictionResponse:
-    """A response with Coulomb friction.
+class FrictionResponse(Response):
+    """A response with Coulomb friction: a :class:`vibelib.response.Response` and more.
 
     Attributes
     ----------
-    t : ndarray, shape (nt,)
-        Times (s).
-    x, v : ndarray, shape (n, nt)
-        Displacements (m) and velocities (m/s); ``x[0]`` is mass 1.
+    t, x, v, method, system
+        As for :class:`~vibelib.response.Response` (``method`` is ``"friction"``): times (s),
+        displacements (m) and velocities (m/s) with ``x[0]`` mass 1.
     stick : list of list of (float, float)
         For each mass, the time intervals (s) during which static friction holds it at rest.
         The last interval of a mass that stops for good ends at ``t[-1]``.
@@ -62,22 +62,13 @@ class FrictionResponse:
         Kinetic and static friction coefficients of each mass (dimensionless).
     g : float
         Gravity (m/s^2).
-    system : System
     """
-    t: np.ndarray
-    x: np.ndarray
-    v: np.ndarray
-    stick: list
-    events: list
-    stops: list
-    mu: np.ndarray
-    mu_static: np.ndarray
-    g: float
-    system: System
-
-    def of(self, mass):
-        """Displacement history of ``mass`` (1-based)."""
-        return self.x[_mass_index(mass, self.system.n)]
+    stick: list = dataclasses.field(default_factory=list)
+    events: list = dataclasses.field(default_factory=list)
+    stops: list = dataclasses.field(default_factory=list)
+    mu: np.ndarray = None
+    mu_static: np.ndarray = None
+    g: float = G
 
     @property
     def slip(self):
@@ -351,7 +342,8 @@ def _simulate(system, m, mu, mu_s, g, t, x0, v0, loads, rtol, atol):
     for i in range(n):
         if not np.isnan(stick_since[i]):
             stick[i].append((float(stick_since[i]), float(t[-1])))
-    return FrictionResponse(t, out[:n], out[n:], stick, events, stops, mu, mu_s, g, system)
+    return FrictionResponse(t=t, x=out[:n], v=out[n:], method="friction", system=system,
+                            stick=stick, events=events, stops=stops, mu=mu, mu_static=mu_s, g=g)
 
 
 # --------------------------------------------------------------------------------------------
@@ -528,14 +520,12 @@ def plot_friction_decay(m, k, mu, x0, t, mu_static=None, g=G, ax=None):
 
     Returns
     -------
-    fig, ax
+    Figure
+        Made under ``plt.ioff()``; show it with :func:`vibelib.plotting.show`.
     """
     from . import plotting
     t = _checks.time_vector(t)
-    if ax is None:
-        fig, ax = plotting.new_figure(figsize=(8, 4))
-    else:
-        fig = ax.figure
+    fig, ax = _new(ax, figsize=(8, 4))
     artists = _decay_artists(ax)
     _decay_update(artists, m, k, mu, x0, t, mu_static, g)
     ax.set_xlim(t[0], t[-1])
@@ -543,8 +533,47 @@ def plot_friction_decay(m, k, mu, x0, t, mu_static=None, g=G, ax=None):
         ax.set_ylim(-1.1 * abs(x0), 1.1 * abs(x0))
     ax.set_xlabel(plotting.TIME_LABEL)
     ax.set_ylabel(plotting.DISPLACEMENT_LABEL)
-    plotting._legend_outside(ax)
-    return fig, ax
+    plotting.legend_outside(ax)
+    return fig
+
+
+def _new(ax, **kw):
+    """A new figure made under plt.ioff() (shown only by plotting.show), or ax's."""
+    from . import plotting
+    if ax is not None:
+        return ax.figure, ax
+    import matplotlib.pyplot as plt
+    with plt.ioff():
+        return plotting.new_figure(**kw)
+
+
+def plot_chain_response(r, ax=None, figsize=(9, 4)):
+    """Displacements of all masses of a :class:`FrictionResponse`, with where each stops for good.
+
+    One line per mass (the suite's styles), and a marker at each mass's rest time and position
+    (:meth:`FrictionResponse.rest_time`).
+
+    Returns
+    -------
+    Figure
+        Made under ``plt.ioff()``; show it with :func:`vibelib.plotting.show`.
+    """
+    from . import plotting
+    if not isinstance(r, FrictionResponse):
+        raise ValueError("r must be a FrictionResponse (from friction_response)")
+    fig, ax = _new(ax, figsize=figsize)
+    lines = plotting.plot_time_response(ax, r.t, r.x)
+    label = "stops for good"
+    for i, line in enumerate(lines):
+        t_rest = r.rest_time(i + 1)
+        if t_rest is not None:
+            ax.plot([t_rest], [r.x[i, -1]], linestyle="none", marker="*",
+                    ms=13, color=line.get_color(), mec="black", mew=0.8, label=label,
+                    gid=f"rest{i + 1}")
+            label = None
+    ax.set_xlim(r.t[0], r.t[-1])
+    plotting.legend_outside(ax)
+    return fig
 
 
 def _decay_artists(ax):

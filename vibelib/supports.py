@@ -2,26 +2,38 @@
 
 The report's section 7.3 says a rigid wall makes energy "bounce back" into the chain and that a
 wall which is not rigid needs "a proportional constant for how much of the energy was lost" at
-each hit. This module makes that concrete: each wall becomes a spring ``k_wall`` and a dashpot
-``c_wall`` to the ground, optionally carrying a wall mass ``m_wall``.
+each hit. This module makes that concrete. Each wall is a point between the chain's end spring
+and the ground, held there by a spring ``k_wall`` and a dashpot ``c_wall`` in parallel, and
+carrying a wall mass ``m_wall``:
 
-* Without wall masses the wall has no inertia. Its spring is in series with the chain's end
-  spring, ``k_end k_wall / (k_end + k_wall)``, which is ``k_end`` for a rigid wall
-  (``k_wall = inf``) and 0 for a wall that gives no support (a free end); its dashpot is taken
-  to act on the end mass (so that the model stays second order). The result is again a
-  :func:`vibelib.chain`.
-* With wall masses each wall is a mass on ``k_wall`` and ``c_wall`` to the ground, joined to the
-  end mass by the chain's end spring (and end damper): one extra degree of freedom per wall,
-  numbered after the chain's masses so that mass 1 is still mass 1.
+    end mass --- end spring k_end --- wall (m_wall) ---+--- k_wall ---+--- ground
+                                                       +--- c_wall ---+
+
+* With a wall mass (:func:`compliant_walls` with ``m_wall``) each wall is one more degree of
+  freedom, numbered after the chain's masses so that mass 1 is still mass 1. The wall dashpot
+  dissipates ``c_wall v_wall^2``: it sits *behind* the end spring and only moves as much as the
+  wall does.
+* Without a wall mass and without a wall dashpot the wall point has no inertia and no damping, so
+  it is always where its two springs balance: the wall spring is in series with the end spring,
+  ``k_end k_wall / (k_end + k_wall)`` (``k_end`` for a rigid wall, ``k_wall = inf``; 0 for a wall
+  that gives no support, a free end), and the result is again a :func:`vibelib.chain`.
+* A massless wall *with* a dashpot is a first-order element (``c_w y' + (k_w + k_end) y =
+  k_end x_end``), which a second-order model ``M x'' + C x' + K x`` cannot hold:
+  :func:`compliant_walls` asks for a wall mass then. A light one (``m_wall = 0.01`` kg on the
+  report's chain) behaves as massless; the tests compare it with that first-order model.
+  At frequencies well below ``(k_end + k_wall) / c_wall`` the wall follows
+  ``y = k_end x_end / (k_end + k_wall)``, so the end mass feels only the small dashpot
+  :func:`effective_end_damping` ``c_wall (k_end / (k_end + k_wall))^2``.
 
 A dashpot at a wall is damping at one place only, so it is not proportional (``C`` is not
 ``alpha M + beta K``): the modes become complex (:attr:`vibelib.ModalAnalysis.complex_shapes`).
 :func:`proportional_approximation` keeps only the diagonal of ``S^T C S`` for comparison.
 
-For a uniform chain (masses m, springs k) a dashpot ``c = sqrt(k m)`` on the end mass, with no
-end spring, is what the rest of an infinitely long chain would do to long waves: it absorbs them
-without reflection (:func:`matched_dashpot`); the long-wave reflection coefficient of a dashpot c
-is ``(sqrt(k m) - c) / (sqrt(k m) + c)``.
+A different end, :func:`end_dashpot`, *replaces* the end spring by a dashpot from the end mass to
+the ground. For a uniform chain (masses m, springs k) the dashpot ``c = sqrt(k m)`` there is what
+the rest of an infinitely long chain would do to long waves: it absorbs them without reflection
+(:func:`matched_dashpot`); the long-wave reflection coefficient of a dashpot c is
+``(sqrt(k m) - c) / (sqrt(k m) + c)``.
 """
 
 import numpy as np
@@ -32,11 +44,12 @@ from .response import response
 from .systems import Chain, System
 from .systems import chain as _make_chain
 
-__all__ = ["CompliantSystem", "compliant_walls", "matched_dashpot", "reflection_coefficient",
+__all__ = ["CompliantSystem", "compliant_walls", "relaxed_walls", "effective_end_damping",
+           "end_dashpot", "matched_dashpot", "reflection_coefficient",
            "wall_frequencies", "mechanical_energy", "damping_power", "wall_power",
            "energy_decay_time", "dashpot_decay_times", "proportional_approximation",
-           "plot_wall_frequencies", "plot_wall_energy", "plot_decay_times",
-           "plot_proportional_comparison"]
+           "proportional_responses", "plot_wall_frequencies", "plot_wall_energy",
+           "plot_decay_times", "plot_proportional_comparison"]
 
 _SIDES = ("left", "right")
 
@@ -102,7 +115,11 @@ def _series(k_end, k_wall):
 
 
 def compliant_walls(chain, k_wall, c_wall=0.0, m_wall=None):
-    """Replace the rigid walls of a chain by springs and dashpots (section 7.3).
+    """Replace the rigid walls of a chain by walls on springs and dashpots (section 7.3).
+
+    Each wall is a point between the chain's end spring (and end damper) and the ground, held
+    by ``k_wall`` and ``c_wall`` in parallel, and carrying ``m_wall``. The equation of a wall
+    with mass is ``m_w y'' + c_w y' + k_w y = k_end (x_end - y) + c_end (x_end' - y')``.
 
     Parameters
     ----------
@@ -111,19 +128,22 @@ def compliant_walls(chain, k_wall, c_wall=0.0, m_wall=None):
         has no wall, and the values given for it are not used).
     k_wall : float or (float, float)
         Wall stiffness (N/m), >= 0, one for both walls or ``(left, right)``. ``inf`` is a rigid
-        wall (only for a massless wall); 0 a wall that gives no support.
+        wall (only for a massless wall without dashpot); 0 a wall that gives no support.
     c_wall : float or (float, float)
-        Wall dashpot (N s/m), >= 0.
+        Wall dashpot (N s/m), >= 0, between the wall and the ground. A wall with a dashpot
+        needs a wall mass (a massless wall with a dashpot is first order; a light wall mass,
+        small against the chain's, stands in for it).
     m_wall : float or (float, float), optional
         Wall mass (kg), > 0; None (the default, or for one side) for a massless wall.
 
     Returns
     -------
     Chain or CompliantSystem
-        Without wall masses, a chain with the same masses, the end springs in series with the
-        walls and the wall dashpots on the end masses. With wall masses, a system with one extra
-        degree of freedom per wall mass, numbered after the chain's masses. Either way it has
-        ``wall_dashpots`` (list of ``(side, index, c)``), for :func:`wall_power`.
+        Without wall masses, a chain with the same masses and the end springs in series with
+        the walls (the exact model of a massless, undamped wall). With wall masses, a system
+        with one extra degree of freedom per wall mass, numbered after the chain's masses.
+        Either way it has ``wall_dashpots`` (list of ``(side, index, c)``, the degree of freedom
+        each wall dashpot moves with), for :func:`wall_power`.
 
     Examples
     --------
@@ -150,9 +170,16 @@ def compliant_walls(chain, k_wall, c_wall=0.0, m_wall=None):
     cw = _by_side("c_wall", c_wall)
     mw = _by_side("m_wall", m_wall, allow_none=True, positive=True)
     for side in fixed:
-        if mw[side] is not None and np.isinf(kw[side]):
-            raise ValueError(f"k_wall must be finite for a wall with a mass (the {side} wall "
-                             "has m_wall); a rigid wall with a mass never moves: use m_wall=None")
+        if np.isinf(kw[side]) and (mw[side] is not None or cw[side] > 0):
+            raise ValueError(f"k_wall must be finite for a wall with a mass or a dashpot (the "
+                             f"{side} wall): a rigid wall never moves, so neither does its mass "
+                             "or dashpot; use m_wall=None and c_wall=0 there")
+        if mw[side] is None and cw[side] > 0:
+            raise ValueError(f"m_wall must be given for a wall with a dashpot (the {side} wall "
+                             "has c_wall > 0): the dashpot sits between the wall and the "
+                             "ground, and a massless wall with a dashpot is a first-order "
+                             "element; give a wall mass (a light one, e.g. 0.01 kg, behaves "
+                             "as massless)")
     n = chain.n
     springs = np.array(chain.springs, dtype=float)
     dampers = (np.zeros(springs.size) if chain.dampers is None
@@ -164,12 +191,13 @@ def compliant_walls(chain, k_wall, c_wall=0.0, m_wall=None):
         for side in fixed:
             j = end_elem[side]
             springs[j] = _series(springs[j], kw[side])
-            dampers[j] += cw[side]
-        out = _make_chain(chain.masses, springs,
-                    None if chain.dampers is None and not np.any(dampers) else dampers,
-                    chain.left, chain.right)
+            if not np.isinf(kw[side]) and dampers[j] != 0:
+                raise ValueError(f"m_wall must be given when the chain has an end damper on a "
+                                 f"compliant wall (the {side} end): the damper then moves with "
+                                 "the wall")
+        out = _make_chain(chain.masses, springs, chain.dampers, chain.left, chain.right)
         out.wall_dofs = {}
-        out.wall_dashpots = [(side, end_mass[side], cw[side]) for side in fixed]
+        out.wall_dashpots = []
     else:
         walls = [side for side in fixed if mw[side] is not None]
         N = n + len(walls)
@@ -182,10 +210,11 @@ def compliant_walls(chain, k_wall, c_wall=0.0, m_wall=None):
         dofs, dashpots = {}, []
         for side in fixed:
             e, j = end_mass[side], end_elem[side]
-            if mw[side] is None:                  # massless wall on this side
+            if mw[side] is None:                  # massless, undamped wall on this side
+                if not np.isinf(kw[side]) and dampers[j] != 0:
+                    raise ValueError(f"m_wall must be given when the chain has an end damper "
+                                     f"on a compliant wall (the {side} end)")
                 K[e, e] += _series(springs[j], kw[side]) - springs[j]
-                C[e, e] += cw[side]
-                dashpots.append((side, e, cw[side]))
                 continue
             w = n + walls.index(side)
             dofs[side] = w
@@ -201,6 +230,105 @@ def compliant_walls(chain, k_wall, c_wall=0.0, m_wall=None):
         out.wall_dofs = dofs
         out.wall_dashpots = dashpots
     out.k_wall, out.c_wall, out.m_wall = kw, cw, mw
+    return out
+
+
+def relaxed_walls(system, x_chain):
+    """Initial displacements with each wall mass where its springs balance (m).
+
+    For a release from rest with the chain at ``x_chain``, each wall starts at
+    ``y = k_end x_end / (k_end + k_wall)``, where the end spring and the wall spring pull
+    equally (so no wall is set ringing by the release itself). Section 7.3.
+
+    Parameters
+    ----------
+    system : Chain or CompliantSystem
+        From :func:`compliant_walls`.
+    x_chain : array_like
+        Displacements of the chain's masses (m), one per chain mass.
+
+    Returns
+    -------
+    ndarray, shape (system.n,)
+
+    >>> import vibelib as vl
+    >>> w = compliant_walls(vl.report_system(), (1800.0, 1600.0), 20.0, m_wall=1.0)
+    >>> relaxed_walls(w, [0.01, 0, 0, 0, 0, 0.02])[6:].round(6)
+    array([0.001, 0.004])
+    """
+    if not hasattr(system, "wall_dofs"):
+        raise ValueError("system must come from compliant_walls(...)")
+    n_chain = getattr(system, "n_chain", system.n)
+    x = _checks.finite_array("x_chain", x_chain, ndim=1)
+    if x.size != n_chain:
+        raise ValueError(f"x_chain must have one entry per chain mass ({n_chain}), got {x.size}")
+    out = np.zeros(system.n)
+    out[:n_chain] = x
+    for side, w in system.wall_dofs.items():
+        k_ww = system.K[w, w]
+        if k_ww > 0:
+            out[w] = -(system.K[w, :n_chain] @ x) / k_ww
+    return out
+
+
+def effective_end_damping(k_end, k_wall, c_wall):
+    """The dashpot (N s/m) the end mass feels from a wall dashpot behind its end spring.
+
+    At frequencies well below ``(k_end + k_wall) / c_wall`` the (light) wall follows the end
+    mass, ``y = k_end x_end / (k_end + k_wall)``, so the wall dashpot dissipates
+    ``c_wall y'^2 = c_eff x_end'^2`` with ``c_eff = c_wall (k_end / (k_end + k_wall))^2``
+    (section 7.3): a stiff wall spring keeps the dashpot from moving.
+
+    >>> round(effective_end_damping(400.0, 2000.0, 20.0), 4)
+    0.5556
+    """
+    k_end = _checks.real_number("k_end", k_end, minimum=0.0, strict=True)
+    k_wall = _checks.real_number("k_wall", k_wall, minimum=0.0)
+    c_wall = _checks.real_number("c_wall", c_wall, minimum=0.0)
+    return c_wall * (k_end / (k_end + k_wall)) ** 2
+
+
+def end_dashpot(chain, c, side="right"):
+    """The chain with its end spring on ``side`` replaced by a dashpot c to the ground.
+
+    The end mass then hangs on the dashpot alone (no end spring, no wall); the other end is left
+    as it is. This is the end that :func:`matched_dashpot` matches (section 7.3).
+
+    Parameters
+    ----------
+    chain : Chain
+        With a fixed end on ``side`` (its end spring is taken away; an end damper there is
+        replaced by c).
+    c : float
+        Dashpot (N s/m), >= 0.
+    side : {"left", "right"}
+
+    Returns
+    -------
+    Chain
+        With ``wall_dashpots = [(side, end mass index, c)]`` for :func:`wall_power`.
+
+    >>> import numpy as np, vibelib as vl
+    >>> u = end_dashpot(vl.chain(np.ones(3), np.full(4, 100.0)), 10.0)
+    >>> u.K[2, 2], u.C[2, 2]
+    (np.float64(100.0), np.float64(10.0))
+    """
+    if not isinstance(chain, Chain):
+        raise ValueError("chain must be a chain built by vibelib.chain(...), got "
+                         f"{type(chain).__name__}")
+    _checks.choice("side", side, _SIDES)
+    if getattr(chain, side) != "fixed":
+        raise ValueError(f"chain must have a fixed {side} end (an end spring to replace)")
+    c = _checks.real_number("c", c, minimum=0.0)
+    springs = np.array(chain.springs, dtype=float)
+    dampers = (np.zeros(springs.size) if chain.dampers is None
+               else np.array(chain.dampers, dtype=float))
+    j = 0 if side == "left" else springs.size - 1
+    springs[j] = 0.0
+    dampers[j] = c
+    out = _make_chain(chain.masses, springs, dampers, chain.left, chain.right)
+    out.wall_dofs = {}
+    out.wall_dashpots = [(side, 0 if side == "left" else chain.n - 1, c)]
     return out
 
 
@@ -286,12 +414,13 @@ def damping_power(system, r):
 def wall_power(system, r):
     """Power (W) dissipated in each wall dashpot, ``c_wall v^2``, as a dict side -> (nt,) array.
 
-    ``system`` must come from :func:`compliant_walls`; v is the velocity of the wall mass, or of
-    the end mass for a massless wall.
+    ``system`` must come from :func:`compliant_walls` (v is the velocity of the wall mass) or
+    :func:`end_dashpot` (v is the velocity of the end mass). Walls without a dashpot are left
+    out.
     """
     if not hasattr(system, "wall_dashpots"):
-        raise ValueError("system must come from compliant_walls(...) (it knows where the wall "
-                         "dashpots are)")
+        raise ValueError("system must come from compliant_walls(...) or end_dashpot(...) (it "
+                         "knows where the wall dashpots are)")
     _, v = _check_response(system, r)
     return {side: c * v[i] ** 2 for side, i, c in system.wall_dashpots}
 
@@ -333,26 +462,21 @@ def energy_decay_time(system, x0, v0=None, fraction=0.01, t_max=100.0, nt=4001):
     return float(t[i - 1] + (t[i] - t[i - 1]) * (la - lf) / (la - lb))
 
 
-def dashpot_decay_times(chain, c_values, x0, side="right", k_wall=0.0, fraction=0.01,
-                        t_max=100.0, nt=4001):
-    """Energy decay time (s) of a chain's free vibration for each wall dashpot in ``c_values``.
+def dashpot_decay_times(chain, c_values, x0, side="right", fraction=0.01, t_max=100.0,
+                        nt=4001):
+    """Energy decay time (s) of a chain's free vibration for each end dashpot in ``c_values``.
 
-    The wall on ``side`` gets stiffness ``k_wall`` (default 0: the end spring is taken away, so
-    the end mass hangs on the dashpot alone) and dashpot c; the other wall stays rigid and
-    undamped. See :func:`energy_decay_time` and :func:`matched_dashpot`.
+    The end spring on ``side`` is replaced by a dashpot c (:func:`end_dashpot`: the end mass
+    hangs on the dashpot alone); the other end stays as it is. See :func:`energy_decay_time`
+    and :func:`matched_dashpot`.
     """
     _checks.choice("side", side, _SIDES)
     c_values = _checks.finite_array("c_values", c_values, ndim=1)
     if np.any(c_values < 0):
         raise ValueError("c_values must be non-negative (N s/m)")
-    other = "left" if side == "right" else "right"
-    out = []
-    for c in c_values:
-        kw = {side: float(k_wall), other: np.inf}
-        cw = {side: float(c), other: 0.0}
-        s = compliant_walls(chain, (kw["left"], kw["right"]), (cw["left"], cw["right"]))
-        out.append(energy_decay_time(s, x0, fraction=fraction, t_max=t_max, nt=nt))
-    return np.array(out)
+    return np.array([energy_decay_time(end_dashpot(chain, float(c), side), x0,
+                                       fraction=fraction, t_max=t_max, nt=nt)
+                     for c in c_values])
 
 
 # --------------------------------------------------------------------------------------------
@@ -384,15 +508,28 @@ def proportional_approximation(system):
 # Figures
 # --------------------------------------------------------------------------------------------
 
+def _new(ax, **kw):
+    """A new figure (made under plt.ioff(), so it is shown only by plotting.show) or ax's."""
+    from . import plotting
+    if ax is not None:
+        return ax.figure, ax
+    import matplotlib.pyplot as plt
+    with plt.ioff():
+        return plotting.new_figure(**kw)
+
+
 def plot_wall_frequencies(chain, k_walls, ax=None):
     """Natural frequencies against wall stiffness (log axis), with both limits marked.
 
-    Fixed-wall frequencies (``k_wall -> inf``, the report's Table 2) are marked at the right edge,
-    free-end ones (``k_wall = 0``, with the rigid-body mode at 0 rad/s) at the left edge.
+    Massless, undamped walls (springs in series with the end springs). Fixed-wall frequencies
+    (``k_wall -> inf``, the report's Table 2) are marked at the right edge, free-end ones
+    (``k_wall = 0``, with the rigid-body mode at 0 rad/s) at the left edge, where they are drawn
+    although the axis there is at the smallest ``k_walls``.
 
     Returns
     -------
-    fig, ax
+    Figure
+        Made under ``plt.ioff()``; show it with :func:`vibelib.plotting.show`.
     """
     from . import plotting
     k_walls = _checks.finite_array("k_walls", k_walls, ndim=1)
@@ -403,23 +540,22 @@ def plot_wall_frequencies(chain, k_walls, ax=None):
     W = wall_frequencies(chain, k_walls)
     w_free = wall_frequencies(chain, [0.0])[0]
     w_fixed = modal_analysis(System(chain.M, chain.K)).omega_n
-    if ax is None:
-        fig, ax = plotting.new_figure(figsize=(8, 4.5))
-    else:
-        fig = ax.figure
+    fig, ax = _new(ax, figsize=(8, 4.5))
     for i in range(W.shape[1]):
         st = plotting.style(i)
         ax.semilogx(k_walls, W[:, i], color=st["color"], linestyle=st["linestyle"],
                     label=f"mode {i + 1}")
     ax.plot(np.full(w_free.size, k_walls[0]), w_free, linestyle="none", marker="o",
-            color="black", mfc="white", ms=7, label="free ends (k_wall = 0)", clip_on=False)
+            color="black", mfc="white", ms=7, label="k_w = 0, free ends\n(drawn at the left edge)",
+            clip_on=False)
     ax.plot(np.full(w_fixed.size, k_walls[-1]), w_fixed, linestyle="none", marker="s",
-            color="black", ms=6, label="rigid walls", clip_on=False)
+            color="black", ms=6, label="k_w = inf, rigid walls\n(drawn at the right edge)",
+            clip_on=False)
     ax.set_xlim(k_walls[0], k_walls[-1])
-    ax.set_xlabel("wall stiffness k_wall (N/m)")
+    ax.set_xlabel("wall stiffness k_w (N/m)")
     ax.set_ylabel("natural frequency $\\omega_n$ (rad/s)")
-    plotting._legend_outside(ax)
-    return fig, ax
+    plotting.legend_outside(ax)
+    return fig
 
 
 def plot_wall_energy(system, r, axes=None):
@@ -427,44 +563,44 @@ def plot_wall_energy(system, r, axes=None):
 
     Returns
     -------
-    fig, axes
+    Figure
+        Made under ``plt.ioff()``; show it with :func:`vibelib.plotting.show`.
     """
     from . import plotting
     E = mechanical_energy(system, r)
     P = wall_power(system, r)
     if axes is None:
-        fig, axes = plotting.new_figure(2, 1, figsize=(8, 5.5), sharex=True)
+        fig, axes = _new(None, nrows=2, ncols=1, figsize=(8, 5.5), sharex=True)
     else:
         fig = axes[0].figure
     st = plotting.style(0)
-    axes[0].plot(r.t, E, color=st["color"], linestyle=st["linestyle"], label="energy E(t)")
-    axes[0].set_ylabel("energy (J)")
+    axes[0].plot(r.t, 1e3 * E, color=st["color"], linestyle=st["linestyle"],
+                 label="energy E(t)")
+    axes[0].set_ylabel("energy (mJ)")
     for i, (side, p) in enumerate(P.items()):
         st = plotting.style(i + 1)
-        axes[1].plot(r.t, p, color=st["color"], linestyle=st["linestyle"],
+        axes[1].plot(r.t, 1e3 * p, color=st["color"], linestyle=st["linestyle"],
                      label=f"{side} wall dashpot")
-    axes[1].set_ylabel("power dissipated (W)")
+    axes[1].set_ylabel("power dissipated (mW)")
     axes[1].set_xlabel(plotting.TIME_LABEL)
     axes[1].set_xlim(r.t[0], r.t[-1])
     for ax in axes:
-        plotting._legend_outside(ax)
-    return fig, axes
+        plotting.legend_outside(ax)
+    return fig
 
 
 def plot_decay_times(c_values, times, matched=None, ax=None):
-    """Energy decay time against wall dashpot (log axis), the matched value marked.
+    """Energy decay time against end dashpot (log axis), the matched value marked.
 
     Returns
     -------
-    fig, ax
+    Figure
+        Made under ``plt.ioff()``; show it with :func:`vibelib.plotting.show`.
     """
     from . import plotting
     c_values = _checks.finite_array("c_values", c_values, ndim=1)
     times = np.asarray(times, dtype=float)
-    if ax is None:
-        fig, ax = plotting.new_figure(figsize=(8, 4))
-    else:
-        fig = ax.figure
+    fig, ax = _new(ax, figsize=(8, 4))
     st = plotting.style(0)
     ax.semilogx(c_values, times, color=st["color"], linestyle=st["linestyle"],
                 marker=st["marker"], ms=4, label="time to lose 99 % of the energy")
@@ -472,30 +608,60 @@ def plot_decay_times(c_values, times, matched=None, ax=None):
         st = plotting.style(1)
         ax.axvline(matched, color=st["color"], linestyle=st["linestyle"],
                    label=f"matched c = sqrt(k m) = {matched:g} N s/m")
-    ax.set_xlabel("wall dashpot c_wall (N s/m)")
+    ax.set_xlabel("end dashpot c_w (N s/m)")
     ax.set_ylabel("decay time (s)")
-    plotting._legend_outside(ax)
-    return fig, ax
+    plotting.legend_outside(ax)
+    return fig
 
 
-def plot_proportional_comparison(system, force, t, mass=1, show=1, ax=None):
-    """Response of mass ``show`` with the full damping and with its proportional approximation.
+def proportional_responses(system, force, t, mass=1):
+    """Responses with the full damping and with :func:`proportional_approximation`.
 
-    ``force`` acts on ``mass`` (both 1-based). Returns fig, ax and the two responses
-    ``(exact, approximate)`` of :func:`vibelib.response`.
+    ``force`` acts on ``mass`` (1-based), as for :func:`vibelib.response`. Returns
+    ``(exact, approximate)``.
     """
-    from . import plotting
-    if isinstance(show, bool) or not isinstance(show, (int, np.integer)) or \
-            not 1 <= show <= getattr(system, "n", 0):
-        raise ValueError(f"show must be the number (1-based) of the mass to plot, got {show!r}")
     exact = response(system, force, t, mass=mass)
     approx = response(proportional_approximation(system), force, t, mass=mass)
-    if ax is None:
-        fig, ax = plotting.new_figure(figsize=(8, 4))
-    else:
-        fig = ax.figure
-    X = np.vstack([exact.of(show), approx.of(show)])
-    plotting.plot_time_response(ax, exact.t, X,
-                                labels=[f"x{show}, discrete dampers (complex modes)",
-                                        f"x{show}, diagonal of S^T C S only"])
-    return fig, ax, (exact, approx)
+    return exact, approx
+
+
+def plot_proportional_comparison(exact, approx, show=1):
+    """Mass ``show`` with the full damping and its proportional approximation, and the difference.
+
+    ``exact`` and ``approx`` are the two responses of :func:`proportional_responses`. The top
+    panel draws both displacements (mm), the bottom one their difference (mm) on its own scale,
+    so that the coupling the approximation drops can be seen.
+
+    Returns
+    -------
+    Figure
+        Made under ``plt.ioff()``; show it with :func:`vibelib.plotting.show`.
+    """
+    from . import plotting
+    for name, r in (("exact", exact), ("approx", approx)):
+        if not hasattr(r, "x") or not hasattr(r, "t") or np.ndim(r.x) != 2:
+            raise ValueError(f"{name} must be a response (from proportional_responses)")
+    if np.shape(exact.x) != np.shape(approx.x):
+        raise ValueError("exact and approx must be responses of the same system on the same t")
+    n = np.shape(exact.x)[0]
+    if isinstance(show, bool) or not isinstance(show, (int, np.integer)) or not 1 <= show <= n:
+        raise ValueError(f"show must be the number (1-based) of the mass to plot, got {show!r}")
+    fig, axes = _new(None, nrows=2, ncols=1, figsize=(8, 5.5), sharex=True,
+                     height_ratios=[2, 1])
+    xe, xa = exact.x[show - 1], approx.x[show - 1]
+    for i, (x, label) in enumerate(((xe, f"x{show}, discrete dampers (complex modes)"),
+                                    (xa, f"x{show}, diagonal of S^T C S only"))):
+        st = plotting.style(i)
+        axes[0].plot(exact.t, 1e3 * x, color=st["color"], linestyle=st["linestyle"],
+                     label=label)
+    axes[0].set_ylabel("displacement (mm)")
+    st = plotting.style(2)
+    axes[1].plot(exact.t, 1e3 * (xe - xa), color=st["color"], linestyle="-", lw=1.5,
+                 label="difference\n(exact - approximation)")
+    axes[1].axhline(0.0, color="0.6", lw=0.8)
+    axes[1].set_ylabel("difference (mm)")
+    axes[1].set_xlabel(plotting.TIME_LABEL)
+    axes[1].set_xlim(exact.t[0], exact.t[-1])
+    for ax in axes:
+        plotting.legend_outside(ax)
+    return fig

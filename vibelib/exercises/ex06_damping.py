@@ -3,10 +3,13 @@
 Each check returns a :class:`~vibelib.exercises.Feedback` (right or wrong, and why) without
 showing the expected answer.
 
-1. :func:`check_1`: alpha and beta that give modes 1 and 3 of the report's chain the same
-   damping ratio zeta = 0.05.
+1. :func:`check_1`: alpha and beta that give modes 2 and 4 of the report's chain the same
+   damping ratio zeta = 0.04.
 2. :func:`check_2`: where a 10 kg mass on a 400 N/m spring, with mu = mu_s = 0.1, released from
-   rest at x0 = 0.3 m, comes to rest (m).
+   rest at x0 = 0.35 m, comes to rest (m).
+
+The data are chosen so that the widgets of notebook 06 do not show the answers (the Coulomb
+widget's release point stops at 0.3 m; its default Rayleigh targets are 0.05).
 3. :func:`check_3`: seven dampers c1..c7 for the report's chain (Figure 1) that make its damping
    proportional.
 """
@@ -21,10 +24,10 @@ from ._feedback import as_number, close_to, right, wrong
 __all__ = ["check_1", "check_2", "check_3", "EX1_ZETA", "EX1_MODES", "EX2"]
 
 #: Exercise 1: the target damping ratio and the two modes (1-based).
-EX1_ZETA = 0.05
-EX1_MODES = (1, 3)
+EX1_ZETA = 0.04
+EX1_MODES = (2, 4)
 #: Exercise 2: mass (kg), stiffness (N/m), mu = mu_s, release point (m), g (m/s^2).
-EX2 = dict(m=10.0, k=400.0, mu=0.1, x0=0.3, g=9.81)
+EX2 = dict(m=10.0, k=400.0, mu=0.1, x0=0.35, g=9.81)
 
 
 def check_1(answer):
@@ -37,7 +40,8 @@ def check_1(answer):
     alpha, beta = as_number(answer[0]), as_number(answer[1])
     if alpha is None or beta is None:
         return wrong("alpha and beta must both be finite numbers")
-    omega = modal_analysis(report_system()).omega_n[[i - 1 for i in EX1_MODES]]
+    omega_all = modal_analysis(report_system()).omega_n
+    omega = omega_all[[i - 1 for i in EX1_MODES]]
     w1, w2 = omega
     # Equal zeta at two modes: alpha = 2 zeta w1 w2 / (w1 + w2), beta = 2 zeta / (w1 + w2).
     a_ok = 2 * EX1_ZETA * w1 * w2 / (w1 + w2)
@@ -45,12 +49,26 @@ def check_1(answer):
     fa = close_to(alpha, a_ok, rtol=5e-3, what="alpha")
     fb = close_to(beta, b_ok, rtol=5e-3, what="beta")
     if fa and fb:
-        return right("both modes get zeta = 0.05; the modes between them get less, the mode "
-                     "above more")
+        return right(f"both modes get zeta = {EX1_ZETA:g}; the mode between them gets less, "
+                     "the modes outside more")
     if close_to(alpha, b_ok, rtol=5e-3) and close_to(beta, a_ok, rtol=5e-3):
         return wrong("the two numbers are swapped: the answer is (alpha, beta), alpha being "
                      "the coefficient of M")
+    # Equal damping ratios at another pair of modes: the fit for the wrong modes (for example
+    # the notebook's own fit for modes 1 and 6).
+    zeta_all = alpha / (2 * omega_all) + beta * omega_all / 2
+    n = omega_all.size
+    for i in range(n):
+        for j in range(i + 1, n):
+            if (i + 1, j + 1) != tuple(EX1_MODES) and zeta_all[i] > 0 and \
+                    np.isclose(zeta_all[i], zeta_all[j], rtol=5e-3):
+                return wrong(f"that is the fit for modes {i + 1} and {j + 1} (they get equal "
+                             f"damping ratios); the exercise asks for modes {EX1_MODES[0]} and "
+                             f"{EX1_MODES[1]}")
     zeta = alpha / (2 * omega) + beta * omega / 2
+    if zeta[0] > 0 and np.isclose(zeta[0], zeta[1], rtol=5e-3):
+        return wrong(f"modes {EX1_MODES[0]} and {EX1_MODES[1]} get equal damping ratios, but "
+                     f"not the one asked for: check the target zeta")
     hit = np.isclose(zeta, EX1_ZETA, rtol=5e-3)
     if hit.any() and not hit.all():
         k = EX1_MODES[int(np.flatnonzero(hit)[0])]
@@ -102,5 +120,6 @@ def check_3(dampers):
     if is_proportional(chain(s.masses, s.springs, dampers=c)):
         return right("C M^-1 K = K M^-1 C: the undamped modes diagonalise C, the modes stay "
                      "real and the modal equations decouple")
-    return wrong("C M^-1 K differs from K M^-1 C, so these dampers couple the modes: look at "
-                 "the ratio c_i / k_i along the chain")
+    return wrong("C M^-1 K differs from K M^-1 C, so these dampers couple the modes. Which "
+                 "matrices may C be built from (section 7.1), and which of them can dampers "
+                 "placed beside the springs make?")

@@ -19,7 +19,7 @@ import numpy as np
 from .. import friction
 from ..damping import fit_rayleigh, rayleigh_zeta
 from ..modal import modal_analysis
-from ..plotting import _legend_outside, style
+from ..plotting import legend_outside, style
 from ..systems import System, report_system
 from .base import LiveFigure, int_slider, slider
 
@@ -67,7 +67,7 @@ class RayleighTargets(LiveFigure):
         ax.set_xlabel("natural frequency $\\omega$ (rad/s)")
         ax.set_ylabel("damping ratio $\\zeta$ (-)")
         self.title = ax.set_title(" ")
-        _legend_outside(ax)
+        legend_outside(ax)
 
     def redraw(self, mode_a, zeta_a, mode_b, zeta_b):
         if mode_a == mode_b:
@@ -140,7 +140,7 @@ class CoulombDecay(LiveFigure):
         ax.set_xlabel("time t (s)")
         ax.set_ylabel("displacement x (m)")
         self.title = ax.set_title(" ", fontsize="medium")
-        _legend_outside(ax)
+        legend_outside(ax)
 
     def redraw(self, mu, mu_s, x0):
         if mu_s < mu:

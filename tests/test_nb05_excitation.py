@@ -472,7 +472,7 @@ def test_exercise_1():
 def test_exercise_2():
     for answer in ("m/N", "m N^-1", "m·N⁻¹", "metres per newton", "s^2/kg", "kg^-1 s^2",
                    "1/(N/m)", "s²·kg⁻¹", "(N/m)^-1", "m*N**-1", "m / (kg m / s^2)", "kg^(-1).s^2",
-                   "s2/kg", "mN-1", "meters/newton", "N^-1 m"):
+                   "s2/kg", "m N-1", "meters/newton", "N^-1 m"):
         assert ex.check_2(answer), answer
     for answer, word in (("N/m", "stiffness"), ("kg s^-2", "stiffness"), ("N m^-1", "stiffness"),
                          ("m", "per unit of force"), ("m/s/N", "mobility"),
@@ -482,9 +482,16 @@ def test_exercise_2():
                          ("kg m s^-2", "a force"), ("m/m", "no unit")):
         fb = ex.check_2(answer)
         assert not fb and word in fb.reason and "m/N" not in fb.reason, (answer, fb)
-    for answer in ("Hz", "(m/N", "m/N)", "m^", "", "m/2"):
+    for answer in ("(m/N", "m/N)", "m^", "", "m/2"):
         fb = ex.check_2(answer)
         assert not fb and "could not read" in fb.reason and "m/N" not in fb.reason, answer
+    # The suite's one parser (vibelib.units): "mN" could be a millinewton and "m/N s" could be
+    # read two ways, so both are refused, without the answer; Hz is read, as 1/s.
+    for answer in ("mN-1", "m/N s", "m/N*s"):
+        fb = ex.check_2(answer)
+        assert not fb and "ambiguous" in fb.reason and "m/N" not in fb.reason, answer
+    fb = ex.check_2("Hz")
+    assert not fb and "could not read" not in fb.reason and "m/N" not in fb.reason
     assert ex.parse_unit("m/(N s^2)") == (0, -1, 0) and ex.parse_unit("m/s/N") == (0, -1, 1)
     assert ex.parse_unit("kg m/s^2") == (1, 1, -2) and ex.parse_unit("J/m") == (1, 1, -2)
     assert not ex.check_2(None) and not ex.check_2(0.001)

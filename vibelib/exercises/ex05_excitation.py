@@ -12,13 +12,13 @@ wrong and why, never the answer itself.
     the steady-state amplitude of mass 1 under ``1 N sin(3 t)`` on mass 1 (the report's damping).
 """
 
-import re
-
 import numpy as np
 
 from .. import frequency as fr
+from .. import units
 from ..damping import rayleigh
 from ..systems import report_system
+from ..units import UnitError
 from ._feedback import as_number, close_to, right, wrong
 
 __all__ = ["check_1", "check_2", "check_3", "parse_unit", "UnitError", "EXERCISE_1_T_MAX", "EXERCISE_3_OMEGA"]
@@ -71,135 +71,22 @@ def check_1(omega):
                  f"of the explorer, at its starting settings, to its top")
 
 
-# (m, kg, s) exponents of the units a student may write.
-_BASE = {"m": (1, 0, 0), "kg": (0, 1, 0), "s": (0, 0, 1), "N": (1, 1, -2), "J": (2, 1, -2)}
-_WORDS = ((r"\bkilo ?grams?\b|\bkilo ?grammes?\b", "kg"), (r"\bmet(?:re|er)s?\b", "m"),
-          (r"\bnewtons?\b", "N"), (r"\bseconds?\b|\bsec\b", "s"), (r"\bjoules?\b", "J"),
-          (r"\bper\b", "/"), (r"\bsquared\b", "^2"), (r"\bcubed\b", "^3"))
-_SUPERSCRIPTS = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺", "0123456789-+")
-_TOKEN = re.compile(r"\s*(?:(?P<num>[+-]?\d+)|(?P<name>[A-Za-z]+)|(?P<op>\^|/|\*|\(|\)|\.|·|×))")
-
-
-class UnitError(ValueError):
-    """A unit string that cannot be read (unknown name, unbalanced parentheses...)."""
-
-
-def _split_name(name):
-    """A run of letters as units: "kg" -> [kg], "Ns" -> [N, s], "kgm" -> [kg, m]."""
-    if name in _BASE:
-        return [name]
-    for head in sorted(_BASE, key=len, reverse=True):
-        if name.startswith(head) and len(name) > len(head):
-            try:
-                return [head] + _split_name(name[len(head):])
-            except UnitError:
-                continue
-    raise UnitError(f"unknown unit {name!r}")
-
-
 def parse_unit(text):
-    """The exponents of metre, kilogram and second in a unit written as text.
+    """The exponents of metre, kilogram and second, in that order, of a unit written as text.
 
-    Multiplication by space, ``*``, ``.``, ``·`` or ``×``; division by ``/`` (it applies to the
-    next factor, or to a parenthesised group, or to letters written together such as ``Ns``);
-    powers by ``^``, ``**``, superscripts or a number written after the unit (``s2``); words
-    such as "metres per newton". N = kg m s^-2.
+    Read by the suite's one unit parser, :func:`vibelib.units.parse_unit` (see its rules:
+    words such as "metres per newton", symbols written together such as ``Ns``, powers by
+    ``^``, superscripts or digits, a ``/`` dividing by the one factor after it); only the
+    order of the exponents, (m, kg, s), is this module's own. Raises :class:`UnitError`
+    (a ``ValueError``) for text it cannot read.
 
     >>> parse_unit("m/N"), parse_unit("kg^-1 s^2"), parse_unit("1/(N/m)"), parse_unit("s²/kg")
     ((0, -1, 2), (0, -1, 2), (0, -1, 2), (0, -1, 2))
     >>> parse_unit("metres per newton"), parse_unit("m/(N s^2)"), parse_unit("m/s/N")
     ((0, -1, 2), (0, -1, 0), (0, -1, 1))
     """
-    t = text.strip().translate(_SUPERSCRIPTS).replace("**", "^").replace("{", "(").replace(
-        "}", ")")
-    for pattern, repl in _WORDS:
-        t = re.sub(pattern, repl, t, flags=re.I)
-    tokens, pos = [], 0
-    while pos < len(t):
-        mt = _TOKEN.match(t, pos)
-        if mt is None or mt.end() == pos:
-            if t[pos:].strip() == "":
-                break
-            raise UnitError(f"cannot read {t[pos:]!r}")
-        kind = mt.lastgroup
-        tokens.append((kind, mt.group(kind)))
-        pos = mt.end()
-    if not tokens:
-        raise UnitError("the unit is empty")
-    pos = 0
-
-    def peek():
-        return tokens[pos] if pos < len(tokens) else (None, None)
-
-    def take():
-        nonlocal pos
-        pos += 1
-        return tokens[pos - 1]
-
-    def exponent():
-        kind, value = peek()
-        if kind == "op" and value == "^":
-            take()
-            sign = 1
-            kind, value = peek()
-            if kind == "op" and value == "(":          # ^(-1)
-                take()
-                kind, value = take()
-                if kind != "num" or take() != ("op", ")"):
-                    raise UnitError("a power must be a whole number, e.g. ^2 or ^-1")
-                return sign * int(value)
-            if kind != "num":
-                raise UnitError("a power must be a whole number, e.g. ^2 or ^-1")
-            take()
-            return sign * int(value)
-        if kind == "num" and value[0] in "+-" or (kind == "num" and pos > 0
-                                                 and tokens[pos - 1][0] == "name"):
-            take()                                       # s2, N-1
-            return int(value)
-        return 1
-
-    def factor():
-        """One factor with its power, as exponents (m, kg, s)."""
-        kind, value = take() if pos < len(tokens) else (None, None)
-        if kind == "op" and value == "(":
-            inner = product()
-            if take() != ("op", ")") if pos < len(tokens) else True:
-                raise UnitError("a parenthesis is not closed")
-            e = exponent()
-            return tuple(e * v for v in inner)
-        if kind == "num":
-            if value not in ("1", "+1"):
-                raise UnitError("a number other than 1 is not a unit")
-            return (0, 0, 0)
-        if kind == "name":
-            names = _split_name(value)
-            e = exponent()
-            total = [0, 0, 0]
-            for k, nm in enumerate(names):
-                p = e if k == len(names) - 1 else 1
-                total = [a + p * b for a, b in zip(total, _BASE[nm])]
-            return tuple(total)
-        raise UnitError("a unit name, 1 or a parenthesis was expected")
-
-    def product():
-        total = list(factor())
-        while pos < len(tokens):
-            kind, value = peek()
-            if kind == "op" and value == ")":
-                break
-            sign = 1
-            if kind == "op" and value in "*.·×":
-                take()
-            elif kind == "op" and value == "/":
-                take()
-                sign = -1
-            total = [a + sign * b for a, b in zip(total, factor())]
-        return tuple(total)
-
-    result = product()
-    if pos != len(tokens):
-        raise UnitError("a closing parenthesis has no opening one")
-    return result
+    d = units.parse_unit(text)
+    return (d.m, d.kg, d.s)
 
 
 _RECEPTANCE = (0, -1, 2)                          # m/N = kg^-1 s^2
@@ -234,7 +121,7 @@ def check_2(unit):
     try:
         u = parse_unit(unit)
     except UnitError as err:
-        return wrong(f"I could not read that unit ({err}): write it with m, kg, s and N, "
+        return wrong(f"I could not read that unit ({err.reason}): write it with m, kg, s and N, "
                      f"using spaces or * to multiply, / to divide and ^ for powers")
     if u == _RECEPTANCE:
         return right("H multiplies a force in newtons and gives a displacement in metres; the "

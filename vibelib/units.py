@@ -1,0 +1,318 @@
+"""Units typed as text by students, read into powers of the SI base units kg, m and s.
+
+One parser, :func:`parse_unit`, with one set of rules for every exercise check that asks for a
+unit. It returns the powers of (kg, m, s), so two ways of writing the same unit compare equal:
+
+>>> parse_unit("N/m") == parse_unit("kg s^-2")
+True
+
+Rules
+-----
+* Symbols ``N J W Pa kg m s rad Hz`` and ``1`` (as in ``1/s``); ``rad`` has no dimension.
+* Words, in any case: metre(s), meter(s), newton(s), second(s) (or sec), kilogram(s) (or
+  kilogramme, kilo gram), joule(s), watt(s), pascal(s), radian(s), hertz; ``per`` divides and
+  ``squared`` / ``cubed`` raise the unit before them to a power.
+* A product is written with a space, ``*``, ``.``, ``·`` or ``×``. Symbols written together
+  (``Ns``, ``kgm``) are a product too, unless that is ambiguous: ``ms`` could be a
+  millisecond, ``kgs`` a plural.
+* A power is ``^2``, ``**2``, ``^-1``, ``^(-1)``, a superscript (``s²``, ``m⁻¹``) or digits
+  written straight after the unit (``s2``, ``N-1``); on a symbol or on a group in parentheses.
+* Parentheses (also ``[]`` and ``{}``) group.
+* A ``/`` divides by the ONE factor after it: a symbol with its power, or a group in
+  parentheses. ``a/b/c`` is ``(a/b)/c``. More factors after a ``/`` without parentheses
+  (``"kg/m s"``) are ambiguous and refused: write ``kg/(m s)`` or ``(kg/m) s``.
+
+Text that cannot be read raises :class:`UnitError`, a :class:`ValueError` whose ``reason``
+says what is wrong in words fit for a student.
+"""
+
+import re
+from collections import namedtuple
+
+__all__ = ["parse_unit", "Dimensions", "UnitError", "SYMBOLS"]
+
+
+class Dimensions(namedtuple("Dimensions", ["kg", "m", "s"])):
+    """Powers of kilogram, metre and second; a plain tuple ``(kg, m, s)`` otherwise.
+
+    >>> d = parse_unit("N")
+    >>> d.kg, d.m, d.s
+    (1, 1, -2)
+    >>> d == (1, 1, -2)
+    True
+    """
+
+    __slots__ = ()
+
+    def __repr__(self):
+        return repr(tuple(self))
+
+
+#: The symbols a student may type, as powers of (kg, m, s).
+SYMBOLS = {"N": (1, 1, -2), "J": (1, 2, -2), "W": (1, 2, -3), "Pa": (1, -1, -2),
+           "kg": (1, 0, 0), "m": (0, 1, 0), "s": (0, 0, 1), "rad": (0, 0, 0),
+           "Hz": (0, 0, -1)}
+
+# Words, lower case: a symbol, the division 'per', or a power of the unit before.
+_WORDS = {**dict.fromkeys(["metre", "metres", "meter", "meters"], ("sym", "m")),
+          **dict.fromkeys(["newton", "newtons"], ("sym", "N")),
+          **dict.fromkeys(["second", "seconds", "sec", "secs"], ("sym", "s")),
+          **dict.fromkeys(["kilogram", "kilograms", "kilogramme", "kilogrammes"], ("sym", "kg")),
+          **dict.fromkeys(["joule", "joules"], ("sym", "J")),
+          **dict.fromkeys(["watt", "watts"], ("sym", "W")),
+          **dict.fromkeys(["pascal", "pascals"], ("sym", "Pa")),
+          **dict.fromkeys(["radian", "radians"], ("sym", "rad")),
+          "hertz": ("sym", "Hz"), "per": ("div", "/"),
+          "squared": ("pow", 2), "cubed": ("pow", 3)}
+
+_HOW = ("use N, J, W, Pa, kg, m, s, rad, Hz and 1 (or words such as 'newton'), with spaces, "
+        "/, ^ and parentheses")
+_AMBIGUOUS = ("it is ambiguous which units the '/' divides by: put the whole divisor in "
+              "parentheses, like 'kg/(m s^2)' (a pascal)")
+
+_SUPERSCRIPT = re.compile("[⁺⁻]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+")
+_FROM_SUPERSCRIPT = str.maketrans("⁺⁻⁰¹²³⁴⁵⁶⁷⁸⁹", "+-0123456789")
+_LEXEME = re.compile(r"(?P<space>\s+)|(?P<word>[A-Za-z]+)|(?P<num>[+-]?\d+)|(?P<pow>\^)"
+                     r"|(?P<times>[*.·⋅×])|(?P<div>/)|(?P<open>[(\[{])|(?P<close>[)\]}])")
+
+
+class UnitError(ValueError):
+    """A unit that cannot be read; ``reason`` says why, in words fit for a student.
+
+    >>> try:
+    ...     parse_unit("furlong")
+    ... except UnitError as error:
+    ...     print(error.reason)
+    cannot read 'furlong'; use N, J, W, Pa, kg, m, s, rad, Hz and 1 (or words such as 'newton'), with spaces, /, ^ and parentheses
+    """
+
+    def __init__(self, text, reason):
+        super().__init__(f"text {text!r}: {reason}")
+        self.text = text
+        self.reason = reason
+
+
+def _splits(run):
+    """Every way of reading a run of letters as symbols written together."""
+    if not run:
+        return [[]]
+    return [[head] + rest for head in SYMBOLS if run.startswith(head)
+            for rest in _splits(run[len(head):])]
+
+
+def _symbols(text, run):
+    """The symbols of one run of letters: 'Ns' -> ['N', 's']; refused where ambiguous."""
+    ways = _splits(run)
+    if not ways:
+        raise UnitError(text, f"cannot read {run!r}; {_HOW}")
+    names = ways[0]
+    if len(ways) > 1:
+        raise UnitError(text, f"{run!r} is ambiguous: put a space between the units")
+    if "m" in names[:-1]:
+        raise UnitError(text, f"{run!r} is ambiguous: an m before another unit reads as the "
+                              "prefix milli (as in 'ms', a millisecond); put a space or '*' "
+                              "between the units, like 'kg m s'")
+    if len(names) == 2 and names[0] in ("kg", "rad") and names[1] == "s":
+        raise UnitError(text, f"{run!r} is ambiguous: it reads as a plural; write "
+                              f"'{names[0]}' alone, or '{names[0]} s' for a product")
+    return names
+
+
+def _tokens(text):
+    """[(kind, value, attached)]: kind 'sym', 'num', 'pow', 'times', 'div', 'open', 'close'.
+
+    ``attached`` is True when nothing separates a token from the one before it (``s2``).
+    """
+    s = text.replace("**", "^").replace("−", "-")
+    s = _SUPERSCRIPT.sub(lambda mt: "^" + mt.group().translate(_FROM_SUPERSCRIPT), s)
+    s = re.sub(r"kilo\s+gram", "kilogram", s, flags=re.I)
+    out, pos, attached = [], 0, False
+    while pos < len(s):
+        mt = _LEXEME.match(s, pos)
+        if mt is None:
+            raise UnitError(text, f"cannot read the character {s[pos]!r}; {_HOW}")
+        pos, kind, value = mt.end(), mt.lastgroup, mt.group()
+        if kind == "space":
+            attached = False
+            continue
+        if kind == "word" and value.lower() in _WORDS:
+            kind, value = _WORDS[value.lower()]
+            out.append((kind, value, attached))
+        elif kind == "word":
+            for k, name in enumerate(_symbols(text, value)):
+                out.append(("sym", name, attached or k > 0))
+        else:
+            out.append((kind, value, attached))
+        attached = True
+    return out
+
+
+class _Parser:
+    """Recursive descent over the tokens: a product of factors, '/' dividing by one factor."""
+
+    def __init__(self, text):
+        self.text = text
+        self.toks = _tokens(text)
+        self.i = 0
+
+    def fail(self, reason):
+        raise UnitError(self.text, reason)
+
+    def peek(self):
+        return self.toks[self.i] if self.i < len(self.toks) else (None, None, False)
+
+    def power(self):
+        """The power written after a factor, 1 if none."""
+        kind, value, attached = self.peek()
+        if kind == "pow" and value != "^":                  # 'squared', 'cubed'
+            self.i += 1
+            return value
+        if kind == "num" and attached:                      # 's2', 'N-1', '(m/s)2'
+            self.i += 1
+            return int(value)
+        if kind != "pow":
+            return 1
+        self.i += 1
+        kind, value, _ = self.peek()
+        bracketed = kind == "open"
+        if bracketed:                                       # '^(-1)'
+            self.i += 1
+            kind, value, _ = self.peek()
+        if kind != "num":
+            self.fail("a '^' must be followed by a whole number, like ^2 or ^-1")
+        self.i += 1
+        if bracketed:
+            if self.peek()[0] != "close":
+                self.fail("a power in parentheses holds one whole number, like ^(-1)")
+            self.i += 1
+        return int(value)
+
+    def factor(self):
+        """One symbol, 1 or parenthesised group, with its power; as (kg, m, s) powers."""
+        kind, value, _ = self.peek()
+        self.i += 1
+        if kind == "sym":
+            base = SYMBOLS[value]
+        elif kind == "num":
+            if value not in ("1", "+1"):
+                self.fail(f"a number other than 1 ({value}) is not a unit")
+            base = (0, 0, 0)
+        elif kind == "open":
+            base = self.product(depth=1)
+            if self.peek()[0] != "close":
+                self.fail("a '(' is not closed by a ')'")
+            self.i += 1
+        else:                                               # a power with nothing before it
+            self.fail(f"a power needs a unit before it; {_HOW}")
+        p = self.power()
+        if self.peek()[0] == "pow":
+            self.fail("a unit takes one power only, like m^2")
+        return tuple(p * b for b in base)
+
+    def product(self, depth=0):
+        """``factor ([*] factor | / factor)*`` up to a ')' or the end."""
+        dims = [0, 0, 0]
+        op, empty, after_divisor = None, True, False
+        while True:
+            kind, value, _ = self.peek()
+            if kind is None or kind == "close":
+                if kind == "close" and depth == 0:
+                    self.fail("a ')' has no matching '('")
+                break
+            if kind in ("times", "div"):
+                sign = "/" if kind == "div" else "*"
+                if empty or op is not None:
+                    self.fail(f"a '{sign}' needs a unit on each side; {_HOW}")
+                op = kind
+                self.i += 1
+                continue
+            if after_divisor and op != "div":               # 'N/m s', 'N/m*s', 'N/ms'
+                self.fail(_AMBIGUOUS)
+            f = self.factor()
+            sign = -1 if op == "div" else 1
+            dims = [d + sign * e for d, e in zip(dims, f)]
+            after_divisor, op, empty = op == "div", None, False
+        if empty:
+            self.fail("a pair of parentheses holds no unit" if depth
+                      else "it is empty: type a unit such as 'kg m^2'")
+        if op is not None:
+            self.fail(f"a '/' or '*' at the end needs a unit after it; {_HOW}")
+        return tuple(dims)
+
+
+def parse_unit(text):
+    """The powers of the SI base units (kg, m, s) of a unit typed as text.
+
+    The rules are those of the module: symbols or words, products by space or ``*``,
+    powers by ``^`` or digits, parentheses to group, and a ``/`` dividing by the one factor
+    after it.
+
+    Parameters
+    ----------
+    text : str
+        The unit, e.g. ``"kg/(m s^2)"`` or ``"newtons per metre"``.
+
+    Returns
+    -------
+    Dimensions
+        The powers ``(kg, m, s)``, a tuple with fields ``kg``, ``m`` and ``s``.
+
+    Raises
+    ------
+    UnitError
+        A :class:`ValueError`: the text is empty, holds a name or character it does not
+        know, has unbalanced parentheses, or is ambiguous. ``reason`` says which.
+    ValueError
+        If ``text`` is not a string.
+
+    Examples
+    --------
+    A newton is kg m s^-2, so a stiffness N/m is kg s^-2:
+
+    >>> parse_unit("N")
+    (1, 1, -2)
+    >>> parse_unit("N/m")
+    (1, 0, -2)
+
+    The same unit written in other ways gives the same powers:
+
+    >>> parse_unit("kg m s^-2") == parse_unit("kg*m/s**2") == parse_unit("kg·m·s⁻²")
+    True
+    >>> parse_unit("newtons per metre") == parse_unit("kg s-2")
+    True
+
+    ``1`` has no dimension, nor has a radian; a hertz is one per second:
+
+    >>> parse_unit("1/s") == parse_unit("rad/s") == parse_unit("Hz")
+    True
+
+    Parentheses group, and a power applies to the whole group (a pascal, then a joule):
+
+    >>> parse_unit("kg/(m s^2)")
+    (1, -1, -2)
+    >>> parse_unit("kg (m/s)^2") == parse_unit("J")
+    True
+
+    Symbols written together are a product, where that cannot be misread:
+
+    >>> parse_unit("Nm") == parse_unit("J")
+    True
+    >>> parse_unit("ms")
+    Traceback (most recent call last):
+    ...
+    vibelib.units.UnitError: text 'ms': 'ms' is ambiguous: an m before another unit reads as the prefix milli (as in 'ms', a millisecond); put a space or '*' between the units, like 'kg m s'
+
+    A ``/`` divides by one factor; ``a/b/c`` is ``(a/b)/c``. More than one factor after it,
+    without parentheses, could be read two ways and is refused:
+
+    >>> parse_unit("kg/m/s")
+    (1, -1, -1)
+    >>> parse_unit("kg/m s")
+    Traceback (most recent call last):
+    ...
+    vibelib.units.UnitError: text 'kg/m s': it is ambiguous which units the '/' divides by: put the whole divisor in parentheses, like 'kg/(m s^2)' (a pascal)
+    """
+    if not isinstance(text, str):
+        raise ValueError(f"text must be a string such as 'kg m^2', got {text!r}")
+    parser = _Parser(text)
+    return Dimensions(*(int(d) for d in parser.product()))

@@ -128,8 +128,8 @@ def fit_rayleigh(omega, zeta):
         (alpha, beta), *_ = np.linalg.lstsq(A * weights[:, None], zeta * weights, rcond=None)
     tol = 1e-12 * max(abs(alpha), abs(beta), 1.0)
     if alpha < -tol or beta < -tol:
+        # Short: widgets show this message under their sliders.
         raise ValueError(
-            f"zeta cannot be reached with Rayleigh damping: it needs alpha = {alpha:.4g} 1/s and "
-            f"beta = {beta:.4g} s, and both must be >= 0 (zeta must not fall faster than 1/omega "
-            "nor rise faster than omega)")
+            f"zeta cannot be reached with Rayleigh damping: it needs alpha = {alpha:.3g} 1/s and "
+            f"beta = {beta:.3g} s, but both must be >= 0")
     return float(max(alpha, 0.0)), float(max(beta, 0.0))

@@ -89,7 +89,9 @@ def int_slider(description, value, min, max, step=1, unit=None):
 
 def message_widget():
     """An empty HTML line for messages about the slider values."""
-    return widgets.HTML(value="", layout=widgets.Layout(min_height="1.6em"))
+    w = widgets.HTML(value="", layout=widgets.Layout(min_height="1.6em"))
+    w.add_class("vibelib-message")   # how browser tests (and CSS) find it
+    return w
 
 
 def show_message(message_widget, text):
@@ -287,7 +289,9 @@ class LiveFigure:
         engine = self.fig.get_layout_engine()
         if engine is None or type(engine).__name__ == "PlaceHolderLayoutEngine":
             return
-        self.fig.canvas.draw()
+        # Layout without rendering: a real canvas.draw() here, before the page has connected,
+        # leaves ipympl a data URL the browser cannot load (a blank figure for good).
+        self.fig.draw_without_rendering()
         self.fig.set_layout_engine("none")
 
     @property

@@ -208,6 +208,7 @@ class _SecondOrderModes:
         self.sbar = (self.s1 + self.s2) / 2
         self.d = np.where(self.double, 1.0, self.s1 - self.s2)
         self.all_under = bool(np.all(s1.imag > 0))
+        self.any_double = bool(self.double.any())
         self.wd = s1.imag[:, None]
         # A unit modal impulse leaves r = 0, r' = 1.
         self.unit_impulse = np.stack([np.zeros_like(self.c), np.ones_like(self.c)])
@@ -235,21 +236,22 @@ class _SecondOrderModes:
 
     def forced(self, c0, c1, lam, T):
         """State at T, from rest, under unit modal force Re[(c0 + c1 tau) e^(lam tau)]."""
+        linear = np.any(c1 != 0)
+
         def Y(mm, s):
             y = c0 * _kernels.K(mm, 0, s, lam, T)
-            if np.any(c1 != 0):
+            if linear:
                 y = y + c1 * _kernels.K(mm, 1, s, lam, T)
             return y
         y1 = Y(0, self.s1)
-        real_force = not (np.iscomplexobj(c0) and np.any(np.imag(c0) != 0)) and \
-            not (np.iscomplexobj(c1) and np.any(np.imag(c1) != 0)) and np.imag(lam) == 0
+        real_force = np.imag(lam) == 0 and not np.any(np.imag(c0)) and not np.any(np.imag(c1))
         if self.all_under and real_force:
             # For a real force the s2 integral is the conjugate of the s1 one.
             return np.stack([y1.imag / self.wd, (self.s1 * y1).imag / self.wd])
         y2 = Y(0, self.s2)
         r = (y1 - y2) / self.d
         v = (self.s1 * y1 - self.s2 * y2) / self.d
-        if self.double.any():
+        if self.any_double:
             y0 = Y(0, self.sbar)
             y1b = Y(1, self.sbar)
             r = np.where(self.double, y1b, r)

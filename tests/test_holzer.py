@@ -5,7 +5,6 @@ import matplotlib
 
 matplotlib.use("Agg", force=True)
 
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 import scipy.linalg  # noqa: E402
@@ -25,12 +24,6 @@ K_REPORT = np.array([[400, -200, 0, 0, 0, 0],
                      [0, 0, 0, -300, 700, -400],
                      [0, 0, 0, 0, -400, 800]], dtype=float)
 M_REPORT = np.diag(MASSES)
-
-
-@pytest.fixture(autouse=True)
-def _close_figures():
-    yield
-    plt.close("all")
 
 
 def tridiagonal_K(springs, n, left, right):

@@ -11,7 +11,6 @@ import matplotlib
 
 matplotlib.use("Agg", force=True)
 
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
@@ -29,12 +28,6 @@ DRAWN_DAMPERS = {1: 40, 2: 40, 3: 60, 4: 60, 5: 60, 6: 80, 7: 80}
 ROAD_MAP = ["00_overview", "01_lagrange_equations", "02_natural_frequencies_and_modes",
             "03_modal_analysis", "04_pulse_responses", "05_other_excitation",
             "06_damping_models", "07_checking_the_report"]
-
-
-@pytest.fixture(autouse=True)
-def _close_figures():
-    yield
-    plt.close("all")
 
 
 @pytest.fixture(scope="module")

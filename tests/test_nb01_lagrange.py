@@ -52,12 +52,6 @@ def x(i):
     return sp.Function(f"x{i}")(lg.t)
 
 
-@pytest.fixture(autouse=True)
-def _close_figures():
-    yield
-    plt.close("all")
-
-
 @pytest.fixture(scope="module")
 def notebook():
     return json.loads(NOTEBOOK.read_text(encoding="utf-8"))

@@ -6,7 +6,6 @@ import matplotlib
 
 matplotlib.use("Agg", force=True)
 
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 import scipy.linalg  # noqa: E402
@@ -22,15 +21,8 @@ REPORT_OMEGA = [1.4514, 2.6591, 4.2858, 5.0976, 6.4541, 7.1167]           # rad/
 REPORT_EIG_ORDER = [7.1167, 6.4541, 5.0976, 4.2858, 1.4514, 2.6591]       # its diagonal omega_n
 
 
-@pytest.fixture(autouse=True)
-def _close_figures():
-    yield
-    plt.close("all")
-
-
 def matrices(masses=MASSES, springs=SPRINGS):
     """M and K of a fixed-fixed chain, assembled here by hand (equation 2.7)."""
-    n = len(masses)
     k = np.asarray(springs, dtype=float)
     K = np.diag(k[:-1] + k[1:]) - np.diag(k[1:-1], 1) - np.diag(k[1:-1], -1)
     return np.diag(np.asarray(masses, dtype=float)), K

@@ -11,7 +11,6 @@ import matplotlib
 
 matplotlib.use("Agg", force=True)
 
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 import scipy.integrate  # noqa: E402
@@ -44,12 +43,6 @@ REPORT_P = np.array([
     [0.4238, -0.0096, -0.4446, -0.1587, -0.7402, 0.2228],
     [0.4738, 0.4687, -0.3811, 0.5232, 0.3601, -0.0754],
     [0.3457, 0.6111, 0.6180, -0.3377, -0.1038, 0.0165]])
-
-
-@pytest.fixture(autouse=True)
-def _close_figures():
-    yield
-    plt.close("all")
 
 
 @pytest.fixture

@@ -13,7 +13,6 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 import scipy.integrate  # noqa: E402
@@ -29,12 +28,6 @@ from vibelib.widgets import pulses  # noqa: E402
 NOTEBOOK = pathlib.Path(__file__).resolve().parent.parent / "notebooks" / "04_pulse_responses.ipynb"
 MASSES = np.array([10.0, 20.0, 30.0, 20.0, 40.0, 60.0])
 SPRINGS = np.array([200.0, 200.0, 300.0, 300.0, 300.0, 400.0, 400.0])
-
-
-@pytest.fixture(autouse=True)
-def _close():
-    yield
-    plt.close("all")
 
 
 @pytest.fixture(scope="module")

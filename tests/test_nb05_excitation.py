@@ -10,7 +10,6 @@ matplotlib.use("Agg", force=True)
 
 import re  # noqa: E402
 
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 import scipy.integrate  # noqa: E402
@@ -26,12 +25,6 @@ MASSES = np.array([10.0, 20.0, 30.0, 20.0, 40.0, 60.0])              # kg
 SPRINGS = np.array([200.0, 200.0, 300.0, 300.0, 300.0, 400.0, 400.0])  # N/m
 EVERY = "every mass (B = I)"
 MASS1 = "mass 1 (B = e1)"
-
-
-@pytest.fixture(autouse=True)
-def _close_figures():
-    yield
-    plt.close("all")
 
 
 def matrices(fraction=1.0):

@@ -10,7 +10,6 @@ import matplotlib
 matplotlib.use("Agg", force=True)
 
 import numpy as np  # noqa: E402
-import matplotlib.pyplot as plt  # noqa: E402
 import pytest  # noqa: E402
 import scipy.integrate  # noqa: E402
 import scipy.linalg  # noqa: E402
@@ -28,12 +27,6 @@ K6 = np.array([[400, -200, 0, 0, 0, 0],
                [0, 0, 0, 0, -400, 800]], dtype=float)
 OMEGA = np.sqrt(scipy.linalg.eigh(K6, M6, eigvals_only=True))     # rad/s, ascending
 G = 9.81
-
-
-@pytest.fixture(autouse=True)
-def _close_figures():
-    yield
-    plt.close("all")
 
 
 def two_mode_hand(w1, w2, z1, z2):

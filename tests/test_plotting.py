@@ -23,12 +23,6 @@ pytestmark = pytest.mark.filterwarnings("ignore:Animation was deleted without re
 REPORT_OMEGA = [1.4514, 2.6591, 4.2858, 5.0976, 6.4541, 7.1167]   # rad/s, report section 3
 
 
-@pytest.fixture(autouse=True)
-def _close_figures():
-    yield
-    plt.close("all")
-
-
 def report_chain(dampers=None):
     return vl.chain([10, 20, 30, 20, 40, 60], [200, 200, 300, 300, 300, 400, 400],
                     dampers=dampers)

@@ -8,7 +8,6 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 import scipy.integrate  # noqa: E402
@@ -21,12 +20,6 @@ from vibelib import shock  # noqa: E402
 MASSES = np.array([10.0, 20.0, 30.0, 20.0, 40.0, 60.0])
 SPRINGS = np.array([200.0, 200.0, 300.0, 300.0, 300.0, 400.0, 400.0])
 ALPHA, BETA = 0.1, 0.2
-
-
-@pytest.fixture(autouse=True)
-def _close():
-    yield
-    plt.close("all")
 
 
 # ------------------------------------------------------------------ independent references

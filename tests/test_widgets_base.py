@@ -13,12 +13,6 @@ from vibelib import widgets as vw  # noqa: E402
 from vibelib.widgets import base  # noqa: E402
 
 
-@pytest.fixture(autouse=True)
-def _close_figures():
-    yield
-    plt.close("all")
-
-
 def test_init_exports_only_base_names():
     assert set(vw.__all__) == set(base.__all__)
     for name in vw.__all__:

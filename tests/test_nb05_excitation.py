@@ -324,7 +324,8 @@ def test_peak_explorer_history_axis_follows_its_own_data_and_line_stays_visible(
         w.sliders["omega"].value = omega
         ref = 1e3 * np.abs(ode_x(np.eye(6)[0], omega, w.t)[0]).max()
         lo, hi = w.axes[1].get_ylim()
-        assert hi == pytest.approx(1.15 * ref, rel=1e-6) and lo == pytest.approx(-hi)
+        # its own scale (the data fill at least half of it), symmetric, with room at the top
+        assert lo == -hi and 1.15 * ref <= hi * (1 + 1e-9) and ref >= 0.5 * hi
         xlo, xhi = w.axes[0].get_xlim()
         assert xlo < omega < xhi                                          # not on the frame
     w.close()

@@ -1,9 +1,16 @@
-"""Slider callbacks (compute plus artist update), median over repeated moves, Agg backend.
+"""Slider callbacks, and blitted against full redraws, median over repeated moves, Agg backend.
 
 Every builder in vibelib.widgets that needs no arguments is found and driven: each of its
-sliders is moved back and forth between two nearby values, and the synchronous observe
-callback is timed. Targets (issues 3 and 4): median at most 20 ms per callback, 50 ms for the
-shock response spectrum.
+sliders is moved back and forth between two nearby values.
+
+* ``callback``: the synchronous observe callback (compute plus artist update, no render).
+  Targets (issues 3 and 4): median at most 20 ms, 50 ms for the shock response spectrum.
+* ``render``: the same moves rendered, as the live figure renders them (a blit when only its
+  moving artists changed), over the same moves each followed by a full render of the figure,
+  measured in the same run. Target: at most 0.5 for each widget's first continuous
+  (FloatSlider) slider, where nearby values should only move artists; whole-number sliders
+  (which mode, which mass, how many masses) may change axes or the whole drawing, and are
+  reported without a target, as are the other sliders.
 """
 
 import importlib
@@ -51,6 +58,30 @@ def _moves(w):
     return None
 
 
+def _render_ratio(obj, w, pair):
+    """Median (move + live render) / median (move + full render), and the share of blits."""
+    blitter = obj.blitter
+    live, full = [], []
+    blits = blitter.blits
+    for i in range(MOVES):
+        t0 = time.perf_counter()
+        w.value = pair[(i + 1) % 2]
+        live.append(time.perf_counter() - t0)
+    share = (blitter.blits - blits) / MOVES
+    real = blitter.draw
+    blitter.draw = lambda *a: None
+    try:
+        for i in range(MOVES):
+            t0 = time.perf_counter()
+            w.value = pair[(i + 1) % 2]
+            obj.fig.canvas.draw()                # what every move cost before blitting
+            full.append(time.perf_counter() - t0)
+    finally:
+        blitter.draw = real
+        blitter.invalidate()
+    return float(np.median(live) / np.median(full)), share
+
+
 def run():
     rows = []
     for modname, name, fn in _builders():
@@ -61,9 +92,20 @@ def run():
         if not isinstance(obj, LiveFigure):
             continue
         target = next((v for k, v in SLOW_OK.items() if k in modname + name), 20.0)
-        # Compute plus artist update: rendering is the front end's work, timed by the browser
-        # latency benchmark, so the Agg render that draw_idle would do here is left out.
+        targeted = False
+        for key, w in obj.sliders.items():
+            pair = _moves(w)
+            if pair is None or obj.blitter is None:
+                continue
+            ratio, share = _render_ratio(obj, w, pair)
+            first = not targeted and isinstance(w, ipywidgets.FloatSlider)
+            targeted = targeted or first
+            rows.append((f"{modname}.{name}: {key} render, {share:.0%} blits", ratio, "x full",
+                         "<= 0.5" if first else "(none)", ratio <= 0.5 or not first))
+        # Compute plus artist update alone: the render is timed above.
         obj.fig.canvas.draw_idle = lambda *a, **k: None
+        if obj.blitter is not None:
+            obj.blitter.draw = lambda *a, **k: None
         for key, w in obj.sliders.items():
             pair = _moves(w)
             if pair is None:
@@ -74,7 +116,7 @@ def run():
                 w.value = pair[(i + 1) % 2]
                 times.append((time.perf_counter() - t0) * 1e3)
             med = float(np.median(times))
-            rows.append((f"{modname}.{name}: {key}", med, "ms", f"<= {target:g} ms",
+            rows.append((f"{modname}.{name}: {key} callback", med, "ms", f"<= {target:g} ms",
                          med <= target))
         obj.close() if hasattr(obj, "close") else None
     return rows

@@ -31,6 +31,8 @@ import ipywidgets as widgets
 import matplotlib.pyplot as plt
 
 from ..plotting import COLORS, new_figure
+from . import frames
+from .blit import Blitter
 
 __all__ = ["slider", "int_slider", "message_widget", "show_message", "clear_message",
            "safe_update", "panel", "LiveFigure"]
@@ -236,6 +238,8 @@ class LiveFigure:
         self._output = None
         self._safe_redraw = safe_update(self._redraw_values, self.message)
         self._layout_frozen = False
+        self._page_draws = False
+        self.blitter = self._make_blitter()
         self.setup()
         for s in self.sliders.values():
             s.observe(self._on_change, names="value")
@@ -274,10 +278,33 @@ class LiveFigure:
         ok = self._safe_redraw()
         if not self._layout_frozen:
             self._freeze_layout()
-        self.fig.canvas.draw_idle()
-        if self._output is not None:
+        if self._output is not None:         # a still image (no ipympl): shown afresh
             _show_in(self._output, self.fig)
+        elif self.blitter is None:
+            self.fig.canvas.draw_idle()
+        elif self._page_draws:               # ipympl: the page asks, handle_draw blits
+            self.fig.canvas.draw_idle()
+        else:                                # Agg (tests, benchmarks): draw now
+            self.blitter.draw()
         return ok
+
+    def _make_blitter(self):
+        """A :class:`~vibelib.widgets.blit.Blitter` for Agg-based canvases (ipympl, Agg).
+
+        ipympl's canvas draws when the page asks (``handle_draw``, one image in flight at a
+        time); that request now goes to the blitter, so a slider move costs a few ms of
+        rendering instead of a full figure (50-80 ms here).
+        """
+        canvas = self.fig.canvas
+        try:
+            blitter = Blitter(self.fig)
+        except ValueError:                   # another canvas (pdf, svg...): full draws
+            return None
+        self._page_draws = hasattr(canvas, "handle_draw") and hasattr(canvas, "send_event")
+        if self._page_draws:
+            canvas.handle_draw = blitter.draw
+            frames.install(canvas)           # and its frames are encoded 3x faster
+        return blitter
 
     def _freeze_layout(self):
         """Lay the figure out once, then keep that layout for every slider move.
@@ -293,6 +320,8 @@ class LiveFigure:
         # leaves ipympl a data URL the browser cannot load (a blank figure for good).
         self.fig.draw_without_rendering()
         self.fig.set_layout_engine("none")
+        if self.blitter is not None:
+            self.blitter.invalidate()        # whatever that pass left in the buffer is not it
 
     @property
     def widget(self):
@@ -310,6 +339,8 @@ class LiveFigure:
 
     def close(self):
         """Close the figure and the widgets (tests call this)."""
+        if self.blitter is not None:
+            self.blitter.close()
         plt.close(self.fig)
         for s in self.sliders.values():
             s.unobserve(self._on_change, names="value")

@@ -31,6 +31,7 @@ from ..plotting import COLORS, TIME_LABEL, legend_outside, new_figure, style
 from ..response import response
 from ..systems import System, report_system
 from .base import LiveFigure, int_slider, slider
+from .limits import follow_limits
 
 __all__ = ["REPORT_ALPHA", "REPORT_BETA", "LOADS", "report_damped_system", "forcing_figure",
            "response_figure", "bode_figure", "PeakExplorer", "peak_explorer",
@@ -342,11 +343,11 @@ class PeakExplorer(LiveFigure):
                 peaks = np.concatenate([peaks, more])[order]
             self.omegas, self.peaks = grid, peaks
             self.curve.set_data(grid, MM * peaks)
-            ax_c.set_ylim(0.0, 1.1 * MM * peaks.max())
+            follow_limits(ax_c, 0.0, MM * peaks.max(), margin=0.1, from_zero=True)
             self._key = key
         x = self._modal(damping, decay, mass, of, omega)
         peak = np.abs(x).max()
-        ax_t.set_ylim(-1.15 * MM * peak, 1.15 * MM * peak)     # the history's own scale
+        follow_limits(ax_t, -MM * peak, MM * peak, margin=0.075)   # the history's own scale
         self.history.set_ydata(MM * x)
         for line, y in zip(self.band, (peak, -peak)):
             line.set_ydata([MM * y, MM * y])
@@ -471,7 +472,7 @@ class SteadyStateExplorer(LiveFigure):
         if point != self._point:
             self.X = fr.receptance(system, omega, mass=mass)[:, 0]     # m/N, F0 = 1 N
             amp = MM * np.abs(self.X).max()
-            ax_s.set_ylim(-1.25 * amp, 1.25 * amp)
+            follow_limits(ax_s, -amp, amp, margin=0.1)
             j = np.arange(1, self.n + 1)
             nan = np.full(self.n, np.nan)
             xs = np.column_stack([j, j, nan]).ravel()

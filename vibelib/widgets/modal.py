@@ -32,6 +32,7 @@ from ..response import response
 from ..systems import System
 from ..tables import modal_table
 from .base import LiveFigure, int_slider, show_message, slider
+from .limits import follow_limits, set_limits
 
 __all__ = ["ModalFreeVibration", "modal_free_vibration", "plot_graph_1",
            "plot_modal_contributions", "RayleighExplorer", "rayleigh_explorer",
@@ -404,7 +405,8 @@ class RayleighExplorer(LiveFigure):
         self.not_oscillating.set_data(w[~osc], zeta[~osc])
         for label, wi, zi in zip(self.labels, w, zeta):
             label.xy = (wi, zi)
-        self.axes[0].set_ylim(0.0, max(1.5, 1.2 * float(zeta.max())))
+        follow_limits(self.axes[0], 0.0, max(1.25, float(zeta.max())), margin=0.1,
+                      from_zero=True)
 
         # Free vibration of the chosen mass, released from the static shape of a force on it.
         j = int(mass) - 1
@@ -413,13 +415,13 @@ class RayleighExplorer(LiveFigure):
         self.reference.set_ydata(ref)
         if x0 == 0:
             self.line.set_ydata(np.zeros_like(self.t))
-            self.axes[1].set_ylim(-0.011, 0.011)
+            set_limits(self.axes[1], y=(-0.011, 0.011))
             raise ValueError("x0 = 0 m: the chain starts at rest in equilibrium and stays "
                              "there; move x0 away from 0 to see a free vibration")
         x = response(d, t=self.t, x0=x0 * self.initial_shapes[:, j]).x[j]
         self.line.set_ydata(x)
-        top = 1.1 * max(np.abs(x).max(), np.abs(ref).max())
-        self.axes[1].set_ylim(-top, top)
+        top = max(np.abs(x).max(), np.abs(ref).max())
+        follow_limits(self.axes[1], -top, top, margin=0.05)
 
     def update(self):
         ok = super().update()

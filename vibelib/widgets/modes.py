@@ -29,6 +29,7 @@ from ..plotting import COLORS, SHAPE_LABEL, legend_outside, new_figure, plot_mod
 from ..systems import chain, report_system
 from ..tables import Table
 from .base import LiveFigure, int_slider, slider
+from .limits import follow_limits, set_limits
 
 __all__ = ["REPORT_TABLE1_MASS", "plot_mode_panels", "plot_participation",
            "participation_table", "table1_comparison", "rigid_body_note", "ModeExplorer",
@@ -370,8 +371,9 @@ class ModeExplorer(LiveFigure):
         self.selected, = ax.plot([w0[0]], [0.0], linestyle="none", marker="o", markersize=17,
                                  markerfacecolor="none", markeredgecolor=COLORS[1],
                                  markeredgewidth=2.5, gid="selected", label="chosen mode")
+        # clipped to the frame they live in, so a move redraws only that frame (blitting)
         self.mode_labels = [ax.text(w, self.LABEL_Y[0], str(j), ha="center", va="center",
-                                    fontsize=9, gid=f"label{j}")
+                                    fontsize=9, gid=f"label{j}", clip_on=True)
                             for j, w in enumerate(w0, start=1)]
         ax.set_xlim(0.0, _axis_top(w0.max()))
         ax.set_ylim(-1.15, 1.5)
@@ -383,7 +385,8 @@ class ModeExplorer(LiveFigure):
         ax.axhline(0.0, color=_GREY, linewidth=1.0, zorder=1)
         self.element_patch = Rectangle((0, 0), 0, 1, transform=ax.get_xaxis_transform(),
                                        facecolor=COLORS[4], alpha=0.25, linewidth=0,
-                                       zorder=0, gid="element")
+                                       zorder=1.6, gid="element")   # above the grid: it moves,
+                                                                     # and the grid can stay put
         ax.add_patch(self.element_patch)
         self.base_shape_line, = ax.plot(mass, np.zeros(n), color=_GREY, linestyle="--",
                                         marker="o", markerfacecolor="white",
@@ -397,7 +400,7 @@ class ModeExplorer(LiveFigure):
         self._shape_legend = legend_outside(ax)
 
         ax = self.ax_share
-        self.bars = list(ax.bar(mass, np.zeros(n), width=0.6, color=COLORS[2],
+        self.bars = list(ax.bar(mass, np.zeros(n), width=0.6, color=COLORS[2], zorder=1.6,
                                 edgecolor="#222222", label="changed", gid="shares"))
         self.base_share_line, = ax.plot(mass, np.zeros(n), linestyle="none", marker="D",
                                         markerfacecolor="white", markeredgecolor=_GREY,
@@ -448,7 +451,7 @@ class ModeExplorer(LiveFigure):
         self.links.set_data(links, ys)
         # The axis fits this move's frequencies (it shrinks back when a change is undone).
         top = _axis_top(max(float(w.max()), float(w0.max())))
-        self.ax_freq.set_xlim(0.0, top)
+        set_limits(self.ax_freq, x=(0.0, top))
         for k, (t, level) in enumerate(zip(self.mode_labels, _label_levels(w, top))):
             t.set_position((w[k], self.LABEL_Y[level]))
             t.set_fontweight("bold" if k == j else "normal")
@@ -462,12 +465,14 @@ class ModeExplorer(LiveFigure):
             phi = -phi
         st = style(j)
         self.shape_line.set_ydata(phi)
-        self.shape_line.set(color=st["color"], linestyle=st["linestyle"], marker=st["marker"])
-        self._shape_legend.legend_handles[1].set(color=st["color"], linestyle=st["linestyle"],
-                                                 marker=st["marker"])
+        if self.shape_line.get_color() != st["color"]:      # a new mode: restyle line and key
+            self.shape_line.set(color=st["color"], linestyle=st["linestyle"], marker=st["marker"])
+            self._shape_legend.legend_handles[1].set(color=st["color"],
+                                                     linestyle=st["linestyle"],
+                                                     marker=st["marker"])
         self.base_shape_line.set_ydata(phi0)
-        lim = 1.12 * max(np.abs(phi).max(), np.abs(phi0).max())
-        self.ax_shape.set_ylim(-lim, lim)
+        lim = max(np.abs(phi).max(), np.abs(phi0).max())
+        follow_limits(self.ax_shape, -lim, lim, margin=0.06)
         self.ax_shape.set_title(f"mode {j + 1}: {w[j]:.4f} rad/s (original {w0[j]:.4f})",
                                 fontsize=11)
         if kind == "m":

@@ -24,6 +24,7 @@ from ..plotting import COLORS, TIME_LABEL, legend_outside, style
 from ..response import response
 from ..systems import System, report_system
 from .base import LiveFigure, int_slider, slider
+from .limits import follow_limits
 
 __all__ = ["PulseExplorer", "pulse_explorer", "ShockSpectrumExplorer",
            "shock_spectrum_explorer"]
@@ -100,14 +101,14 @@ class PulseExplorer(LiveFigure):
         self.static_line.set_ydata([static, static])
         self.peak_marker.set_data([self.t[k]], [mm[k]])
         ax_f, ax_x = self.axes
-        ax_f.set_ylabel(f"f on mass {int(pushed)} (N)")
-        ax_x.set_ylabel(f"x{int(watched)} (mm)")
+        for ax, label in ((ax_f, f"f on mass {int(pushed)} (N)"), (ax_x, f"x{int(watched)} (mm)")):
+            if ax.get_ylabel() != label:          # an unchanged label keeps the figure blitting
+                ax.set_ylabel(label)
         ax_x.set_title(f"largest |x{int(watched)}| = {1e3 * self.peak:.3g} mm at "
                        f"t = {self.t[k]:.3g} s", fontsize="medium")
         for ax, lo, hi in ((ax_f, min(0.0, amplitude), max(0.0, amplitude)),
                            (ax_x, min(mm.min(), static, 0.0), max(mm.max(), static, 0.0))):
-            pad = 0.08 * (hi - lo) if hi > lo else 1.0
-            ax.set_ylim(lo - pad, hi + pad)
+            follow_limits(ax, lo, hi, margin=0.08)
 
 
 def pulse_explorer(system=None, t_end=50.0, dt=0.05):

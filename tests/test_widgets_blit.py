@@ -70,7 +70,7 @@ def test_first_draw_full_then_learns_then_blits_with_the_same_pixels():
         line.set_ydata(np.sin(2 * np.pi * t + phase))
         b.draw()
         assert_same_picture(fig)
-    assert b.full_draws == 2 and b.blits == 5          # one full draw to learn, then blits
+    assert b.full_draws + b.axes_redraws == 2 and b.blits == 5   # one redraw to learn, then blits
     assert line in b.animated
     # The legend sits inside the frame, over the moving line: drawn after it on every move.
     assert ax.get_legend() in b.animated
@@ -100,10 +100,10 @@ def test_limit_change_is_a_full_draw_and_static_change_too():
     b.draw()
     line.set_ydata(0.5 * np.sin(2 * np.pi * t))
     b.draw()
-    blits, full = b.blits, b.full_draws
-    ax.set_ylim(-3, 3)                                  # new ticks: everything must redraw
+    blits, redraws = b.blits, b.full_draws + b.axes_redraws
+    ax.set_ylim(-3, 3)                                  # new ticks: the Axes must redraw
     b.draw()
-    assert (b.blits, b.full_draws) == (blits, full + 1)
+    assert b.blits == blits and b.full_draws + b.axes_redraws == redraws + 1
     assert_same_picture(fig)
     fig.axes[0].lines[1].set_linewidth(4)               # a still line changed: learnt, drawn
     b.draw()
@@ -111,6 +111,48 @@ def test_limit_change_is_a_full_draw_and_static_change_too():
     line.set_ydata(np.sin(2 * np.pi * t))
     b.draw()
     assert_same_picture(fig)
+    plt.close(fig)
+
+
+def _two_panels(gap):
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(4, 4))
+    fig.subplots_adjust(hspace=gap)
+    t = np.linspace(0, 1, 100)
+    a, = top.plot(t, t)
+    b, = bottom.plot(t, t)
+    top.set_xlabel("time t (s)")
+    bottom.set_title("the other panel")
+    return fig, top, bottom, t, a
+
+
+def test_new_limits_redraw_only_that_axes_when_it_touches_nothing_else():
+    fig, top, bottom, t, line = _two_panels(gap=0.6)
+    b = Blitter(fig)
+    b.draw()
+    line.set_ydata(0.5 * t)
+    b.draw()                                            # learns the line
+    for scale in (2.0, 9.0, 0.3, 40.0):
+        line.set_ydata(scale * t)
+        top.set_ylim(0, scale)                          # new ticks and labels on the top axes
+        b.draw()
+        assert_same_picture(fig)
+    assert b.axes_redraws >= 3 and b.full_draws <= 2     # the first rescale measures it
+    plt.close(fig)
+
+
+def test_new_limits_of_an_axes_touching_another_are_a_full_draw():
+    fig, top, bottom, t, line = _two_panels(gap=0.0)    # the xlabel runs into the title below
+    b = Blitter(fig)
+    b.draw()
+    line.set_ydata(0.5 * t)
+    b.draw()
+    full = b.full_draws
+    for scale in (2.0, 9.0):
+        line.set_ydata(scale * t)
+        top.set_ylim(0, scale)
+        b.draw()
+        assert_same_picture(fig)
+    assert b.full_draws == full + 2
     plt.close(fig)
 
 
@@ -189,6 +231,7 @@ WIDGET_MOVES = [
     (excitation.peak_explorer, "damping", [0.9, 0.85, 0.8, 0.85], 0.5),
     (excitation.steady_state_explorer, "frame", [1, 2, 3, 4, 5, 6], 1.0),
     (excitation.steady_state_explorer, "omega", [2.5, 2.51, 2.52, 2.53, 2.52, 2.51], 0.75),
+    (excitation.steady_state_explorer, "omega", [2.0, 1.7, 0.5, 10.0, 0.5, 10.0], 0.0),
     (pulses.shock_spectrum_explorer, "zeta", [0.06, 0.07, 0.08, 0.09, 0.1], 1.0),
     (pulses.pulse_explorer, "start", [1.0, 1.1, 1.2, 1.3, 1.2], 1.0),
     (pulses.pulse_explorer, "amplitude", [1.1, 1.2, 1.3, 1.2, 1.1], 0.6),
@@ -216,6 +259,8 @@ def test_widget_moves_blit_and_match_a_full_render(builder, name, values, share)
         moves = len(values) - 2
         assert w.blitter.blits - blits >= math.ceil(share * moves), \
             f"{w.blitter.blits - blits} of {moves} moves blitted"
+        if share == 0:                          # big moves: the top panel rescales alone
+            assert w.blitter.axes_redraws >= 1 and w.blitter.full_draws <= 2
     finally:
         w.close()
 

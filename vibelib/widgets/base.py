@@ -39,6 +39,7 @@ __all__ = ["slider", "int_slider", "message_widget", "show_message", "clear_mess
 
 _MESSAGE_COLOR = COLORS[1]          # vermillion: visible, and not confused with a curve colour
 _MAX_MESSAGE = 240                  # characters
+_PANEL_GAP = 0.12                   # inches added between the panels of a live figure
 
 
 def _width_em(text):
@@ -316,6 +317,12 @@ class LiveFigure:
         engine = self.fig.get_layout_engine()
         if engine is None or type(engine).__name__ == "PlaceHolderLayoutEngine":
             return
+        if hasattr(engine, "get") and "h_pad" in engine.get():
+            # A little more room between panels (0.12 in, 12 px on screen): then a panel whose
+            # axis limits change can be redrawn alone, its region meeting no other panel
+            # (vibelib.widgets.blit), instead of the whole figure.
+            pads = engine.get()
+            engine.set(h_pad=pads["h_pad"] + _PANEL_GAP, w_pad=pads["w_pad"] + _PANEL_GAP)
         # Layout without rendering: a real canvas.draw() here, before the page has connected,
         # leaves ipympl a data URL the browser cannot load (a blank figure for good).
         self.fig.draw_without_rendering()

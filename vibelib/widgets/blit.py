@@ -25,16 +25,25 @@ canvas's ``handle_draw`` is pointed at :meth:`Blitter.draw`, so the browser stil
 image per request, now rendered in a few milliseconds.
 """
 
+import os
+import time
+
 import numpy as np
 import matplotlib.axis as maxis
 import matplotlib.image as mimage
+import matplotlib.legend as mlegend
 import matplotlib.offsetbox as moffsetbox
 import matplotlib.spines as mspines
 import matplotlib.text as mtext
 from matplotlib.axes import Axes
+from matplotlib.colors import to_rgba
 from matplotlib.transforms import Bbox
 
 __all__ = ["Blitter", "drawn_children"]
+
+#: A file to which every draw appends a line (blit or full, its time, why full): set the
+#: environment variable VIBELIB_BLIT_LOG to see what a live figure does in a browser session.
+_LOG = os.environ.get("VIBELIB_BLIT_LOG")
 
 
 def drawn_children(ax):
@@ -92,20 +101,26 @@ def _reach(artist, ax, renderer, moving=True):
     """Where ``artist`` may paint on later moves too (display Bbox, or None for anywhere).
 
     Clipped artists stay in their clip box (an Axes' lines: its frame); a title changes its text,
-    not its line, so it stays in its row; another artist that moves might go anywhere, and one
-    animated only because it is drawn over a moving one (a frame, a legend) stays where it is.
+    not its line, so it stays in its row; a legend stays at its anchor; another artist that
+    moves might go anywhere, and one animated only because it is drawn over a moving one (a
+    frame) stays where it is.
     """
     clipbox = artist.get_clip_box() if artist.get_clip_on() else None
     if clipbox is not None:
         return Bbox(clipbox.get_points()).padded(_PAD)
     titles = (ax.title, getattr(ax, "_left_title", None), getattr(ax, "_right_title", None))
     if any(artist is t for t in titles):
-        # its row: from below the baseline to two lines above it, whatever the text
+        # its row over its Axes (and as far as the text now runs): from below the baseline
+        # to two lines above it, whatever the text
         fig = artist.get_figure(root=True)
         y = artist.get_transform().transform(artist.get_position())[1]
         size = artist.get_fontsize() * fig.dpi / 72.0
-        return Bbox([[fig.bbox.x0, y - 0.5 * size - _PAD], [fig.bbox.x1, y + 2.0 * size + _PAD]])
-    if not moving:
+        x0, x1 = ax.bbox.x0, ax.bbox.x1
+        if artist.get_text():
+            box = artist.get_window_extent(renderer)
+            x0, x1 = min(x0, box.x0), max(x1, box.x1)
+        return Bbox([[x0 - _PAD, y - 0.5 * size - _PAD], [x1 + _PAD, y + 2.0 * size + _PAD]])
+    if not moving or isinstance(artist, mlegend.Legend):   # a legend keeps its anchor
         try:
             box = artist.get_window_extent(renderer)
         except Exception:           # an artist that cannot say: anywhere
@@ -145,8 +160,9 @@ class Blitter:
 
     Attributes
     ----------
-    blits, full_draws : int
-        How many of each :meth:`draw` has done (tests and benchmarks read them).
+    blits, axes_redraws, full_draws : int
+        How many of each :meth:`draw` has done (tests and benchmarks read them): blits (only
+        the moving artists), redraws of the changed Axes alone, full draws.
     animated : list of Artist
         The artists this blitter has marked animated.
     """
@@ -159,10 +175,15 @@ class Blitter:
         self.background = None
         self._size = None
         self.blits = 0
+        self.axes_redraws = 0
         self.full_draws = 0
+        self._extents = {}              # Axes -> its extent as drawn now (display Bbox)
+        self._rescaling = set()         # Axes seen to change (limits...): extents kept at draws
         self.animated = []
         self._parts = {}                # artist -> its parts, animated so changes stay quiet
+        self._reaches = {}              # animated artist -> where it may paint (or None)
         self._blocked = set()           # Axes drawn in full whatever moves
+        self._limits = {}               # Axes -> limits at the last full draw (for the log)
         self._cid = fig.canvas.mpl_connect("draw_event", self._on_draw)
 
     # -- state -------------------------------------------------------------------------------
@@ -187,16 +208,113 @@ class Blitter:
         ``handle_draw``.
         """
         canvas = self.fig.canvas
+        start = time.perf_counter()
         if self.can_blit():
             canvas.restore_region(self.background)
             self._draw_animated()
             self.blits += 1
             canvas.blit(self.fig.bbox)       # ipympl: send the changed pixels to the page
+            self._log("blit", start)
             return
+        why = self._why_full() if _LOG else ""
         if self.background is not None:      # not the first draw: learn what moved
             self._learn()
+            if self._redraw_changed_axes():
+                self._log("axes", start, why)
+                return
         self.full_draws += 1
         canvas.draw()                        # _on_draw keeps the background, draws the rest
+        self._log("full", start, why)
+
+    def _why_full(self):
+        """What forces a full draw (for the log): no background yet, or which Axes changed."""
+        if self.background is None:
+            return "first draw"
+        renderer = self._renderer()
+        if renderer is None or self._size != (renderer.width, renderer.height):
+            return "new size"
+        out = []
+        for i, ax in enumerate(self.fig.axes):
+            if not ax.stale:
+                continue
+            parts = [type(a).__name__ + (f"({a.get_gid()})" if a.get_gid() else "")
+                     for a in drawn_children(ax) if not a.get_animated() and _changed(a)]
+            limits = (tuple(ax.get_xlim()), tuple(ax.get_ylim()))
+            if limits != self._limits.get(ax):
+                parts.insert(0, f"limits {limits}")
+            out.append(f"axes {i}: {', '.join(parts) or 'itself'}")
+        return "; ".join(out) or "figure changed"
+
+    def _log(self, kind, start, why=""):
+        if _LOG:
+            ms = 1e3 * (time.perf_counter() - start)
+            r = self._renderer()
+            size = f"{r.width}x{r.height}" if r is not None else "?"
+            with open(_LOG, "a") as f:
+                f.write(f"{time.time():.3f} {id(self.fig):x} {kind} {ms:.1f} ms {size} {why}\n")
+
+    def _redraw_changed_axes(self):
+        """Redraw only the Axes that changed (new limits, say) over the background, if it can.
+
+        It can when each changed Axes' region (its extent before and after, with everything
+        outside its frame: ticks, labels, legend) meets no other Axes and no figure-level
+        artist, and the figure's background is a plain opaque colour: the region is filled
+        with it and the Axes drawn there, exactly the pixels a full draw gives.
+        """
+        fig, renderer = self.fig, self._renderer()
+        if renderer is None or self._size != (renderer.width, renderer.height):
+            return False
+        patch = fig.patch
+        face = to_rgba(patch.get_facecolor())
+        if not (patch.get_visible() and face[3] == 1 and patch.get_linewidth() == 0):
+            return False
+        if any(_changed(c) for c in fig.get_children()
+               if not isinstance(c, Axes) and c is not patch):
+            return False
+        changed = [ax for ax in fig.axes if ax.stale]
+        shown = [ax for ax in fig.axes if ax.get_visible()]
+        unknown = [ax for ax in changed if ax not in self._extents]
+        # Where an Axes drew before its change is known only if measured when it was drawn:
+        # done, from now on, for every Axes seen to change (measuring costs 15-35 ms).
+        self._rescaling.update(changed)
+        if not changed or unknown or len(changed) == len(shown) or any(
+                not ax.get_visible() for ax in changed):
+            return False                # nothing to gain over a full draw, or cannot say
+        regions, extents = {}, {}
+        for ax in changed:
+            extents[ax] = ax.get_tightbbox(renderer)
+            box = Bbox.union([self._extents[ax], extents[ax]]).padded(_PAD)
+            x0, y0 = max(int(np.floor(box.x0)), 0), max(int(np.floor(box.y0)), 0)
+            x1 = min(int(np.ceil(box.x1)), renderer.width)
+            y1 = min(int(np.ceil(box.y1)), renderer.height)
+            regions[ax] = Bbox([[x0, y0], [x1, y1]])
+        still = [self._extent(ax, renderer) for ax in fig.axes
+                 if ax not in regions and ax.get_visible()]
+        others = [c.get_window_extent(renderer) for c in fig.get_children()
+                  if not isinstance(c, Axes) and c is not patch and not _draws_nothing(c)]
+        for ax, region in regions.items():
+            if any(region.overlaps(b) for b in still + others) or any(
+                    region.overlaps(r) for a, r in regions.items() if a is not ax):
+                return False
+        self.fig.canvas.restore_region(self.background)
+        pixels = np.asarray(renderer.buffer_rgba())
+        color = np.round(np.asarray(face) * 255).astype(np.uint8)
+        for ax, r in regions.items():
+            rows = slice(renderer.height - int(r.y1), renderer.height - int(r.y0))
+            pixels[rows, int(r.x0):int(r.x1)] = color
+            ax.draw(renderer)               # leaves out its animated artists, as a full draw
+            self._extents[ax] = extents[ax]
+        self.background = self.fig.canvas.copy_from_bbox(fig.bbox)
+        self._draw_animated()
+        self.axes_redraws += 1
+        self.fig.canvas.blit(fig.bbox)
+        return True
+
+    def _extent(self, ax, renderer):
+        """Where ``ax`` draws (its tight box), measured once per full draw."""
+        if ax not in self._extents:
+            self._extents[ax] = ax.get_tightbbox(renderer)
+        return self._extents[ax]
 
     def _on_draw(self, event):
         """After every real full draw: keep the background, then draw the animated artists."""
@@ -207,20 +325,27 @@ class Blitter:
             return
         self.background = event.canvas.copy_from_bbox(self.fig.bbox)
         self._size = (renderer.width, renderer.height)
+        self._extents = {ax: ax.get_tightbbox(renderer) for ax in self._rescaling
+                         if ax.get_visible() and ax in self.fig.axes}
+        if _LOG:
+            self._limits = {ax: (tuple(ax.get_xlim()), tuple(ax.get_ylim()))
+                            for ax in self.fig.axes}
         self._draw_animated()
 
     def _draw_animated(self):
-        drawn = []
+        """Draw the animated artists over the background, then call the figure up to date.
+
+        Drawing a legend re-places its boxes, and measuring an Axes' extent re-places its
+        titles: both mark the Axes (and so the figure) stale although nothing changed. Every
+        caller runs this when the figure is drawn as it should be, so the flags are cleared.
+        """
         for ax in sorted(self.fig.axes, key=lambda a: a.get_zorder()):
             if not ax.get_visible() or ax in self._blocked:
                 continue
             for artist in drawn_children(ax):
                 if artist.get_animated():
                     ax.draw_artist(artist)
-                    drawn.append(ax)
-        # Drawing a legend re-places its boxes, which marks the Axes (and so the figure)
-        # stale although nothing changed: that is drawing, not a slider's change.
-        for ax in drawn:
+        for ax in self.fig.axes:
             ax.stale = False
         self.fig.stale = False
 
@@ -241,14 +366,46 @@ class Blitter:
             reach = []
             for artist in drawn:
                 if artist.get_animated():
-                    reach.append(_reach(artist, ax, renderer, moving=artist in moved
-                                        or artist not in self.animated))
+                    if artist not in self._reaches:
+                        self._reaches[artist] = _reach(artist, ax, renderer, moving=artist in moved
+                                                       or artist not in self.animated)
+                    reach.append(self._reaches[artist])
                 elif reach and _overlaps(artist, reach, renderer):
                     if _blocks_blitting(artist):
                         self._block(ax, drawn)
                         break
                     self._animate(artist)
-                    reach.append(_reach(artist, ax, renderer, moving=False))
+                    self._reaches[artist] = _reach(artist, ax, renderer, moving=False)
+                    reach.append(self._reaches[artist])
+        quiet = [ax for ax in self.fig.axes if not ax.stale]
+        self._block_overlapped(renderer)
+        for ax in quiet:                # measuring extents re-placed titles: nothing changed
+            ax.stale = False
+
+    def _block_overlapped(self, renderer):
+        """Axes whose moving artists may paint where a later Axes (or figure text) draws.
+
+        A full draw paints those later artists over them; a blit would paint them over the
+        later artists. Such Axes are drawn in full instead.
+        """
+        order = sorted((c for c in self.fig.get_children() if c is not self.fig.patch),
+                       key=lambda a: a.get_zorder())
+        for i, ax in enumerate(order):
+            if not isinstance(ax, Axes) or ax in self._blocked:
+                continue
+            reach = [self._reaches.get(a) for a in drawn_children(ax) if a in self.animated]
+            if not reach:
+                continue
+            later = [c for c in order[i + 1:] if c.get_visible() and not _draws_nothing(c)]
+            for other in later:
+                try:
+                    box = (other.get_tightbbox(renderer) if isinstance(other, Axes)
+                           else other.get_window_extent(renderer))
+                except Exception:       # cannot say where it draws: assume the worst
+                    box = None
+                if box is None or any(r is None or r.overlaps(box) for r in reach):
+                    self._block(ax, drawn_children(ax))
+                    break
 
     def _block(self, ax, drawn):
         self._blocked.add(ax)
@@ -266,6 +423,7 @@ class Blitter:
         self._parts[artist] = parts
 
     def _unanimate(self, artist):
+        self._reaches.pop(artist, None)
         for part in [artist] + self._parts.pop(artist, []):
             part.set_animated(False)
         self.animated.remove(artist)

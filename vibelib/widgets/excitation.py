@@ -472,7 +472,9 @@ class SteadyStateExplorer(LiveFigure):
         if point != self._point:
             self.X = fr.receptance(system, omega, mass=mass)[:, 0]     # m/N, F0 = 1 N
             amp = MM * np.abs(self.X).max()
-            follow_limits(ax_s, -amp, amp, margin=0.1)
+            # Rescaled only when the motion outgrows the axis or shrinks below a quarter of it:
+            # the growth towards a resonance is seen as growth, not hidden by a new scale.
+            follow_limits(ax_s, -amp, amp, margin=0.1, fill=0.25)
             j = np.arange(1, self.n + 1)
             nan = np.full(self.n, np.nan)
             xs = np.column_stack([j, j, nan]).ravel()

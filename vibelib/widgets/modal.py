@@ -363,8 +363,11 @@ class RayleighExplorer(LiveFigure):
         self.not_oscillating, = ax_z.plot([], [], linestyle="none", marker="X", markersize=10,
                                           color=COLORS[1], gid="not_oscillating",
                                           label=r"mode with $\zeta \geq 1$ (does not)")
+        # clipped to the frame: the labels move with alpha and beta, and a move then
+        # redraws only this frame (vibelib.widgets.blit)
         self.labels = [ax_z.annotate(f"{i + 1}", (wi, 0.0), textcoords="offset points",
-                                     xytext=(5, 5), fontsize=9) for i, wi in enumerate(w)]
+                                     xytext=(5, 5), fontsize=9, clip_on=True)
+                       for i, wi in enumerate(w)]
         ax_z.set_xlim(0.0, self.omega_grid[-1])
         ax_z.set_xlabel(r"natural frequency $\omega$ (rad/s)")
         ax_z.set_ylabel(_ZETA_LABEL)

@@ -108,7 +108,9 @@ class PulseExplorer(LiveFigure):
                        f"t = {self.t[k]:.3g} s", fontsize="medium")
         for ax, lo, hi in ((ax_f, min(0.0, amplitude), max(0.0, amplitude)),
                            (ax_x, min(mm.min(), static, 0.0), max(mm.max(), static, 0.0))):
-            follow_limits(ax, lo, hi, margin=0.08)
+            # The response is linear in F0: keep the scale until the curve fills less than a
+            # quarter of it, so that doubling F0 is seen as a curve twice as tall.
+            follow_limits(ax, lo, hi, margin=0.08, fill=0.25)
 
 
 def pulse_explorer(system=None, t_end=50.0, dt=0.05):

@@ -324,7 +324,7 @@ def test_live_figure_on_a_page_canvas_answers_draw_requests_by_blitting():
     live = _page_live_figure()
     try:
         canvas = live.fig.canvas
-        assert live._page_draws and canvas.handle_draw == live.blitter.draw
+        assert live._page_draws and canvas.handle_draw == live._page_draw
         canvas.handle_event({"type": "draw"})           # the page asks: first, a full draw
         for y in (0.6, 0.7, 0.8):
             n, frames = len(canvas.events), len(canvas.manager.frames)
@@ -480,5 +480,45 @@ def test_page_painting_the_frames_shows_the_figure_as_matplotlib_frames_do():
             assert np.array_equal(page, canvas_pixels(live.fig))
         assert modes == ["diff"]                        # announced once, when it changed
         assert frames.install(object()) is False
+    finally:
+        live.close()
+
+
+def test_after_frame_waits_for_the_next_frame_on_a_page_and_runs_at_once_without():
+    import asyncio
+    live = _page_live_figure()
+    try:
+        canvas, events = live.fig.canvas, []
+
+        async def scenario():
+            live.after_frame(lambda: events.append("latex"))
+            await asyncio.sleep(0.01)
+            assert events == []                         # not before the figure is drawn
+            canvas.handle_event({"type": "draw"})
+            events.append(f"frame {len(canvas.manager.frames)}")
+            await asyncio.sleep(0.2)
+            assert events == ["frame 1", "latex"]
+            live.after_frame(lambda: events.append("never asked"))
+            await asyncio.sleep(0.7)                    # no draw request: runs anyway
+            assert events[-1] == "never asked"
+
+        asyncio.run(scenario())
+        live.after_frame(lambda: events.append("no loop"))
+        assert events[-1] == "no loop"                  # no event loop: at once
+    finally:
+        live.close()
+
+
+def test_after_frame_error_becomes_a_message():
+    import asyncio
+    live = _page_live_figure()
+    try:
+        async def scenario():
+            live.after_frame(lambda: 1 / 0)
+            live.fig.canvas.handle_event({"type": "draw"})
+            await asyncio.sleep(0.2)
+
+        asyncio.run(scenario())
+        assert "ZeroDivisionError" in live.message.value
     finally:
         live.close()

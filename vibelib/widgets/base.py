@@ -1,9 +1,12 @@
 """What every widget notebook shares: sliders, a message line, a live figure, a panel.
 
 The pattern (DESIGN.md, "Live figures"): the figure is created **once** under ``plt.ioff()``;
-slider callbacks update its artists in place (``set_data``, ``set_ydata``...) and call
-``fig.canvas.draw_idle()``. Bad input never shows a traceback: the callback's exception becomes a
-short message under the sliders, cleared by the next valid move.
+slider callbacks update its artists in place (``set_data``, ``set_ydata``...), and the figure is
+then redrawn by a :class:`~vibelib.widgets.blit.Blitter`: only the artists that moved when it
+can, one panel when only that panel's axes changed, else in full (with ipympl, when the page asks
+for it: ``fig.canvas.draw_idle()``). A builder helps it by changing axis limits only when needed
+(:mod:`vibelib.widgets.limits`). Bad input never shows a traceback: the callback's exception
+becomes a short message under the sliders, cleared by the next valid move.
 
 A widget builder (one module per notebook in this package) subclasses :class:`LiveFigure`::
 
@@ -25,6 +28,7 @@ so after ``w.sliders["alpha"].value = 0.3`` the artists have already been update
 and returns True when they were valid.
 """
 
+import asyncio
 import html
 
 import ipywidgets as widgets
@@ -40,6 +44,8 @@ __all__ = ["slider", "int_slider", "message_widget", "show_message", "clear_mess
 _MESSAGE_COLOR = COLORS[1]          # vermillion: visible, and not confused with a curve colour
 _MAX_MESSAGE = 240                  # characters
 _PANEL_GAP = 0.12                   # inches added between the panels of a live figure
+_AFTER_FRAME_S = 0.05               # after a frame is sent, time for the page to draw it
+_AFTER_FRAME_LATEST_S = 0.5         # what waits for a frame runs by then in any case
 
 
 def _width_em(text):
@@ -240,6 +246,7 @@ class LiveFigure:
         self._safe_redraw = safe_update(self._redraw_values, self.message)
         self._layout_frozen = False
         self._page_draws = False
+        self._after = []                     # what waits for the next frame (after_frame)
         self.blitter = self._make_blitter()
         self.setup()
         for s in self.sliders.values():
@@ -303,9 +310,51 @@ class LiveFigure:
             return None
         self._page_draws = hasattr(canvas, "handle_draw") and hasattr(canvas, "send_event")
         if self._page_draws:
-            canvas.handle_draw = blitter.draw
+            canvas.handle_draw = self._page_draw
             frames.install(canvas)           # and its frames are encoded 3x faster
         return blitter
+
+    def _page_draw(self, *_event):
+        """The page asks for the figure (ipympl's ``handle_draw``): draw it, then what waited."""
+        self.blitter.draw()
+        if self._after:
+            self._run_soon(_AFTER_FRAME_S)
+
+    def after_frame(self, fn):
+        """Run ``fn()`` once the next image of the figure is on its way to the page.
+
+        For updates the page is slow to show (typeset LaTeX: 60-100 ms of MathJax) that
+        would otherwise hold back the figure. Without a page (tests, Agg) ``fn`` runs now; with
+        one it runs shortly after the next frame is sent, and at the latest after
+        0.5 s (a figure that is never asked for).
+        """
+        if not self._page_draws or self._loop() is None:
+            fn()
+            return
+        self._after.append(fn)
+        self._run_soon(_AFTER_FRAME_LATEST_S)
+
+    @staticmethod
+    def _loop():
+        try:
+            return asyncio.get_running_loop()
+        except RuntimeError:                 # no event loop (plain Python): nothing can wait
+            return None
+
+    def _run_soon(self, delay):
+        loop = self._loop()
+        if loop is None:
+            self._run_after()
+        else:
+            loop.call_later(delay, self._run_after)
+
+    def _run_after(self):
+        waiting, self._after = self._after, []
+        for fn in waiting:
+            try:
+                fn()
+            except Exception as error:      # shown like any other bad update, never raised
+                show_message(self.message, _describe(error))
 
     def _freeze_layout(self):
         """Lay the figure out once, then keep that layout for every slider move.

@@ -170,7 +170,9 @@ class LagrangeExplorer(LiveFigure):
         self.info.value = ""             # a refused move leaves only its error message
         n, left, right = _check(n, left, right)
         d = _lagrange.derive(n, left, right)
-        self.matrices_view.value = matrices_latex(n, left, right)
+        latex = matrices_latex(n, left, right)
+        # MathJax takes 60-100 ms to typeset them: let the chain's drawing reach the page first
+        self.after_frame(lambda: setattr(self.matrices_view, "value", latex))
         self.derivation = d
         self._key = (n, left, right)
         # Each chain is drawn once, on its own Axes of this one figure; a move shows it and

@@ -484,6 +484,27 @@ def test_page_painting_the_frames_shows_the_figure_as_matplotlib_frames_do():
         live.close()
 
 
+def _run_in_own_loop(scenario):
+    """Run the coroutine function ``scenario`` in an event loop of its own thread, as a kernel
+    runs comm handlers in its loop (this thread may already run one: Playwright's, for one)."""
+    import asyncio
+    import threading
+    errors = []
+
+    def target():
+        try:
+            asyncio.run(scenario())
+        except BaseException as error:      # re-raised in the test's thread
+            errors.append(error)
+
+    thread = threading.Thread(target=target)
+    thread.start()
+    thread.join(timeout=30)
+    if errors:
+        raise errors[0]
+    assert not thread.is_alive(), "the scenario did not finish"
+
+
 def test_after_frame_waits_for_the_next_frame_on_a_page_and_runs_at_once_without():
     import asyncio
     live = _page_live_figure()
@@ -502,8 +523,12 @@ def test_after_frame_waits_for_the_next_frame_on_a_page_and_runs_at_once_without
             await asyncio.sleep(0.7)                    # no draw request: runs anyway
             assert events[-1] == "never asked"
 
-        asyncio.run(scenario())
-        live.after_frame(lambda: events.append("no loop"))
+        _run_in_own_loop(scenario)
+        import threading
+        no_loop = threading.Thread(target=lambda: live.after_frame(
+            lambda: events.append("no loop")))
+        no_loop.start()
+        no_loop.join()
         assert events[-1] == "no loop"                  # no event loop: at once
     finally:
         live.close()
@@ -518,7 +543,7 @@ def test_after_frame_error_becomes_a_message():
             live.fig.canvas.handle_event({"type": "draw"})
             await asyncio.sleep(0.2)
 
-        asyncio.run(scenario())
+        _run_in_own_loop(scenario)
         assert "ZeroDivisionError" in live.message.value
     finally:
         live.close()

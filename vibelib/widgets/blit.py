@@ -8,21 +8,25 @@ a few milliseconds. It finds the moving artists itself, from matplotlib's ``stal
 1. The first full draw is ordinary.
 2. When a later move leaves the figure stale, every child of an Axes that changed is marked
    animated (matplotlib then leaves it out of full draws, and its changes no longer make the
-   figure stale), and the figure is drawn in full once more.
+   figure stale), and the figure is drawn once more.
 3. From then on, a move that changes only animated artists leaves ``figure.stale`` False:
-   the background is restored and the animated artists drawn on it (``canvas.blit``). A move
-   that changes anything else (axis limits, a static artist) is a full draw, as before.
+   the background is restored and the animated artists drawn on it (``canvas.blit``).
+4. A move that changes anything else in one Axes (new limits, a static artist) redraws that
+   Axes alone over the background, when its region (where it drew before and draws now, ticks,
+   labels and legend included) meets no other Axes and no figure-level artist; otherwise the
+   figure is drawn in full.
 
-The picture is the one a full draw gives, pixel for pixel: within each Axes the animated
-artists are always the *last* ones it draws (everything after the first moving artist in the
-Axes' zorder order is animated too, e.g. a legend drawn over a moving line), so drawing them
-over the background draws every artist in matplotlib's own order. Axes holding images or
-inset Axes above a moving artist are never blitted (always a full draw). Saved figures are
-unaffected: matplotlib draws animated artists when saving.
+The picture is the one a full draw gives, pixel for pixel (``tests/test_widgets_blit.py``
+compares them after every move): an artist drawn after a moving one, on pixels the moving one
+may reach (its clip box, a title's row), is animated too and drawn after it, so drawing the
+animated artists over the background draws every pixel in matplotlib's own order. Axes
+holding images, inset Axes over a moving artist, or moving artists that may reach a later
+Axes are never blitted. Saved figures are unaffected: matplotlib draws animated artists when
+saving.
 
 With ipympl (``%matplotlib widget``, Voila) the page asks for each image, one at a time: the
-canvas's ``handle_draw`` is pointed at :meth:`Blitter.draw`, so the browser still receives one
-image per request, now rendered in a few milliseconds.
+canvas's ``handle_draw`` leads to :meth:`Blitter.draw`, so the browser still receives one image
+per request, now rendered in a few milliseconds.
 """
 
 import os
@@ -202,7 +206,8 @@ class Blitter:
 
     # -- drawing -----------------------------------------------------------------------------
     def draw(self, *_event):
-        """Bring the canvas up to date: a blit when it can, else a full draw.
+        """Bring the canvas up to date: a blit when it can, else a redraw of only the Axes
+        that changed when that is safe (:meth:`_redraw_changed_axes`), else a full draw.
 
         Accepts (and ignores) an event argument, so it can stand in for ipympl's
         ``handle_draw``.

@@ -547,3 +547,21 @@ def test_after_frame_error_becomes_a_message():
         assert "ZeroDivisionError" in live.message.value
     finally:
         live.close()
+
+
+def test_new_size_or_dpi_redraws_in_full_and_keeps_blitting_right():
+    """A zoomed page changes the figure's dpi (ipympl): everything is measured again."""
+    w = excitation.peak_explorer()
+    try:
+        for v in (5.0, 5.05, 5.1):
+            w.sliders["omega"].value = v
+        full = w.blitter.full_draws
+        w.fig.set_dpi(150)                               # as ipympl does for a 1.5x page
+        w.sliders["omega"].value = 5.15
+        assert w.blitter.full_draws == full + 1
+        for v in (5.2, 5.25, 5.3):
+            w.sliders["omega"].value = v
+            assert_same_picture(w.fig)
+        assert w.blitter.blits >= 3
+    finally:
+        w.close()

@@ -186,6 +186,7 @@ class Blitter:
         self.animated = []
         self._parts = {}                # artist -> its parts, animated so changes stay quiet
         self._reaches = {}              # animated artist -> where it may paint (or None)
+        self._moving = set()            # animated because they changed (not for their order)
         self._blocked = set()           # Axes drawn in full whatever moves
         self._limits = {}               # Axes -> limits at the last full draw (for the log)
         self._cid = fig.canvas.mpl_connect("draw_event", self._on_draw)
@@ -194,11 +195,20 @@ class Blitter:
     def _renderer(self):
         return getattr(self.fig.canvas, "renderer", None)
 
+    def _same_size(self):
+        """Whether the figure still has the pixel size of the kept background.
+
+        Asked of the figure, not of the renderer: after a dpi change (a zoomed page) the
+        canvas keeps its old renderer until the next full draw.
+        """
+        renderer = self._renderer()
+        size = tuple(int(v) for v in self.fig.bbox.size)
+        return (renderer is not None and self._size == size
+                and (renderer.width, renderer.height) == size)
+
     def can_blit(self):
         """True when only animated artists changed since the background was kept."""
-        renderer = self._renderer()
-        return (self.background is not None and not self.fig.stale and renderer is not None
-                and self._size == (renderer.width, renderer.height))
+        return self.background is not None and not self.fig.stale and self._same_size()
 
     def invalidate(self):
         """Forget the background: the next :meth:`draw` is a full draw."""
@@ -223,6 +233,8 @@ class Blitter:
             return
         why = self._why_full() if _LOG else ""
         if self.background is not None:      # not the first draw: learn what moved
+            if not self._same_size():
+                self._reaches.clear()        # display coordinates of another size
             self._learn()
             if self._redraw_changed_axes():
                 self._log("axes", start, why)
@@ -235,8 +247,7 @@ class Blitter:
         """What forces a full draw (for the log): no background yet, or which Axes changed."""
         if self.background is None:
             return "first draw"
-        renderer = self._renderer()
-        if renderer is None or self._size != (renderer.width, renderer.height):
+        if not self._same_size():
             return "new size"
         out = []
         for i, ax in enumerate(self.fig.axes):
@@ -267,7 +278,7 @@ class Blitter:
         with it and the Axes drawn there, exactly the pixels a full draw gives.
         """
         fig, renderer = self.fig, self._renderer()
-        if renderer is None or self._size != (renderer.width, renderer.height):
+        if not self._same_size():
             return False
         patch = fig.patch
         face = to_rgba(patch.get_facecolor())
@@ -366,15 +377,13 @@ class Blitter:
                 continue
             for artist in moved:
                 self._animate(artist)
+            self._moving.update(moved)
             # An artist drawn after a moving one, on pixels it may paint, must be drawn after
             # it on every move too; one that overlaps none of them can stay in the background.
             reach = []
             for artist in drawn:
                 if artist.get_animated():
-                    if artist not in self._reaches:
-                        self._reaches[artist] = _reach(artist, ax, renderer, moving=artist in moved
-                                                       or artist not in self.animated)
-                    reach.append(self._reaches[artist])
+                    reach.append(self._reach(artist, ax, renderer))
                 elif reach and _overlaps(artist, reach, renderer):
                     if _blocks_blitting(artist):
                         self._block(ax, drawn)
@@ -398,7 +407,8 @@ class Blitter:
         for i, ax in enumerate(order):
             if not isinstance(ax, Axes) or ax in self._blocked:
                 continue
-            reach = [self._reaches.get(a) for a in drawn_children(ax) if a in self.animated]
+            reach = [self._reach(a, ax, renderer) for a in drawn_children(ax)
+                     if a in self.animated]
             if not reach:
                 continue
             later = [c for c in order[i + 1:] if c.get_visible() and not _draws_nothing(c)]
@@ -411,6 +421,14 @@ class Blitter:
                 if box is None or any(r is None or r.overlaps(box) for r in reach):
                     self._block(ax, drawn_children(ax))
                     break
+
+    def _reach(self, artist, ax, renderer):
+        """Where an animated artist may paint (kept until the figure's size changes)."""
+        if artist not in self._reaches:
+            self._reaches[artist] = _reach(
+                artist, ax, renderer,
+                moving=artist in self._moving or artist not in self.animated)
+        return self._reaches[artist]
 
     def _block(self, ax, drawn):
         self._blocked.add(ax)
@@ -429,6 +447,7 @@ class Blitter:
 
     def _unanimate(self, artist):
         self._reaches.pop(artist, None)
+        self._moving.discard(artist)
         for part in [artist] + self._parts.pop(artist, []):
             part.set_animated(False)
         self.animated.remove(artist)

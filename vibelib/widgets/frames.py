@@ -3,10 +3,11 @@
 After every draw, ipympl (through matplotlib's webagg core) sends the page a PNG: the whole
 figure, or (``diff`` mode) only the pixels that changed, the others transparent, which the
 page paints over its last image. Pillow's encoder, which matplotlib uses, tries five row
-filters and compresses at zlib level 6: 16 ms for an 850 x 620 figure here, as long as a
+filters and compresses at zlib level 6: 16-25 ms for an 850 x 620 figure here, as long as a
 blitted redraw (:mod:`vibelib.widgets.blit`). :func:`encode_png` writes the same pixels with
-no row filter at zlib level 1 in 6 ms; the file is larger (about 20 kB against 14 kB for a
-slider step), which a local or lecture-room network does not notice.
+no row filter at zlib level 1 in about 6 ms (``./suite bench frames``: 0.25 of Pillow's time);
+the file is larger (18 kB against 11 kB for a slider step), which a local or lecture-room
+network does not notice.
 
 :func:`install` gives a webagg canvas a ``get_diff_image`` built on it, keeping the protocol
 of matplotlib's own: a full frame after a refresh, a resize or when any pixel is not opaque,

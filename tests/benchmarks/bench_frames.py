@@ -1,0 +1,65 @@
+"""The image sent to the page for one slider step: vibelib's PNG encoder against Pillow's.
+
+    .venv/bin/python tests/benchmarks/run.py frames
+
+The frame is a real one: the changed pixels (the rest transparent, as ipympl's diff frames
+are) of notebook 05's peak explorer after one omega step, 850 x 620 px. Both encoders get the
+same array; the decoded pixels are checked equal. Target: vibelib's encoder at most half of
+Pillow's time (the one matplotlib's webagg backend uses).
+"""
+
+import io
+import time
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import numpy as np  # noqa: E402
+from PIL import Image  # noqa: E402
+
+from vibelib.widgets import excitation, frames  # noqa: E402
+
+REPEATS = 30
+
+
+def _diff_frame():
+    w = excitation.peak_explorer()
+    try:
+        before = np.asarray(w.fig.canvas.buffer_rgba()).view(np.uint32).squeeze(2).copy()
+        w.sliders["omega"].value = 5.05
+        after = np.asarray(w.fig.canvas.buffer_rgba()).view(np.uint32).squeeze(2).copy()
+    finally:
+        w.close()
+    diff = np.where(after != before, after, 0)
+    return diff.view(np.uint8).reshape(*diff.shape, 4)
+
+
+def _pillow(rgba):
+    with io.BytesIO() as f:
+        Image.fromarray(rgba).save(f, format="png")
+        return f.getvalue()
+
+
+def _median_ms(fn, rgba):
+    times = []
+    for _ in range(REPEATS):
+        t0 = time.perf_counter()
+        fn(rgba)
+        times.append(time.perf_counter() - t0)
+    return 1e3 * float(np.median(times))
+
+
+def run():
+    rgba = _diff_frame()
+    ours, theirs = frames.encode_png(rgba), _pillow(rgba)
+    same = all(np.array_equal(np.asarray(Image.open(io.BytesIO(png))), rgba)
+               for png in (ours, theirs))
+    t_ours, t_pillow = _median_ms(frames.encode_png, rgba), _median_ms(_pillow, rgba)
+    ratio = t_ours / t_pillow
+    return [
+        (f"encode_png / Pillow, one diff frame ({t_ours:.1f} ms / {t_pillow:.1f} ms)", ratio,
+         "x", "<= 0.5", ratio <= 0.5 and same),
+        (f"frame size, vibelib / Pillow ({len(ours) // 1024} kB / {len(theirs) // 1024} kB)",
+         len(ours) / len(theirs), "x", "(none)", True),
+    ]

@@ -177,8 +177,7 @@ def test_layout_pass_does_not_become_the_background():
     line.set_ydata(np.sin(2 * np.pi * t + 0.3))
     b.draw()
     canvas_before = canvas_pixels(fig)
-    fig.canvas.buffer_rgba()                            # the buffer is what it is...
-    np.asarray(fig.canvas.buffer_rgba())[:] = 0         # ...then wiped, as a fresh renderer is
+    np.asarray(fig.canvas.buffer_rgba())[:] = 0         # wiped, as a fresh renderer is
     fig.draw_without_rendering()                        # a layout pass: draws nothing
     line.set_ydata(np.sin(2 * np.pi * t + 0.6))
     b.draw()

@@ -371,6 +371,20 @@ def _indexed(symbols_, letter):
     return out
 
 
+def _group_values(name, given, letter, need, unit, where):
+    """The values given for one group of symbols (m1.., k1.. or c1..), checked: ``need`` of
+    them, finite, masses positive and the others non-negative."""
+    arr = _checks.finite_array(name, given, ndim=1)
+    if arr.size != need:
+        raise ValueError(f"{name} must hold {need} values ({letter}1..{letter}{need} in the "
+                         f"{where}), got {arr.size}")
+    if letter == "m" and np.any(arr <= 0):
+        raise ValueError(f"masses must all be positive ({unit})")
+    if np.any(arr < 0):
+        raise ValueError(f"{name} must all be non-negative ({unit})")
+    return arr
+
+
 def numeric_matrices(M, C, K, masses, springs, dampers=None):
     """Numbers for the symbolic matrices: substitute m_i, k_i, c_i (report, 2.7 -> 2.8).
 
@@ -420,17 +434,9 @@ def numeric_matrices(M, C, K, masses, springs, dampers=None):
             # Only dampers may be omitted: an undamped chain, every c_i = 0.
             values.update({s: 0.0 for s in found.values()})
             continue
-        arr = _checks.finite_array(name, given, ndim=1)
-        need = max(found, default=0)
-        if letter == "m":
-            need = n   # a mass symbol belongs to every row, even where M has been simplified
-        if arr.size != need:
-            raise ValueError(f"{name} must hold {need} values ({letter}1..{letter}{need} in the "
-                             f"matrices), got {arr.size}")
-        if letter == "m" and np.any(arr <= 0):
-            raise ValueError(f"masses must all be positive ({unit})")
-        if np.any(arr < 0):
-            raise ValueError(f"{name} must all be non-negative ({unit})")
+        # a mass symbol belongs to every row, even where M has been simplified
+        need = n if letter == "m" else max(found, default=0)
+        arr = _group_values(name, given, letter, need, unit, "matrices")
         values.update({s: float(arr[i - 1]) for i, s in found.items()})
     left_over = free - set(values)
     if left_over:
@@ -902,15 +908,7 @@ def substitute(A, masses=None, springs=None, dampers=None):
         found = _indexed(found_all, letter)
         if given is None or not found:       # a group A does not contain is left alone
             continue
-        arr = _checks.finite_array(name, given, ndim=1)
-        need = max(found)
-        if arr.size != need:
-            raise ValueError(f"{name} must hold {need} values ({letter}1..{letter}{need} in the "
-                             f"matrix), got {arr.size}")
-        if letter == "m" and np.any(arr <= 0):
-            raise ValueError(f"masses must all be positive ({unit})")
-        if np.any(arr < 0):
-            raise ValueError(f"{name} must all be non-negative ({unit})")
+        arr = _group_values(name, given, letter, max(found), unit, "matrix")
         for idx, s in found.items():
             v = float(arr[idx - 1])
             values[s] = sp.Integer(int(v)) if v.is_integer() else sp.Float(v)

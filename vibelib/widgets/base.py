@@ -288,10 +288,8 @@ class LiveFigure:
             self._freeze_layout()
         if self._output is not None:         # a still image (no ipympl): shown afresh
             _show_in(self._output, self.fig)
-        elif self.blitter is None:
-            self.fig.canvas.draw_idle()
-        elif self._page_draws:               # ipympl: the page asks, handle_draw blits
-            self.fig.canvas.draw_idle()
+        elif self.blitter is None or self._page_draws:
+            self.fig.canvas.draw_idle()      # ipympl: the page asks back, _page_draw blits
         else:                                # Agg (tests, benchmarks): draw now
             self.blitter.draw()
         return ok

@@ -215,13 +215,9 @@ class Blitter:
         self.background = None
 
     # -- drawing -----------------------------------------------------------------------------
-    def draw(self, *_event):
+    def draw(self):
         """Bring the canvas up to date: a blit when it can, else a redraw of only the Axes
-        that changed when that is safe (:meth:`_redraw_changed_axes`), else a full draw.
-
-        Accepts (and ignores) an event argument, so it can stand in for ipympl's
-        ``handle_draw``.
-        """
+        that changed when that is safe (:meth:`_redraw_changed_axes`), else a full draw."""
         canvas = self.fig.canvas
         start = time.perf_counter()
         if self.can_blit():

@@ -32,10 +32,8 @@ def nice_ceiling(x):
     e = math.floor(math.log10(x))
     scale = 10.0 ** e
     m = x / scale
-    for v in _NICE:
-        if v >= m * (1 - 1e-12):
-            return float(f"{v * scale:.12g}")     # 0.08, not 0.08000000000000002
-    return float(f"{10.0 * scale:.12g}")           # pragma: no cover (m < 10 always)
+    v = next(v for v in _NICE if v >= m * (1 - 1e-12))     # 1 <= m < 10: always one
+    return float(f"{v * scale:.12g}")                         # 0.08, not 0.08000000000000002
 
 
 def _axis_methods(ax, axis):

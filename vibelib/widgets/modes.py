@@ -398,6 +398,7 @@ class ModeExplorer(LiveFigure):
         ax.set_xlabel(_MASS_LABEL)
         ax.set_ylabel(SHAPE_LABEL)
         self._shape_legend = legend_outside(ax)
+        self._styled_mode = None         # the mode whose style the shape line and key have
 
         ax = self.ax_share
         self.bars = list(ax.bar(mass, np.zeros(n), width=0.6, color=COLORS[2], zorder=1.6,
@@ -465,7 +466,8 @@ class ModeExplorer(LiveFigure):
             phi = -phi
         st = style(j)
         self.shape_line.set_ydata(phi)
-        if self.shape_line.get_color() != st["color"]:      # a new mode: restyle line and key
+        if j != self._styled_mode:                          # a new mode: restyle line and key
+            self._styled_mode = j
             self.shape_line.set(color=st["color"], linestyle=st["linestyle"], marker=st["marker"])
             self._shape_legend.legend_handles[1].set(color=st["color"],
                                                      linestyle=st["linestyle"],

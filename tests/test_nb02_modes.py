@@ -402,3 +402,19 @@ def test_stored_animation_is_labelled_and_small():
     assert [t.get_text() for t in anim.drawing.mass_labels] == \
         [f"m{i} = {m:g} kg" for i, m in enumerate(MASSES, start=1)]
     assert "<img" in vl.plotting.animation_html(anim, dpi=20).data      # renders, then closes
+
+
+def test_mode_explorer_restyles_modes_that_share_a_colour():
+    """On a 10-mass chain modes 1 and 9 share a colour but not a line style or marker."""
+    from matplotlib.lines import Line2D
+    from vibelib.plotting import style
+    w = modes.mode_explorer(vl.chain([1.0] * 10, [100.0] * 11), mode=1)
+    try:
+        w.sliders["mode"].value = 9
+        st = style(8)
+        assert st["color"] == style(0)["color"] and st["linestyle"] != style(0)["linestyle"]
+        want = Line2D([], [], linestyle=st["linestyle"]).get_linestyle()
+        for line in (w.shape_line, w._shape_legend.legend_handles[1]):
+            assert line.get_linestyle() == want and line.get_marker() == st["marker"]
+    finally:
+        w.close()

@@ -191,7 +191,7 @@ def test_friction_response_is_a_response_and_plot_chain_response_marks_the_rest(
     import matplotlib
     matplotlib.use("Agg", force=True)
     import matplotlib.pyplot as plt
-    from vibelib.response import Response
+    from vibelib.core.response import Response
     s = vl.report_system()
     t = np.linspace(0.0, 15.0, 751)
     r = fr.friction_response(s, 0.01, t, x0=[0.2, 0, 0, 0, 0, 0])

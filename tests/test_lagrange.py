@@ -6,7 +6,7 @@ import pytest
 import sympy as sp
 
 from vibelib import lagrange
-from vibelib.systems import chain
+from vibelib.core.systems import chain
 
 t = lagrange.t
 REPORT_MASSES = [10, 20, 30, 20, 40, 60]

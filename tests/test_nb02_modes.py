@@ -407,7 +407,7 @@ def test_stored_animation_is_labelled_and_small():
 def test_mode_explorer_restyles_modes_that_share_a_colour():
     """On a 10-mass chain modes 1 and 9 share a colour but not a line style or marker."""
     from matplotlib.lines import Line2D
-    from vibelib.plotting import style
+    from vibelib.presentation.plotting import style
     w = modes.mode_explorer(vl.chain([1.0] * 10, [100.0] * 11), mode=1)
     try:
         w.sliders["mode"].value = 9

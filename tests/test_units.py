@@ -7,7 +7,7 @@ N = kg m s^-2, J = N m, W = J/s, Pa = N/m^2, Hz = 1/s and rad = 1; none is compu
 import pytest
 
 from vibelib import units
-from vibelib.units import UnitError, parse_unit
+from vibelib.exercises.units import UnitError, parse_unit
 
 # By hand, (kg, m, s).
 NEWTON = (1, 1, -2)

@@ -14,7 +14,7 @@ Not yet: N/m is the unit of a spring stiffness (force per displacement); a dampe
 
 import numpy as np
 
-from ..units import UnitError, parse_unit
+from .units import UnitError, parse_unit
 from ._feedback import right, wrong
 
 __all__ = ["check_1", "check_2", "parse_unit", "UnitError", "EXERCISE_1_MASSES"]

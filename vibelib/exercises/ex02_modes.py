@@ -9,8 +9,8 @@ Not yet: the frequency should be a number in rad/s, got None
 
 import numpy as np
 
-from ..modal import modal_analysis
-from ..systems import chain, report_system
+from ..core.modal import modal_analysis
+from ..core.systems import chain, report_system
 from ._feedback import as_number, close_to, right, wrong
 
 __all__ = ["RTOL", "NEAR", "check_1", "check_2", "check_3"]

@@ -15,9 +15,9 @@ import numbers
 
 import numpy as np
 
-from ..damping import rayleigh
-from ..modal import modal_analysis
-from ..systems import report_system
+from ..core.damping import rayleigh
+from ..core.modal import modal_analysis
+from ..core.systems import report_system
 from ._feedback import as_number, close_to, right, wrong
 
 __all__ = ["check_1", "check_2", "check_3", "EXERCISE_2_ALPHA", "EXERCISE_2_BETA",

@@ -14,8 +14,8 @@ it never shows the expected value.
 
 import numpy as np
 
-from ..modal import modal_analysis
-from ..systems import report_system
+from ..core.modal import modal_analysis
+from ..core.systems import report_system
 from ._feedback import close_to, right, wrong
 
 __all__ = ["check_static_deflection", "check_short_pulse_peak", "check_impulse"]

@@ -14,11 +14,11 @@ wrong and why, never the answer itself.
 
 import numpy as np
 
-from .. import frequency as fr
-from .. import units
-from ..damping import rayleigh
-from ..systems import report_system
-from ..units import UnitError
+from ..core import frequency as fr
+from . import units
+from ..core.damping import rayleigh
+from ..core.systems import report_system
+from .units import UnitError
 from ._feedback import as_number, close_to, right, wrong
 
 __all__ = ["check_1", "check_2", "check_3", "parse_unit", "UnitError", "EXERCISE_1_T_MAX", "EXERCISE_3_OMEGA"]

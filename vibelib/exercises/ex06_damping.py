@@ -16,9 +16,9 @@ widget's release point stops at 0.3 m; its default Rayleigh targets are 0.05).
 
 import numpy as np
 
-from .. import friction
-from ..modal import is_proportional, modal_analysis
-from ..systems import chain, report_system
+from ..topics import friction
+from ..core.modal import is_proportional, modal_analysis
+from ..core.systems import chain, report_system
 from ._feedback import as_number, close_to, right, wrong
 
 __all__ = ["check_1", "check_2", "check_3", "EX1_ZETA", "EX1_MODES", "EX2"]

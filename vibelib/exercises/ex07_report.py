@@ -120,7 +120,7 @@ ALPHA_3, BETA_3 = 0.1, 0.5
 
 def expected_3():
     """How many of the report's six modes oscillate with alpha = 0.1 1/s, beta = 0.5 s."""
-    from ..damping import rayleigh_zeta
+    from ..core.damping import rayleigh_zeta
     omega = np.array([1.451446, 2.659128, 4.285761, 5.097585, 6.454081, 7.116698])
     return int(np.sum(rayleigh_zeta(omega, ALPHA_3, BETA_3) < 1))
 

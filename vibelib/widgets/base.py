@@ -34,7 +34,7 @@ import html
 import ipywidgets as widgets
 import matplotlib.pyplot as plt
 
-from ..plotting import COLORS, new_figure
+from ..presentation.plotting import COLORS, new_figure
 from . import frames
 from .blit import Blitter
 

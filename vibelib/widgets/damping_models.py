@@ -16,11 +16,11 @@ slider move only updates the lines' data.
 
 import numpy as np
 
-from .. import friction
-from ..damping import fit_rayleigh, rayleigh_zeta
-from ..modal import modal_analysis
-from ..plotting import legend_outside, style
-from ..systems import System, report_system
+from ..topics import friction
+from ..core.damping import fit_rayleigh, rayleigh_zeta
+from ..core.modal import modal_analysis
+from ..presentation.plotting import legend_outside, style
+from ..core.systems import System, report_system
 from .base import LiveFigure, int_slider, slider
 
 __all__ = ["RayleighTargets", "rayleigh_targets", "CoulombDecay", "coulomb_decay"]

@@ -22,14 +22,14 @@ import ipywidgets as widgets
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .. import _checks
-from .. import frequency as fr
-from ..damping import rayleigh
-from ..excitation import decaying_sine
-from ..modal import modal_analysis
-from ..plotting import COLORS, TIME_LABEL, legend_outside, new_figure, style
-from ..response import response
-from ..systems import System, report_system
+from ..core import checks
+from ..core import frequency as fr
+from ..core.damping import rayleigh
+from ..core.excitation import decaying_sine
+from ..core.modal import modal_analysis
+from ..presentation.plotting import COLORS, TIME_LABEL, legend_outside, new_figure, style
+from ..core.response import response
+from ..core.systems import System, report_system
 from .base import LiveFigure, int_slider, slider
 from .limits import follow_limits
 
@@ -94,7 +94,7 @@ def report_damped_system(fraction=1.0):
     >>> float(report_damped_system(0.5).C[0, 0])     # 0.5 (0.1 x 10 + 0.2 x 400) N s/m
     40.5
     """
-    fraction = _checks.real_number("fraction", fraction, minimum=0.0)
+    fraction = checks.real_number("fraction", fraction, minimum=0.0)
     return rayleigh(report_system(), REPORT_ALPHA * fraction, REPORT_BETA * fraction)
 
 
@@ -130,10 +130,10 @@ def forcing_figure(omegas=(5.0, 50.0), decay=1.0, t_max=6.0, figsize=(8, 4.6)):
     Figure
         One row per omega; the force lines have gid ``"force"``, the envelopes ``"envelope"``.
     """
-    omegas = [_checks.real_number("omegas", w, minimum=0.0, strict=True)
+    omegas = [checks.real_number("omegas", w, minimum=0.0, strict=True)
               for w in np.atleast_1d(omegas)]
-    decay = _checks.real_number("decay", decay, minimum=0.0)
-    t_max = _checks.real_number("t_max", t_max, minimum=0.0, strict=True)
+    decay = checks.real_number("decay", decay, minimum=0.0)
+    t_max = checks.real_number("t_max", t_max, minimum=0.0, strict=True)
     t = np.linspace(0.0, t_max, 3001)
     fig, axes = _static_figure(len(omegas), 1, figsize=figsize, sharex=True, squeeze=False)
     for k, (w, ax) in enumerate(zip(omegas, axes[:, 0])):
@@ -168,7 +168,7 @@ def response_figure(system, omega=5.0, t_max=15.0, loads=(1, "all"), check_every
         Lines gid ``"x1"``.., markers ``"ode-x1"`` (displacements in mm).
     """
     system = _system(system)
-    omega = _checks.real_number("omega", omega, minimum=0.0)
+    omega = checks.real_number("omega", omega, minimum=0.0)
     t = np.linspace(0.0, t_max, 1501)
     fig, axes = _static_figure(len(loads), 1, figsize=figsize, sharex=True, squeeze=False)
     for ax, load in zip(axes[:, 0], loads):

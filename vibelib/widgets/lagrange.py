@@ -27,9 +27,9 @@ import ipywidgets as widgets
 import numpy as np
 import sympy as sp
 
-from .. import lagrange as _lagrange
-from ..plotting import draw_system
-from ..systems import chain
+from ..topics import lagrange as _lagrange
+from ..presentation.plotting import draw_system
+from ..core.systems import chain
 from .base import LiveFigure, int_slider
 
 __all__ = ["MAX_MASSES", "ENDS", "LagrangeExplorer", "lagrange_explorer", "matrices_latex",

@@ -23,14 +23,14 @@ import dataclasses
 import ipywidgets as widgets
 import numpy as np
 
-from .. import _checks
-from ..damping import rayleigh
-from ..modal import modal_analysis
-from ..plotting import (COLORS, DISPLACEMENT_LABEL, TIME_LABEL, legend_outside, new_figure,
+from ..core import checks
+from ..core.damping import rayleigh
+from ..core.modal import modal_analysis
+from ..presentation.plotting import (COLORS, DISPLACEMENT_LABEL, TIME_LABEL, legend_outside, new_figure,
                         style)
-from ..response import response
-from ..systems import System
-from ..tables import modal_table
+from ..core.response import response
+from ..core.systems import System
+from ..presentation.tables import modal_table
 from .base import LiveFigure, int_slider, show_message, slider
 from .limits import follow_limits, set_limits
 
@@ -151,12 +151,12 @@ def modal_free_vibration(system, t, x0, v0=None):
     if not m.proportional:
         raise ValueError("system must have proportional damping (C M^-1 K = K M^-1 C, e.g. "
                          "vl.rayleigh(...)): otherwise the modal equations do not decouple")
-    t = _checks.time_vector(t)
+    t = checks.time_vector(t)
     n = system.n
-    x0 = _checks.finite_array("x0", x0, ndim=1)
+    x0 = checks.finite_array("x0", x0, ndim=1)
     if x0.size != n:
         raise ValueError(f"x0 must have one displacement per mass ({n}), got {x0.size}")
-    v0 = np.zeros(n) if v0 is None else _checks.finite_array("v0", v0, ndim=1)
+    v0 = np.zeros(n) if v0 is None else checks.finite_array("v0", v0, ndim=1)
     if v0.size != n:
         raise ValueError(f"v0 must have one velocity per mass ({n}), got {v0.size}")
     S = m.S
@@ -317,13 +317,13 @@ class RayleighExplorer(LiveFigure):
         if self.omega[0] <= 0:
             raise ValueError("system must be supported (no rigid-body mode, every omega_n > 0): "
                              "alpha M would give a zero-frequency mode infinite zeta")
-        self.t = np.linspace(0.0, 20.0, 401) if t is None else _checks.time_vector(t)
+        self.t = np.linspace(0.0, 20.0, 401) if t is None else checks.time_vector(t)
         if self.t.size > 5000:
             raise ValueError(f"t must hold at most 5000 times so that a slider move stays "
                              f"quick, got {self.t.size}")
-        alpha = _checks.real_number("alpha", alpha, minimum=0.0)
-        beta = _checks.real_number("beta", beta, minimum=0.0)
-        x0 = _checks.real_number("x0", x0)
+        alpha = checks.real_number("alpha", alpha, minimum=0.0)
+        beta = checks.real_number("beta", beta, minimum=0.0)
+        x0 = checks.real_number("x0", x0)
         mass = _mass_number(mass, n)
         if alpha > 4.0 or beta > 2.0 or abs(x0) > 0.02:
             raise ValueError("alpha must be in [0, 4] 1/s, beta in [0, 2] s and x0 in "
@@ -481,6 +481,6 @@ def rayleigh_explorer(system=None, alpha=_REPORT_ALPHA, beta=_REPORT_BETA, mass=
     6
     >>> w.close()
     """
-    from ..systems import report_system
+    from ..core.systems import report_system
     return RayleighExplorer(report_system() if system is None else system, alpha=alpha,
                             beta=beta, mass=mass, x0=x0, t=t)

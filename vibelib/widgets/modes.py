@@ -24,10 +24,10 @@ import numpy as np
 from matplotlib.lines import Line2D
 from matplotlib.patches import Rectangle
 
-from ..modal import kinetic_energy_fractions, modal_analysis
-from ..plotting import COLORS, SHAPE_LABEL, legend_outside, new_figure, plot_mode_shapes, style
-from ..systems import chain, report_system
-from ..tables import Table
+from ..core.modal import kinetic_energy_fractions, modal_analysis
+from ..presentation.plotting import COLORS, SHAPE_LABEL, legend_outside, new_figure, plot_mode_shapes, style
+from ..core.systems import chain, report_system
+from ..presentation.tables import Table
 from .base import LiveFigure, int_slider, slider
 from .limits import follow_limits, set_limits
 

@@ -17,12 +17,12 @@ traceback.
 import ipywidgets as widgets
 import numpy as np
 
-from .. import shock
-from ..damping import rayleigh
-from ..excitation import half_sine_pulse, rectangular_pulse
-from ..plotting import COLORS, TIME_LABEL, legend_outside, style
-from ..response import response
-from ..systems import System, report_system
+from ..topics import shock
+from ..core.damping import rayleigh
+from ..core.excitation import half_sine_pulse, rectangular_pulse
+from ..presentation.plotting import COLORS, TIME_LABEL, legend_outside, style
+from ..core.response import response
+from ..core.systems import System, report_system
 from .base import LiveFigure, int_slider, slider
 from .limits import follow_limits
 

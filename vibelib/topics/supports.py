@@ -38,11 +38,11 @@ the rest of an infinitely long chain would do to long waves: it absorbs them wit
 
 import numpy as np
 
-from . import _checks
-from .modal import modal_analysis
-from .response import response
-from .systems import Chain, System
-from .systems import chain as _make_chain
+from ..core import checks
+from ..core.modal import modal_analysis
+from ..core.response import response
+from ..core.systems import Chain, System
+from ..core.systems import chain as _make_chain
 
 __all__ = ["CompliantSystem", "compliant_walls", "relaxed_walls", "effective_end_damping",
            "end_dashpot", "matched_dashpot", "reflection_coefficient",
@@ -259,7 +259,7 @@ def relaxed_walls(system, x_chain):
     if not hasattr(system, "wall_dofs"):
         raise ValueError("system must come from compliant_walls(...)")
     n_chain = getattr(system, "n_chain", system.n)
-    x = _checks.finite_array("x_chain", x_chain, ndim=1)
+    x = checks.finite_array("x_chain", x_chain, ndim=1)
     if x.size != n_chain:
         raise ValueError(f"x_chain must have one entry per chain mass ({n_chain}), got {x.size}")
     out = np.zeros(system.n)
@@ -282,9 +282,9 @@ def effective_end_damping(k_end, k_wall, c_wall):
     >>> round(effective_end_damping(400.0, 2000.0, 20.0), 4)
     0.5556
     """
-    k_end = _checks.real_number("k_end", k_end, minimum=0.0, strict=True)
-    k_wall = _checks.real_number("k_wall", k_wall, minimum=0.0)
-    c_wall = _checks.real_number("c_wall", c_wall, minimum=0.0)
+    k_end = checks.real_number("k_end", k_end, minimum=0.0, strict=True)
+    k_wall = checks.real_number("k_wall", k_wall, minimum=0.0)
+    c_wall = checks.real_number("c_wall", c_wall, minimum=0.0)
     return c_wall * (k_end / (k_end + k_wall)) ** 2
 
 
@@ -316,10 +316,10 @@ def end_dashpot(chain, c, side="right"):
     if not isinstance(chain, Chain):
         raise ValueError("chain must be a chain built by vibelib.chain(...), got "
                          f"{type(chain).__name__}")
-    _checks.choice("side", side, _SIDES)
+    checks.choice("side", side, _SIDES)
     if getattr(chain, side) != "fixed":
         raise ValueError(f"chain must have a fixed {side} end (an end spring to replace)")
-    c = _checks.real_number("c", c, minimum=0.0)
+    c = checks.real_number("c", c, minimum=0.0)
     springs = np.array(chain.springs, dtype=float)
     dampers = (np.zeros(springs.size) if chain.dampers is None
                else np.array(chain.dampers, dtype=float))
@@ -343,8 +343,8 @@ def matched_dashpot(k, m):
     >>> matched_dashpot(100.0, 1.0)
     10.0
     """
-    k = _checks.real_number("k", k, minimum=0.0, strict=True)
-    m = _checks.real_number("m", m, minimum=0.0, strict=True)
+    k = checks.real_number("k", k, minimum=0.0, strict=True)
+    m = checks.real_number("m", m, minimum=0.0, strict=True)
     return float(np.sqrt(k * m))
 
 
@@ -358,7 +358,7 @@ def reflection_coefficient(c, k, m):
     >>> reflection_coefficient(10.0, 100.0, 1.0), reflection_coefficient(0.0, 100.0, 1.0)
     (0.0, 1.0)
     """
-    c = _checks.real_number("c", c, minimum=0.0)
+    c = checks.real_number("c", c, minimum=0.0)
     Z = matched_dashpot(k, m)
     return float((Z - c) / (Z + c))
 
@@ -375,7 +375,7 @@ def wall_frequencies(chain, k_walls, m_wall=None):
     >>> wall_frequencies(vl.report_system(), [0.0])[0, :2].round(4)
     array([0.    , 1.7189])
     """
-    k_walls = _checks.finite_array("k_walls", k_walls, ndim=1)
+    k_walls = checks.finite_array("k_walls", k_walls, ndim=1)
     if np.any(k_walls < 0):
         raise ValueError("k_walls must be non-negative (N/m)")
     return np.array([modal_analysis(compliant_walls(chain, float(k), 0.0, m_wall)).omega_n
@@ -441,10 +441,10 @@ def energy_decay_time(system, x0, v0=None, fraction=0.01, t_max=100.0, nt=4001):
     nt : int
         Samples on ``[0, t_max]``; the result is interpolated between them (in log energy).
     """
-    fraction = _checks.real_number("fraction", fraction, minimum=0.0, strict=True)
+    fraction = checks.real_number("fraction", fraction, minimum=0.0, strict=True)
     if not fraction < 1:
         raise ValueError(f"fraction must be below 1, got {fraction}")
-    t_max = _checks.real_number("t_max", t_max, minimum=0.0, strict=True)
+    t_max = checks.real_number("t_max", t_max, minimum=0.0, strict=True)
     if isinstance(nt, bool) or not isinstance(nt, (int, np.integer)) or nt < 2:
         raise ValueError(f"nt must be a whole number >= 2, got {nt!r}")
     t = np.linspace(0.0, t_max, int(nt))
@@ -470,8 +470,8 @@ def dashpot_decay_times(chain, c_values, x0, side="right", fraction=0.01, t_max=
     hangs on the dashpot alone); the other end stays as it is. See :func:`energy_decay_time`
     and :func:`matched_dashpot`.
     """
-    _checks.choice("side", side, _SIDES)
-    c_values = _checks.finite_array("c_values", c_values, ndim=1)
+    checks.choice("side", side, _SIDES)
+    c_values = checks.finite_array("c_values", c_values, ndim=1)
     if np.any(c_values < 0):
         raise ValueError("c_values must be non-negative (N s/m)")
     return np.array([energy_decay_time(end_dashpot(chain, float(c), side), x0,
@@ -510,7 +510,7 @@ def proportional_approximation(system):
 
 def _new(ax, **kw):
     """A new figure (made under plt.ioff(), so it is shown only by plotting.show) or ax's."""
-    from . import plotting
+    from ..presentation import plotting
     if ax is not None:
         return ax.figure, ax
     import matplotlib.pyplot as plt
@@ -531,8 +531,8 @@ def plot_wall_frequencies(chain, k_walls, ax=None):
     Figure
         Made under ``plt.ioff()``; show it with :func:`vibelib.plotting.show`.
     """
-    from . import plotting
-    k_walls = _checks.finite_array("k_walls", k_walls, ndim=1)
+    from ..presentation import plotting
+    k_walls = checks.finite_array("k_walls", k_walls, ndim=1)
     if np.any(k_walls <= 0):
         raise ValueError("k_walls must be positive (N/m) on the log axis; k_wall = 0 is marked "
                          "at the left edge")
@@ -566,7 +566,7 @@ def plot_wall_energy(system, r, axes=None):
     Figure
         Made under ``plt.ioff()``; show it with :func:`vibelib.plotting.show`.
     """
-    from . import plotting
+    from ..presentation import plotting
     E = mechanical_energy(system, r)
     P = wall_power(system, r)
     if axes is None:
@@ -597,8 +597,8 @@ def plot_decay_times(c_values, times, matched=None, ax=None):
     Figure
         Made under ``plt.ioff()``; show it with :func:`vibelib.plotting.show`.
     """
-    from . import plotting
-    c_values = _checks.finite_array("c_values", c_values, ndim=1)
+    from ..presentation import plotting
+    c_values = checks.finite_array("c_values", c_values, ndim=1)
     times = np.asarray(times, dtype=float)
     fig, ax = _new(ax, figsize=(8, 4))
     st = plotting.style(0)
@@ -637,7 +637,7 @@ def plot_proportional_comparison(exact, approx, show=1):
     Figure
         Made under ``plt.ioff()``; show it with :func:`vibelib.plotting.show`.
     """
-    from . import plotting
+    from ..presentation import plotting
     for name, r in (("exact", exact), ("approx", approx)):
         if not hasattr(r, "x") or not hasattr(r, "t") or np.ndim(r.x) != 2:
             raise ValueError(f"{name} must be a response (from proportional_responses)")

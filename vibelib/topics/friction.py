@@ -24,9 +24,9 @@ import dataclasses
 
 import numpy as np
 
-from . import _checks
-from .response import Response, _initial, _loads
-from .systems import System
+from ..core import checks
+from ..core.response import Response, _initial, _loads
+from ..core.systems import System
 
 __all__ = ["FrictionResponse", "friction_response", "coulomb_oscillator", "decay_per_cycle",
            "stick_band", "equivalent_viscous_zeta", "turning_points", "plot_friction_decay",
@@ -103,7 +103,7 @@ def _per_mass(name, value, n, default=None):
     """A scalar or one value per mass, as a float array of length n, each >= 0."""
     if value is None:
         return default
-    arr = _checks.finite_array(name, value)
+    arr = checks.finite_array(name, value)
     if arr.ndim == 0:
         arr = np.full(n, float(arr))
     elif arr.shape != (n,):
@@ -184,8 +184,8 @@ def friction_response(system, mu, t, x0=None, v0=None, force=None, mass=1, mu_st
     if np.any(mu_s < mu):
         raise ValueError("mu_static must be at least mu: static friction is never weaker than "
                          "kinetic friction")
-    g = _checks.real_number("g", g, minimum=0.0, strict=True)
-    t = _checks.time_vector(t)
+    g = checks.real_number("g", g, minimum=0.0, strict=True)
+    t = checks.time_vector(t)
     x0 = _initial("x0", x0, n)
     v0 = _initial("v0", v0, n)
     loads = _loads(system, force, mass)
@@ -377,10 +377,10 @@ def stick_band(m, k, mu_static, g=G):
 
 
 def _sdof_params(m, k, mu, g, mu_name="mu"):
-    m = _checks.real_number("m", m, minimum=0.0, strict=True)
-    k = _checks.real_number("k", k, minimum=0.0, strict=True)
-    mu = _checks.real_number(mu_name, mu, minimum=0.0)
-    g = _checks.real_number("g", g, minimum=0.0, strict=True)
+    m = checks.real_number("m", m, minimum=0.0, strict=True)
+    k = checks.real_number("k", k, minimum=0.0, strict=True)
+    mu = checks.real_number(mu_name, mu, minimum=0.0)
+    g = checks.real_number("g", g, minimum=0.0, strict=True)
     return m, k, mu, g
 
 
@@ -419,11 +419,11 @@ def turning_points(m, k, mu, x0, mu_static=None, g=G, max_half_cycles=10000):
     [0.1, -0.05095, 0.0019]
     """
     m, k, mu, g = _sdof_params(m, k, mu, g)
-    mu_s = mu if mu_static is None else _checks.real_number("mu_static", mu_static)
+    mu_s = mu if mu_static is None else checks.real_number("mu_static", mu_static)
     if mu_s < mu:
         raise ValueError("mu_static must be at least mu: static friction is never weaker than "
                          "kinetic friction")
-    x0 = _checks.real_number("x0", x0)
+    x0 = checks.real_number("x0", x0)
     if isinstance(max_half_cycles, bool) or not isinstance(max_half_cycles, (int, np.integer)) \
             or max_half_cycles < 0:
         raise ValueError(f"max_half_cycles must be a whole number >= 0, got {max_half_cycles!r}")
@@ -465,7 +465,7 @@ def coulomb_oscillator(m, k, mu, x0, t, mu_static=None, g=G):
     >>> round(t_rest, 4), x.round(5).tolist()
     (0.9935, [0.1, 0.0019])
     """
-    t = _checks.finite_array("t", t)
+    t = checks.finite_array("t", t)
     if np.any(t < 0):
         raise ValueError("t must be >= 0 (time from the release, s)")
     m_, k_, _, _ = _sdof_params(m, k, mu, g)
@@ -502,7 +502,7 @@ def equivalent_viscous_zeta(m, k, mu, amplitude, g=G):
     0.03903
     """
     m, k, mu, g = _sdof_params(m, k, mu, g)
-    amplitude = _checks.real_number("amplitude", amplitude, minimum=0.0, strict=True)
+    amplitude = checks.real_number("amplitude", amplitude, minimum=0.0, strict=True)
     return 2 * mu * m * g / (np.pi * k * amplitude)
 
 
@@ -523,8 +523,8 @@ def plot_friction_decay(m, k, mu, x0, t, mu_static=None, g=G, ax=None):
     Figure
         Made under ``plt.ioff()``; show it with :func:`vibelib.plotting.show`.
     """
-    from . import plotting
-    t = _checks.time_vector(t)
+    from ..presentation import plotting
+    t = checks.time_vector(t)
     fig, ax = _new(ax, figsize=(8, 4))
     artists = _decay_artists(ax)
     _decay_update(artists, m, k, mu, x0, t, mu_static, g)
@@ -539,7 +539,7 @@ def plot_friction_decay(m, k, mu, x0, t, mu_static=None, g=G, ax=None):
 
 def _new(ax, **kw):
     """A new figure made under plt.ioff() (shown only by plotting.show), or ax's."""
-    from . import plotting
+    from ..presentation import plotting
     if ax is not None:
         return ax.figure, ax
     import matplotlib.pyplot as plt
@@ -558,7 +558,7 @@ def plot_chain_response(r, ax=None, figsize=(9, 4)):
     Figure
         Made under ``plt.ioff()``; show it with :func:`vibelib.plotting.show`.
     """
-    from . import plotting
+    from ..presentation import plotting
     if not isinstance(r, FrictionResponse):
         raise ValueError("r must be a FrictionResponse (from friction_response)")
     fig, ax = _new(ax, figsize=figsize)
@@ -578,7 +578,7 @@ def plot_chain_response(r, ax=None, figsize=(9, 4)):
 
 def _decay_artists(ax):
     """The lines of the friction-decay figure (shared with the widget)."""
-    from .plotting import style
+    from ..presentation.plotting import style
 
     def line(i, label, lw=2.0, **kw):
         st = style(i)

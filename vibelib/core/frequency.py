@@ -34,7 +34,7 @@ Harmonic forcing ``F0 sin(w t)``: the receptance
 import numpy as np
 import scipy.linalg
 
-from . import _checks
+from . import checks
 from .modal import modal_analysis
 from .systems import System
 
@@ -108,7 +108,7 @@ def _system(system):
 
 
 def _frequencies(omega, name="omega"):
-    w = _checks.finite_array(name, omega)
+    w = checks.finite_array(name, omega)
     if w.ndim > 1:
         raise ValueError(f"{name} must be a number or a 1-D sequence of frequencies (rad/s)")
     if np.any(w < 0):
@@ -117,7 +117,7 @@ def _frequencies(omega, name="omega"):
 
 
 def _times(t):
-    t = _checks.finite_array("t", t)
+    t = checks.finite_array("t", t)
     if np.any(t < 0):
         raise ValueError("t must be non-negative: times (s) since the force starts at t = 0")
     return t
@@ -301,11 +301,11 @@ def sdof_decaying_sine_response(omega_n, zeta, a, w, t, amplitude=1.0):
     >>> float(r[0].round(6)), round(float(np.sin(1) - 0.5 * np.sin(2)) / 3, 6)
     (0.128941, 0.128941)
     """
-    omega_n = _checks.real_number("omega_n", omega_n, minimum=0.0, strict=True)
-    zeta = _checks.real_number("zeta", zeta, minimum=0.0)
-    a = _checks.real_number("a", a, minimum=0.0)
-    w = _checks.real_number("w", w, minimum=0.0)
-    F0 = _checks.real_number("amplitude", amplitude)
+    omega_n = checks.real_number("omega_n", omega_n, minimum=0.0, strict=True)
+    zeta = checks.real_number("zeta", zeta, minimum=0.0)
+    a = checks.real_number("a", a, minimum=0.0)
+    w = checks.real_number("w", w, minimum=0.0)
+    F0 = checks.real_number("amplitude", amplitude)
     t = _times(t)
     out = _modal_decaying_sine(np.array([2 * zeta * omega_n]), np.array([omega_n ** 2]),
                                np.ones((1, 1)), a, np.array([w]), t.ravel())
@@ -387,10 +387,10 @@ def modal_decaying_sine_response(omega_n, damping_factor, shapes, b, omega, t, d
     ndarray
         As for :func:`decaying_sine_response` (m).
     """
-    omega_n = _checks.finite_array("omega_n", omega_n, ndim=1)
-    c = _checks.finite_array("damping_factor", damping_factor, ndim=1)
-    S = _checks.finite_array("shapes", shapes, ndim=2)
-    b = _checks.finite_array("b", b, ndim=1)
+    omega_n = checks.finite_array("omega_n", omega_n, ndim=1)
+    c = checks.finite_array("damping_factor", damping_factor, ndim=1)
+    S = checks.finite_array("shapes", shapes, ndim=2)
+    b = checks.finite_array("b", b, ndim=1)
     if np.any(omega_n < 0):
         raise ValueError("omega_n must be non-negative (rad/s)")
     if np.any(c < 0):
@@ -403,8 +403,8 @@ def modal_decaying_sine_response(omega_n, damping_factor, shapes, b, omega, t, d
     t = _times(t)
     if t.ndim != 1:
         raise ValueError("t must be a 1-D sequence of times (s)")
-    decay = _checks.real_number("decay", decay, minimum=0.0)
-    F0 = _checks.real_number("amplitude", amplitude)
+    decay = checks.real_number("decay", decay, minimum=0.0)
+    F0 = checks.real_number("amplitude", amplitude)
     rows = _outputs(of, b.size)
     W = S[rows] * (S.T @ b)[None, :]
     x = F0 * _modal_decaying_sine(c, omega_n ** 2, W, decay, np.atleast_1d(w), t)
@@ -441,8 +441,8 @@ def _refined_peak(evaluate, t, y, levels=2, points=21, candidates=6):
 
 
 def _time_grid(t_max, dt):
-    t_max = _checks.real_number("t_max", t_max, minimum=0.0, strict=True)
-    dt = _checks.real_number("dt", dt, minimum=0.0, strict=True)
+    t_max = checks.real_number("t_max", t_max, minimum=0.0, strict=True)
+    dt = checks.real_number("dt", dt, minimum=0.0, strict=True)
     if dt > t_max:
         raise ValueError(f"dt must not exceed t_max ({t_max} s), got {dt}")
     return np.arange(int(np.floor(t_max / dt + 1e-9)) + 1) * dt
@@ -626,8 +626,8 @@ def sdof_peak_frequency(omega_n, zeta):
     >>> sdof_peak_frequency([2.0, 2.0], [0.1, 0.8]).round(4).tolist()
     [1.9799, nan]
     """
-    omega_n = _checks.finite_array("omega_n", omega_n)
-    zeta = _checks.finite_array("zeta", zeta)
+    omega_n = checks.finite_array("omega_n", omega_n)
+    zeta = checks.finite_array("zeta", zeta)
     if np.any(omega_n < 0):
         raise ValueError("omega_n must be non-negative (rad/s)")
     if np.any(zeta < 0):
@@ -664,8 +664,8 @@ def steady_state(system, omega, t, mass=1, amplitude=1.0):
     w = _frequencies(omega)
     if w.ndim != 0:
         raise ValueError("omega must be one frequency (rad/s) for steady_state")
-    F0 = _checks.real_number("amplitude", amplitude)
-    t = _checks.finite_array("t", t, ndim=1) if np.ndim(t) else _checks.finite_array("t", [t])
+    F0 = checks.real_number("amplitude", amplitude)
+    t = checks.finite_array("t", t, ndim=1) if np.ndim(t) else checks.finite_array("t", [t])
     H = receptance(system, float(w), mass)[:, 0]
     return F0 * (H[:, None] * np.exp(1j * float(w) * t[None, :])).imag
 
@@ -685,7 +685,7 @@ def peak_table(system, omegas=(5.0, 50.0), loads=(1, "all"), decay=1.0, t_max=20
     >>> list(tab.columns)
     ['mass', 'on mass 1, omega = 5 rad/s (mm)']
     """
-    from .tables import Table
+    from ..presentation.tables import Table
     system = _system(system)
     t = _time_grid(t_max, dt)
     if not isinstance(refine, (bool, np.bool_)):
@@ -723,7 +723,7 @@ def resonance_table(modal):
     >>> tab.columns["peak of one mode (rad/s)"][5]
     'no peak (zeta >= 0.7071)'
     """
-    from .tables import Table
+    from ..presentation.tables import Table
     peak = sdof_peak_frequency(modal.omega_n, modal.zeta)
     return Table({"mode": list(range(1, len(peak) + 1)),
                   "omega_n (rad/s)": modal.omega_n,
@@ -745,8 +745,8 @@ def steady_state_table(system, omega, mass=1, amplitude=1.0):
     mass  amplitude |X| (mm)  lag behind the force (degrees)
        1            500.0000                         90.0000
     """
-    from .tables import Table
-    F0 = _checks.real_number("amplitude", amplitude)
+    from ..presentation.tables import Table
+    F0 = checks.real_number("amplitude", amplitude)
     w = _frequencies(omega)
     if w.ndim != 0:
         raise ValueError("omega must be one frequency (rad/s) for steady_state_table")

@@ -22,7 +22,8 @@ import dataclasses
 import numpy as np
 import scipy.linalg
 
-from . import _checks, _kernels
+from . import checks
+from . import kernels
 from .excitation import Force, Piece
 from .modal import modal_analysis
 from .systems import System
@@ -74,7 +75,7 @@ def _loads(system, force, mass):
     if force is None:
         return []
     if isinstance(mass, str):
-        _checks.choice("mass", mass, ("all",))
+        checks.choice("mass", mass, ("all",))
         masses = list(range(1, n + 1))
     elif isinstance(mass, (list, tuple, np.ndarray)):
         masses = list(mass)
@@ -105,7 +106,7 @@ def _loads(system, force, mass):
 def _initial(name, value, n):
     if value is None:
         return np.zeros(n)
-    value = _checks.finite_array(name, value, ndim=1)
+    value = checks.finite_array(name, value, ndim=1)
     if value.size != n:
         raise ValueError(f"{name} must have one entry per mass ({n}), got {value.size}")
     return value
@@ -150,12 +151,12 @@ def response(system, force=None, t=None, mass=1, method="modal", x0=None, v0=Non
     """
     if not isinstance(system, System):
         raise ValueError("system must be a vibelib System (vl.chain or vl.System)")
-    _checks.choice("method", method, METHODS)
+    checks.choice("method", method, METHODS)
     if hold is not None:
-        _checks.choice("hold", hold, ("linear", "zero"))
+        checks.choice("hold", hold, ("linear", "zero"))
     if t is None:
         raise ValueError("t must be given: the output times (s)")
-    t = _checks.time_vector(t)
+    t = checks.time_vector(t)
     loads = _loads(system, force, mass)
     hold = _resolve_hold(loads, hold)
     x0 = _initial("x0", x0, system.n)
@@ -225,7 +226,7 @@ class _SecondOrderModes:
             # s2 = conj(s1): h = Im(e^(s1 T)) / omega_d, h' = Im(s1 e^(s1 T)) / omega_d.
             E = np.exp(self.s1 * T)
             return E.imag / self.wd, (self.s1 * E).imag / self.wd
-        h, hd = _kernels.impulse_pair(self.s1, self.s2, T)
+        h, hd = kernels.impulse_pair(self.s1, self.s2, T)
         return h.real, hd.real
 
     def free(self, state, T):
@@ -239,9 +240,9 @@ class _SecondOrderModes:
         linear = np.any(c1 != 0)
 
         def Y(mm, s):
-            y = c0 * _kernels.K(mm, 0, s, lam, T)
+            y = c0 * kernels.K(mm, 0, s, lam, T)
             if linear:
-                y = y + c1 * _kernels.K(mm, 1, s, lam, T)
+                y = y + c1 * kernels.K(mm, 1, s, lam, T)
             return y
         y1 = Y(0, self.s1)
         real_force = np.imag(lam) == 0 and not np.any(np.imag(c0)) and not np.any(np.imag(c1))
@@ -320,9 +321,9 @@ class _FirstOrderModes:
     def forced(self, c0, c1, lam, T):
         # Re[G] = (G + conj G)/2, and the complex modes are not real systems.
         def Y(cc0, cc1, ll):
-            y = cc0 * _kernels.K(0, 0, self.lam, ll, T)
+            y = cc0 * kernels.K(0, 0, self.lam, ll, T)
             if np.any(cc1 != 0):
-                y = y + cc1 * _kernels.K(0, 1, self.lam, ll, T)
+                y = y + cc1 * kernels.K(0, 1, self.lam, ll, T)
             return y
         y = 0.5 * (Y(c0, c1, lam) + Y(np.conj(c0), np.conj(c1), np.conj(lam)))
         return y[None]

@@ -30,7 +30,7 @@ from collections import namedtuple
 import numpy as np
 import sympy as sp
 
-from . import _checks
+from ..core import checks
 
 __all__ = ["t", "Symbols", "Derivation", "symbols", "chain_energies", "equations_of_motion",
            "matrices", "numeric_matrices", "report_potential_energy", "report_dissipation",
@@ -91,8 +91,8 @@ def symbols(n, left="fixed", right="fixed"):
     k6
     """
     n = _check_n(n)
-    _checks.choice("left", left, _ENDS)
-    _checks.choice("right", right, _ENDS)
+    checks.choice("left", left, _ENDS)
+    checks.choice("right", right, _ENDS)
     ne = _n_elements(n, left, right)
     # positive=True lets sympy simplify sqrt(k/m) and decide signs, as a reader would.
     m = tuple(sp.Symbol(f"m{i}", positive=True) for i in range(1, n + 1))
@@ -374,7 +374,7 @@ def _indexed(symbols_, letter):
 def _group_values(name, given, letter, need, unit, where):
     """The values given for one group of symbols (m1.., k1.. or c1..), checked: ``need`` of
     them, finite, masses positive and the others non-negative."""
-    arr = _checks.finite_array(name, given, ndim=1)
+    arr = checks.finite_array(name, given, ndim=1)
     if arr.size != need:
         raise ValueError(f"{name} must hold {need} values ({letter}1..{letter}{need} in the "
                          f"{where}), got {arr.size}")
@@ -562,8 +562,8 @@ def derive(n, left="fixed", right="fixed", damped=True):
     [0]])
     """
     n = _check_n(n)
-    _checks.choice("left", left, _ENDS)
-    _checks.choice("right", right, _ENDS)
+    checks.choice("left", left, _ENDS)
+    checks.choice("right", right, _ENDS)
     if not isinstance(damped, (bool, np.bool_)):
         raise ValueError(f"damped must be True or False, got {damped!r}")
     return _derive(n, left, right, bool(damped))

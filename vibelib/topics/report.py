@@ -32,10 +32,10 @@ True
 
 import numpy as np
 
-from . import _checks
-from .damping import rayleigh
-from .modal import kinetic_energy_fractions, modal_analysis
-from .systems import REPORT_MASSES, System, report_system
+from ..core import checks
+from ..core.damping import rayleigh
+from ..core.modal import kinetic_energy_fractions, modal_analysis
+from ..core.systems import REPORT_MASSES, System, report_system
 
 __all__ = [
     "ALPHA", "BETA", "K", "C", "K_TILDE", "C_TILDE", "P", "P_ORDER", "OMEGA_N_UNSORTED",
@@ -265,8 +265,8 @@ def p_differences(P_true, printed=None, decimals=4):
     [(5, 1, 0.4738, 0.4754)]
     """
     printed = P if printed is None else printed
-    P_true = _checks.finite_array("P_true", P_true, ndim=2)
-    printed = _checks.finite_array("printed", printed, ndim=2)
+    P_true = checks.finite_array("P_true", P_true, ndim=2)
+    printed = checks.finite_array("printed", printed, ndim=2)
     if P_true.shape != printed.shape or P_true.shape[0] != P_true.shape[1]:
         raise ValueError(f"P_true must be square and shaped like printed {printed.shape}, "
                          f"got {P_true.shape}")
@@ -303,7 +303,7 @@ def reorder_as_report(values, order=P_ORDER):
     >>> reorder_as_report(TABLE_1_OMEGA)       # an already ascending list is scrambled
     array([6.4541, 7.1167, 5.0976, 4.2858, 2.6591, 1.4514])
     """
-    values = _checks.finite_array("values", values)
+    values = checks.finite_array("values", values)
     n = values.shape[-1]
     if values.ndim not in (1, 2):
         raise ValueError(f"values must be 1-D (eigenvalues) or 2-D (eigenvectors as columns), "
@@ -356,7 +356,7 @@ def table_1_table(digits=3):
     >>> print(table_1_table().columns["masses > 10 %"])
     [5, 4, 4, 5, 4, 2]
     """
-    from .widgets.modes import table1_comparison
+    from ..widgets.modes import table1_comparison
     tab = table1_comparison(modal_analysis(report_system()), TABLE_1_MASS, digits=digits)
     tab.columns["masses > 10 %"] = table_1_shares()["masses_over_10pct"]
     tab.title = "Table 1 against the kinetic-energy shares"
@@ -384,7 +384,7 @@ def one_mode_system_force_2():
 # --------------------------------------------------------------------------------------------
 
 def _t(t):
-    return _checks.finite_array("t", t)
+    return checks.finite_array("t", t)
 
 
 def eq_5_7(t, t1):
@@ -394,7 +394,7 @@ def eq_5_7(t, t1):
     height 1 N from 0 to t1, valid only for t > t1, evaluated with mode 6's undamped frequency.
     """
     t = _t(t)
-    t1 = _checks.real_number("t1", t1)
+    t1 = checks.real_number("t1", t1)
     a, w = EQ_5_7["amplitude"], EQ_5_7["omega"]
     return a * (-np.cos(w * t) + np.cos(w * (t - t1)))
 
@@ -447,8 +447,8 @@ def figure_12a_y(t):
 # --------------------------------------------------------------------------------------------
 
 def _sdof_params(omega_n, zeta):
-    omega_n = _checks.real_number("omega_n", omega_n, minimum=0.0, strict=True)
-    zeta = _checks.real_number("zeta", zeta, minimum=0.0)
+    omega_n = checks.real_number("omega_n", omega_n, minimum=0.0, strict=True)
+    zeta = checks.real_number("zeta", zeta, minimum=0.0)
     if zeta >= 1:
         raise ValueError(f"zeta must be below 1 (an under-damped mode) for this closed form, "
                          f"got {zeta}")
@@ -494,9 +494,9 @@ def step_response(t, omega_n, zeta, k=1.0, F0=1.0, start=0.0):
     """
     t = _t(t)
     omega_n, zeta, wd = _sdof_params(omega_n, zeta)
-    k = _checks.real_number("k", k, minimum=0.0, strict=True)
-    F0 = _checks.real_number("F0", F0)
-    start = _checks.real_number("start", start)
+    k = checks.real_number("k", k, minimum=0.0, strict=True)
+    F0 = checks.real_number("F0", F0)
+    start = checks.real_number("start", start)
     tau = np.maximum(t - start, 0.0)
     x = F0 / k * (1 - np.exp(-zeta * omega_n * tau)
                   * (np.cos(wd * tau) + zeta / np.sqrt(1 - zeta ** 2) * np.sin(wd * tau)))
@@ -513,8 +513,8 @@ def rectangular_pulse_response(t, omega_n, zeta, k=1.0, F0=1.0, start=0.0, stop=
     >>> float(x[0].round(12))
     0.0
     """
-    start = _checks.real_number("start", start)
-    stop = _checks.real_number("stop", stop)
+    start = checks.real_number("start", start)
+    stop = checks.real_number("stop", stop)
     if not stop > start:
         raise ValueError(f"stop must be after start (got start={start}, stop={stop})")
     return (step_response(t, omega_n, zeta, k, F0, start)
@@ -593,7 +593,7 @@ def sdof_response_exp_poly(t, omega_n, zeta, terms, stop=np.inf):
     """
     t = _t(t)
     omega_n, zeta, wd = _sdof_params(omega_n, zeta)
-    stop = _checks.real_number("stop", stop, minimum=0.0, strict=True) if np.isfinite(stop) \
+    stop = checks.real_number("stop", stop, minimum=0.0, strict=True) if np.isfinite(stop) \
         else np.inf
     sig = zeta * omega_n
 
@@ -692,8 +692,8 @@ def peak_x1_force_2(force="sampled"):
     (0.03477, 0.03593)
     """
     if force == "sampled":
-        from .excitation import report_force_2, report_time
-        from .response import response
+        from ..core.excitation import report_force_2, report_time
+        from ..core.response import response
         return float(np.abs(response(damped_system(), report_force_2(), report_time(),
                                      method="modal").x[0]).max())
     if force == "continuous":
@@ -731,7 +731,7 @@ def convolution_like_matlab(dt=0.1, tf=TF_FORCE_1):
     t, conv, exact : ndarray
         Times (s), ``conv(f, h)*dt`` cut to ``len(t)`` (m) and the exact pulse response (m).
     """
-    dt = _checks.real_number("dt", dt, minimum=0.0, strict=True)
+    dt = checks.real_number("dt", dt, minimum=0.0, strict=True)
     for edge in (5.0, 15.0):
         if abs(edge / dt - round(edge / dt)) > 1e-9 * edge / dt or dt > 5.0:
             raise ValueError(f"dt must divide 5 s and 15 s exactly (e.g. 0.1 or 0.05 s), got {dt}")
@@ -784,8 +784,8 @@ def critical_damping_frequencies(alpha=ALPHA, beta=BETA):
     >>> round(lo, 4), round(hi, 4)
     (0.0503, 9.9497)
     """
-    alpha = _checks.real_number("alpha", alpha, minimum=0.0)
-    beta = _checks.real_number("beta", beta, minimum=0.0, strict=True)
+    alpha = checks.real_number("alpha", alpha, minimum=0.0)
+    beta = checks.real_number("beta", beta, minimum=0.0, strict=True)
     disc = 1 - alpha * beta
     if disc <= 0:
         raise ValueError(f"alpha*beta must be below 1 for any mode to be under-damped, got "
@@ -800,7 +800,7 @@ def critical_damping_frequencies(alpha=ALPHA, beta=BETA):
 # --------------------------------------------------------------------------------------------
 
 def _new_figure(figsize, **kw):
-    from . import plotting
+    from ..presentation import plotting
     return plotting, *plotting.new_figure(1, 2, figsize=figsize, **kw)
 
 
@@ -816,9 +816,9 @@ def plot_one_mode_comparison(figsize=(11, 5)):
     -------
     matplotlib.figure.Figure
     """
-    from .excitation import report_force_1, report_force_2, report_time
-    from .response import response
-    from .systems import report_one_mode_system
+    from ..core.excitation import report_force_1, report_force_2, report_time
+    from ..core.response import response
+    from ..core.systems import report_one_mode_system
     plotting, fig, axes = _new_figure(figsize)
     t = report_time()
     d = damped_system()
@@ -865,8 +865,8 @@ def plot_validations(figsize=(11, 5.5)):
     -------
     matplotlib.figure.Figure
     """
-    from .excitation import rectangular_pulse, report_force_2_continuous
-    from .response import response
+    from ..core.excitation import rectangular_pulse, report_force_2_continuous
+    from ..core.response import response
     plotting, fig, (a1, a2) = _new_figure(figsize, sharex=True)
     d = damped_system()
     t = np.linspace(0.0, 30.0, 1201)
@@ -905,10 +905,10 @@ def summary_table():
     report never printed, are marked "its model:" (its one-mode transfer functions, simulated
     here under the same sampled force as the chain). Each peak row names its input.
     """
-    from .excitation import report_force_1, report_force_2, report_time
-    from .response import response
-    from .systems import report_one_mode_system
-    from .tables import Table
+    from ..core.excitation import report_force_1, report_force_2, report_time
+    from ..core.response import response
+    from ..core.systems import report_one_mode_system
+    from ..presentation.tables import Table
     d = damped_system()
     m = modal_analysis(d)
     t = report_time()

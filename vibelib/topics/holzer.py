@@ -37,7 +37,7 @@ plot_residual(system, ...)         R against omega with its zeros marked
 import numpy as np
 import scipy.optimize
 
-from . import _checks
+from ..core import checks
 
 __all__ = ["holzer_march", "holzer_residual", "holzer_frequencies", "holzer_table",
            "plot_residual"]
@@ -62,7 +62,7 @@ def _chain_parts(system):
 
 
 def _omega_array(omega):
-    w = _checks.finite_array("omega", omega)
+    w = checks.finite_array("omega", omega)
     if np.any(w < 0):
         raise ValueError("omega must be non-negative (rad/s)")
     return w
@@ -212,12 +212,12 @@ def holzer_frequencies(system, omega_max=None, n_grid=None, xtol=1e-14):
     n = m.size
     if omega_max is None:
         omega_max = float(np.sqrt(np.max(np.abs(system.K).sum(axis=1) / m))) * (1 + 1e-9)
-    omega_max = _checks.real_number("omega_max", omega_max, minimum=0.0, strict=True)
+    omega_max = checks.real_number("omega_max", omega_max, minimum=0.0, strict=True)
     if n_grid is None:
         n_grid = 20 * n + 1
     if isinstance(n_grid, bool) or int(n_grid) != n_grid or int(n_grid) < 2:
         raise ValueError(f"n_grid must be an integer of at least 2, got {n_grid!r}")
-    xtol = _checks.real_number("xtol", xtol, minimum=0.0, strict=True)
+    xtol = checks.real_number("xtol", xtol, minimum=0.0, strict=True)
 
     grid = np.linspace(0.0, omega_max, int(n_grid))
     counts = _sturm_count(system, grid)
@@ -258,8 +258,8 @@ def holzer_table(system, omega, digits=4):
     mass  m (kg)  x (m)  omega^2 m x (N)  T right (N)
        1       2    1.0             18.0         32.0
     """
-    from .tables import Table
-    w = _checks.real_number("omega", omega, minimum=0.0)
+    from ..presentation.tables import Table
+    w = checks.real_number("omega", omega, minimum=0.0)
     if isinstance(digits, bool) or not isinstance(digits, (int, np.integer)) or digits < 0:
         raise ValueError(f"digits must be a non-negative integer, got {digits!r}")
     x, T = holzer_march(system, w)
@@ -298,13 +298,13 @@ def plot_residual(system, omega_max=None, ax=None, n_points=801, frequencies=Non
         The curve has gid ``"residual"``, the zeros ``"zeros"``. The y-limits hold the curve up
         to the highest zero; beyond it the residual grows like ``omega^(2n)`` and leaves the axes.
     """
-    from .plotting import new_figure, style
+    from ..presentation.plotting import new_figure, style
     if frequencies is None:
         frequencies = holzer_frequencies(system)
-    frequencies = _checks.finite_array("frequencies", frequencies, ndim=1)
+    frequencies = checks.finite_array("frequencies", frequencies, ndim=1)
     if omega_max is None:
         omega_max = 1.05 * float(frequencies.max()) if frequencies.size else 1.0
-    omega_max = _checks.real_number("omega_max", omega_max, minimum=0.0, strict=True)
+    omega_max = checks.real_number("omega_max", omega_max, minimum=0.0, strict=True)
     if isinstance(n_points, bool) or int(n_points) != n_points or int(n_points) < 2:
         raise ValueError(f"n_points must be an integer of at least 2, got {n_points!r}")
     w = np.linspace(0.0, omega_max, int(n_points))

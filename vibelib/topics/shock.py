@@ -39,11 +39,11 @@ import dataclasses
 
 import numpy as np
 
-from . import _checks
-from .excitation import Force, impulse
-from .response import Response, _mass_index, response
-from .systems import System
-from .tables import Table
+from ..core import checks
+from ..core.excitation import Force, impulse
+from ..core.response import Response, _mass_index, response
+from ..core.systems import System
+from ..presentation.tables import Table
 
 __all__ = ["SHAPES", "MethodComparison", "compare_methods", "OneModeComparison",
            "compare_one_mode", "convolution_errors", "observed_order", "shock_spectrum",
@@ -85,7 +85,7 @@ def _inputs(inputs):
             force, hold = value, None
         elif isinstance(value, tuple) and len(value) == 2 and isinstance(value[0], Force):
             force, hold = value
-            _checks.choice(f"hold of inputs[{label!r}]", hold, ("linear", "zero"))
+            checks.choice(f"hold of inputs[{label!r}]", hold, ("linear", "zero"))
         else:
             raise ValueError(f"inputs[{label!r}] must be a Force or a (Force, hold) pair, "
                              f"got {value!r}")
@@ -207,14 +207,14 @@ def compare_methods(system, inputs, t, mass=1, methods=("lsim", "convolution"), 
     """
     _check_system(system)
     inputs = _inputs(inputs)
-    t = _checks.time_vector(t)
+    t = checks.time_vector(t)
     _mass_index(mass, system.n)
     if isinstance(methods, str):
         raise ValueError(f"methods must be a sequence of method names, got the string "
                          f"{methods!r}; write ({methods!r},)")
     methods = list(methods)
     for m in methods:
-        _checks.choice("methods", m, ("lsim", "convolution", "ode"))
+        checks.choice("methods", m, ("lsim", "convolution", "ode"))
     extra = {} if extra is None else extra
     if not isinstance(extra, dict):
         raise ValueError("extra must be a dict: input label -> sequence of further methods")
@@ -226,7 +226,7 @@ def compare_methods(system, inputs, t, mass=1, methods=("lsim", "convolution"), 
             raise ValueError(f"extra[{label!r}] must be a sequence of method names, "
                              f"e.g. [{more!r}]")
         for m in more:
-            _checks.choice(f"extra[{label!r}]", m, ("lsim", "convolution", "ode"))
+            checks.choice(f"extra[{label!r}]", m, ("lsim", "convolution", "ode"))
     responses, errors = {}, {}
     for label, (force, hold) in inputs.items():
         ref = response(system, force, t, mass=mass, method="modal", hold=hold)
@@ -246,7 +246,7 @@ def impulse_response(system, t, mass=1):
     e^(-zeta_k omega_k t) sin(omega_dk t) / omega_dk`` for an under-damped system (m/(N s)).
     """
     _check_system(system)
-    t = _checks.time_vector(t)
+    t = checks.time_vector(t)
     return response(system, impulse(1.0, time=float(t[0])), t, mass=mass, method="modal")
 
 
@@ -346,9 +346,9 @@ def compare_one_mode(system, one_mode, force, t, mass=1, hold=None, peak_dt=1e-3
         raise ValueError(f"one_mode must have one degree of freedom, got {one_mode.n}")
     if not isinstance(force, Force):
         raise ValueError("force must be a vibelib Force")
-    t = _checks.time_vector(t)
+    t = checks.time_vector(t)
     _mass_index(mass, system.n)
-    peak_dt = _checks.real_number("peak_dt", peak_dt, minimum=0.0, strict=True)
+    peak_dt = checks.real_number("peak_dt", peak_dt, minimum=0.0, strict=True)
     full = response(system, force, t, mass=mass, method="modal", hold=hold)
     one = response(one_mode, force, t, mass=1, method="modal", hold=hold)
     dt = min(peak_dt, float(np.min(np.diff(t))))
@@ -389,8 +389,8 @@ def convolution_errors(system, force, dts, t_end=50.0, mass=1):
     if force.samples:
         raise ValueError("force must be analytic (vl.rectangular_pulse, vl.half_sine_pulse, "
                          "...): a sampled force fixes its own time step")
-    t_end = _checks.real_number("t_end", t_end, minimum=0.0, strict=True)
-    dts = _checks.finite_array("dts", dts, ndim=1)
+    t_end = checks.real_number("t_end", t_end, minimum=0.0, strict=True)
+    dts = checks.finite_array("dts", dts, ndim=1)
     if dts.size == 0 or np.any(dts <= 0):
         raise ValueError("dts must be a non-empty sequence of positive time steps (s)")
     out = []
@@ -412,8 +412,8 @@ def observed_order(dts, errors):
     >>> observed_order([0.2, 0.1, 0.05], [4e-3, 2e-3, 1e-3]).tolist()
     [1.0, 1.0]
     """
-    dts = _checks.finite_array("dts", dts, ndim=1)
-    errors = _checks.finite_array("errors", errors, ndim=1)
+    dts = checks.finite_array("dts", dts, ndim=1)
+    errors = checks.finite_array("errors", errors, ndim=1)
     if dts.size != errors.size or dts.size < 2:
         raise ValueError("dts and errors must have the same length, at least 2")
     if np.any(dts <= 0) or np.any(errors <= 0):
@@ -426,7 +426,7 @@ def observed_order(dts, errors):
 # --------------------------------------------------------------------------------------------
 
 def _check_ratios(ratios):
-    r = _checks.finite_array("ratios", ratios)
+    r = checks.finite_array("ratios", ratios)
     if r.ndim > 1:
         raise ValueError(f"ratios must be a number or a 1-D sequence, got shape {r.shape}")
     if np.any(r <= 0):
@@ -435,7 +435,7 @@ def _check_ratios(ratios):
 
 
 def _check_zeta(zeta):
-    z = _checks.real_number("zeta", zeta, minimum=0.0)
+    z = checks.real_number("zeta", zeta, minimum=0.0)
     if not z < 1.0:
         raise ValueError(f"zeta must be in [0, 1) (an under-damped oscillator), got {z:g}")
     return z
@@ -571,7 +571,7 @@ def shock_spectrum(ratios, zeta=0.0, shape="rectangular", per_period=17):
     """
     r = _check_ratios(ratios)
     z = _check_zeta(zeta)
-    _checks.choice("shape", shape, SHAPES)
+    checks.choice("shape", shape, SHAPES)
     rho = np.atleast_1d(r).astype(float)
     if (isinstance(per_period, bool) or not isinstance(per_period, (int, np.integer))
             or per_period < 8):
@@ -592,11 +592,11 @@ def sdof_pulse_response(t, duration, period, zeta=0.0, shape="rectangular"):
     >>> sdof_pulse_response([0.5, 1.0], duration=2.0, period=1.0).round(12).tolist()
     [2.0, 0.0]
     """
-    t = _checks.finite_array("t", t)
-    duration = _checks.real_number("duration", duration, minimum=0.0, strict=True)
-    period = _checks.real_number("period", period, minimum=0.0, strict=True)
+    t = checks.finite_array("t", t)
+    duration = checks.real_number("duration", duration, minimum=0.0, strict=True)
+    period = checks.real_number("period", period, minimum=0.0, strict=True)
     z = _check_zeta(zeta)
-    _checks.choice("shape", shape, SHAPES)
+    checks.choice("shape", shape, SHAPES)
     if np.any(t < 0):
         raise ValueError("t must be >= 0 (s): the pulse starts at t = 0")
     osc = _Oscillator(z)
@@ -614,7 +614,7 @@ def sdof_pulse_response(t, duration, period, zeta=0.0, shape="rectangular"):
 # --------------------------------------------------------------------------------------------
 
 def _line_style(i, n_points):
-    from .plotting import style
+    from ..presentation.plotting import style
     st = style(i)
     step = max(1, n_points // 12)
     return dict(color=st["color"], linestyle=st["linestyle"], marker=st["marker"],
@@ -624,7 +624,7 @@ def _line_style(i, n_points):
 def _figure(nrows=1, ncols=1, figsize=(8, 4), **kw):
     import matplotlib.pyplot as plt
 
-    from .plotting import new_figure
+    from ..presentation.plotting import new_figure
     with plt.ioff():                  # shown once, by the notebook, as a still image
         return new_figure(nrows, ncols, figsize=figsize, **kw)
 
@@ -634,9 +634,9 @@ def plot_inputs(t, inputs, figsize=(8, 3.2)):
 
     A sampled force is drawn as it is held ("zero": steps; "linear": straight segments).
     """
-    from .plotting import TIME_LABEL, legend_outside
+    from ..presentation.plotting import TIME_LABEL, legend_outside
     inputs = _inputs(inputs)
-    t = _checks.time_vector(t)
+    t = checks.time_vector(t)
     fig, ax = _figure(figsize=figsize)
     fine = np.linspace(t[0], t[-1], 20 * (t.size - 1) + 1)
     for i, (label, (force, _)) in enumerate(inputs.items()):
@@ -650,7 +650,7 @@ def plot_inputs(t, inputs, figsize=(8, 3.2)):
 
 def plot_impulse_responses(h, figsize=(8, 3.5)):
     """Every mass's impulse response ``h`` (a Response from :func:`impulse_response`)."""
-    from .plotting import plot_time_response
+    from ..presentation.plotting import plot_time_response
     if not isinstance(h, Response):
         raise ValueError("h must be a Response, from impulse_response(system, t)")
     fig, ax = _figure(figsize=figsize)
@@ -665,7 +665,7 @@ def plot_method_comparison(comparison, mass=1, figsize=(8, 7)):
     Each method has the same colour and line style in every panel; the legend (beside the
     first panel) names the inputs a method was run on when it was not run on all of them.
     """
-    from .plotting import TIME_LABEL, legend_outside
+    from ..presentation.plotting import TIME_LABEL, legend_outside
     if not isinstance(comparison, MethodComparison):
         raise ValueError("comparison must come from compare_methods")
     labels = comparison.labels
@@ -698,7 +698,7 @@ def plot_method_comparison(comparison, mass=1, figsize=(8, 7)):
 
 def plot_one_mode_comparison(comparison, figsize=(8, 3.5)):
     """The full system's ``x`` against the one-mode model (a :class:`OneModeComparison`)."""
-    from .plotting import TIME_LABEL
+    from ..presentation.plotting import TIME_LABEL
     if not isinstance(comparison, OneModeComparison):
         raise ValueError("comparison must come from compare_one_mode")
     fig, ax = _figure(figsize=figsize)
@@ -725,13 +725,13 @@ def plot_convolution_errors(dts, errors, figsize=(7, 4)):
         label -> errors (m), one per dt (from :func:`convolution_errors`). The guides start
         from the first and the last series' error at the largest dt.
     """
-    dts = _checks.finite_array("dts", dts, ndim=1)
+    dts = checks.finite_array("dts", dts, ndim=1)
     if not isinstance(errors, dict) or not errors:
         raise ValueError("errors must be a dict: label -> one error per dt")
     fig, ax = _figure(figsize=figsize)
     series = []
     for k, (label, e) in enumerate(errors.items()):
-        e = _checks.finite_array(f"errors[{label!r}]", e, ndim=1)
+        e = checks.finite_array(f"errors[{label!r}]", e, ndim=1)
         if e.size != dts.size:
             raise ValueError(f"errors[{label!r}] must hold one value per dt ({dts.size})")
         ax.loglog(dts, e, label=label, **dict(_line_style(k, dts.size), markevery=1))
@@ -770,7 +770,7 @@ def plot_shock_spectrum(ax, ratios, spectra, styles=None):
     list of Line2D
         For widgets to update, in the order of ``spectra``.
     """
-    from .plotting import style
+    from ..presentation.plotting import style
     ratios = _check_ratios(ratios)
     if ratios.ndim != 1:
         raise ValueError("ratios must be a 1-D sequence")

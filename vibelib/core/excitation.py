@@ -13,7 +13,7 @@ import dataclasses
 
 import numpy as np
 
-from . import _checks
+from . import checks
 
 __all__ = ["Force", "rectangular_pulse", "half_sine_pulse", "step", "impulse",
            "decaying_sine", "harmonic", "sampled", "report_time", "report_force_1",
@@ -99,7 +99,7 @@ class Force:
                      self.samples + other.samples, f"{self.label} + {other.label}")
 
     def __mul__(self, k):
-        k = _checks.real_number("factor", k)
+        k = checks.real_number("factor", k)
         return Force([dataclasses.replace(p, c0=k * p.c0, c1=k * p.c1) for p in self.pieces],
                      [(t0, k * a) for t0, a in self.impulses],
                      [Samples(s.t, k * s.values, s.hold) for s in self.samples],
@@ -112,7 +112,7 @@ class Force:
 
 
 def _amp(amplitude):
-    return _checks.real_number("amplitude", amplitude)
+    return checks.real_number("amplitude", amplitude)
 
 
 def rectangular_pulse(amplitude=1.0, start=0.0, stop=1.0):
@@ -130,8 +130,8 @@ def rectangular_pulse(amplitude=1.0, start=0.0, stop=1.0):
     [0.0, 1.0, 1.0, 0.0]
     """
     a = _amp(amplitude)
-    start = _checks.real_number("start", start)
-    stop = _checks.real_number("stop", stop)
+    start = checks.real_number("start", start)
+    stop = checks.real_number("stop", stop)
     if not stop > start:
         raise ValueError(f"stop must be after start (got start={start}, stop={stop})")
     return Force([Piece(start, stop, complex(a))],
@@ -146,8 +146,8 @@ def half_sine_pulse(amplitude=1.0, start=0.0, duration=1.0):
     [0.0, 2.0, 0.0]
     """
     a = _amp(amplitude)
-    start = _checks.real_number("start", start)
-    duration = _checks.real_number("duration", duration, minimum=0.0, strict=True)
+    start = checks.real_number("start", start)
+    duration = checks.real_number("duration", duration, minimum=0.0, strict=True)
     return Force([Piece(start, start + duration, -1j * a, 0j, 1j * np.pi / duration)],
                  label=f"half-sine pulse {a:g} N, {start:g}-{start + duration:g} s")
 
@@ -155,14 +155,14 @@ def half_sine_pulse(amplitude=1.0, start=0.0, duration=1.0):
 def step(amplitude=1.0, start=0.0):
     """``F0`` for ``t >= start`` (the sum of two steps makes a rectangular pulse, 5.4-5.6)."""
     a = _amp(amplitude)
-    start = _checks.real_number("start", start)
+    start = checks.real_number("start", start)
     return Force([Piece(start, np.inf, complex(a))], label=f"step {a:g} N at {start:g} s")
 
 
 def impulse(magnitude=1.0, time=0.0):
     """A Dirac impulse ``F_hat delta(t - time)`` of ``magnitude`` N s (5.1, 5.2)."""
-    a = _checks.real_number("magnitude", magnitude)
-    time = _checks.real_number("time", time)
+    a = checks.real_number("magnitude", magnitude)
+    time = checks.real_number("time", time)
     return Force(impulses=[(time, a)], label=f"impulse {a:g} N s at {time:g} s")
 
 
@@ -185,9 +185,9 @@ def decaying_sine(amplitude=1.0, decay=1.0, omega=5.0, start=0.0):
     True
     """
     a = _amp(amplitude)
-    decay = _checks.real_number("decay", decay, minimum=0.0)
-    omega = _checks.real_number("omega", omega, minimum=0.0)
-    start = _checks.real_number("start", start)
+    decay = checks.real_number("decay", decay, minimum=0.0)
+    omega = checks.real_number("omega", omega, minimum=0.0)
+    start = checks.real_number("start", start)
     return Force([Piece(start, np.inf, -1j * a, 0j, complex(-decay, omega))],
                  label=f"{a:g} e^-{decay:g}t sin({omega:g} t) N")
 
@@ -195,9 +195,9 @@ def decaying_sine(amplitude=1.0, decay=1.0, omega=5.0, start=0.0):
 def harmonic(amplitude=1.0, omega=1.0, phase=0.0, start=0.0):
     """``F0 sin(omega t + phase)`` for ``t >= start`` (absolute time in the phase)."""
     a = _amp(amplitude)
-    omega = _checks.real_number("omega", omega, minimum=0.0)
-    phase = _checks.real_number("phase", phase)
-    start = _checks.real_number("start", start)
+    omega = checks.real_number("omega", omega, minimum=0.0)
+    phase = checks.real_number("phase", phase)
+    start = checks.real_number("start", start)
     c0 = -1j * a * np.exp(1j * (omega * start + phase))
     return Force([Piece(start, np.inf, c0, 0j, 1j * omega)],
                  label=f"{a:g} sin({omega:g} t) N")
@@ -217,9 +217,9 @@ def sampled(t, values, hold="linear"):
         ``lsim`` do for smooth inputs and scipy's ``lsim`` by default); "zero": each value held
         until the next sample.
     """
-    _checks.choice("hold", hold, ("linear", "zero"))
-    t = _checks.time_vector(t)
-    values = _checks.finite_array("values", values, ndim=1)
+    checks.choice("hold", hold, ("linear", "zero"))
+    t = checks.time_vector(t)
+    values = checks.finite_array("values", values, ndim=1)
     if values.size != t.size:
         raise ValueError(f"values must have one entry per time ({t.size}), got {values.size}")
     return Force(samples=[Samples(t.copy(), values.copy(), hold)],

@@ -7,7 +7,7 @@ modal analysis of a long chain needs no dense O(N^3) work.
 
 import numpy as np
 
-from . import _checks
+from . import checks
 
 __all__ = ["System", "Chain", "chain", "report_system", "report_one_mode_system"]
 
@@ -39,12 +39,12 @@ class System:
     """
 
     def __init__(self, M, K, C=None):
-        M = _checks.square_matrix("M", M)
+        M = checks.square_matrix("M", M)
         n = M.shape[0]
         if n == 0:
             raise ValueError("M must have at least one degree of freedom")
-        K = _checks.square_matrix("K", K, n)
-        C = np.zeros((n, n)) if C is None else _checks.square_matrix("C", C, n)
+        K = checks.square_matrix("K", K, n)
+        C = np.zeros((n, n)) if C is None else checks.square_matrix("C", C, n)
         self._set(M, K, C)
         if self._banded is None:
             try:
@@ -106,16 +106,16 @@ class Chain(System):
     """
 
     def __init__(self, masses, springs, dampers=None, left="fixed", right="fixed"):
-        _checks.choice("left", left, ("fixed", "free"))
-        _checks.choice("right", right, ("fixed", "free"))
-        masses = _checks.finite_array("masses", masses, ndim=1)
+        checks.choice("left", left, ("fixed", "free"))
+        checks.choice("right", right, ("fixed", "free"))
+        masses = checks.finite_array("masses", masses, ndim=1)
         n = masses.size
         if n == 0:
             raise ValueError("masses must hold at least one mass")
         if np.any(masses <= 0):
             raise ValueError("masses must all be positive (kg)")
         n_springs = n - 1 + (left == "fixed") + (right == "fixed")
-        springs = _checks.finite_array("springs", springs, ndim=1)
+        springs = checks.finite_array("springs", springs, ndim=1)
         if springs.size != n_springs:
             raise ValueError(
                 f"springs must hold {n_springs} values for {n} masses with left={left!r}, "
@@ -123,7 +123,7 @@ class Chain(System):
         if np.any(springs < 0):
             raise ValueError("springs must all be non-negative (N/m)")
         if dampers is not None:
-            dampers = _checks.finite_array("dampers", dampers, ndim=1)
+            dampers = checks.finite_array("dampers", dampers, ndim=1)
             if dampers.size != n_springs:
                 raise ValueError(f"dampers must hold {n_springs} values (one per spring), "
                                  f"got {dampers.size}")

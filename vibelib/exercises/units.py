@@ -300,7 +300,7 @@ def parse_unit(text):
     >>> parse_unit("ms")
     Traceback (most recent call last):
     ...
-    vibelib.units.UnitError: text 'ms': 'ms' is ambiguous: an m before another unit reads as the prefix milli (as in 'ms', a millisecond); put a space or '*' between the units, like 'kg m s'
+    vibelib.exercises.units.UnitError: text 'ms': 'ms' is ambiguous: an m before another unit reads as the prefix milli (as in 'ms', a millisecond); put a space or '*' between the units, like 'kg m s'
 
     A ``/`` divides by one factor; ``a/b/c`` is ``(a/b)/c``. More than one factor after it,
     without parentheses, could be read two ways and is refused:
@@ -310,7 +310,7 @@ def parse_unit(text):
     >>> parse_unit("kg/m s")
     Traceback (most recent call last):
     ...
-    vibelib.units.UnitError: text 'kg/m s': it is ambiguous which units the '/' divides by: put the whole divisor in parentheses, like 'kg/(m s^2)' (a pascal)
+    vibelib.exercises.units.UnitError: text 'kg/m s': it is ambiguous which units the '/' divides by: put the whole divisor in parentheses, like 'kg/(m s^2)' (a pascal)
     """
     if not isinstance(text, str):
         raise ValueError(f"text must be a string such as 'kg m^2', got {text!r}")

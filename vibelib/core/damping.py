@@ -10,7 +10,7 @@ chosen damping ratios.
 
 import numpy as np
 
-from . import _checks
+from . import checks
 from .modal import is_proportional
 from .systems import Chain, System
 
@@ -45,8 +45,8 @@ def rayleigh(system, alpha, beta):
     """
     if not isinstance(system, System):
         raise ValueError("system must be a vibelib System")
-    alpha = _checks.real_number("alpha", alpha, minimum=0.0)
-    beta = _checks.real_number("beta", beta, minimum=0.0)
+    alpha = checks.real_number("alpha", alpha, minimum=0.0)
+    beta = checks.real_number("beta", beta, minimum=0.0)
     C = alpha * system.M + beta * system.K
     if isinstance(system, Chain):
         out = Chain(system.masses, system.springs, None, system.left, system.right)
@@ -65,7 +65,7 @@ def rayleigh_zeta(omega, alpha, beta):
     >>> float(rayleigh_zeta(7.1167, 0.1, 0.2).round(4))
     0.7187
     """
-    omega = _checks.finite_array("omega", omega)
+    omega = checks.finite_array("omega", omega)
     if np.any(omega < 0):
         raise ValueError("omega must be non-negative (rad/s)")
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -108,8 +108,8 @@ def fit_rayleigh(omega, zeta):
     >>> round(a, 3), round(b, 3)
     (0.1, 0.2)
     """
-    omega = _checks.finite_array("omega", omega, ndim=1)
-    zeta = _checks.finite_array("zeta", zeta, ndim=1)
+    omega = checks.finite_array("omega", omega, ndim=1)
+    zeta = checks.finite_array("zeta", zeta, ndim=1)
     if omega.size < 2:
         raise ValueError("omega must hold at least two frequencies to fix alpha and beta")
     if zeta.size != omega.size:

@@ -52,7 +52,7 @@ def test_uniform_fixed_fixed_chain_closed_form(N):
     m = vl.modal_analysis(s)
     np.testing.assert_allclose(m.omega_n, expected, rtol=1e-9, atol=1e-9)
     if N == 3000:
-        assert s._banded is not None  # the tridiagonal path, no dense eigensolver
+        assert s.bands is not None  # the tridiagonal path, no dense eigensolver
 
 
 @pytest.mark.parametrize("N", [2, 4, 9])

@@ -1,16 +1,60 @@
-"""Input checks shared by the modules: each raises ``ValueError`` naming the parameter."""
+"""Input checks shared by every module.
+
+Each check returns the value in the form the caller needs, or raises an error that names the
+parameter and says what is allowed: ``TypeError`` for a value of the wrong kind (a string where
+a number belongs, a list where a System belongs), ``ValueError`` for a value of the right kind
+outside what is allowed (a negative mass, a mass number past the chain's end, NaN).
+"""
 
 import numbers
 
 import numpy as np
 
+__all__ = ["finite_array", "real_number", "whole_number", "index", "square_matrix",
+           "time_vector", "choice", "system"]
+
+
+def _is_real_scalar(value):
+    return (not isinstance(value, (bool, np.bool_))
+            and isinstance(value, (numbers.Real, np.floating, np.integer)))
+
 
 def finite_array(name, value, ndim=None, dtype=float):
-    """Return ``value`` as a float array, or raise ValueError naming ``name``."""
+    """Return ``value`` as a finite float array.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name, for the message.
+    value : array_like
+        Numbers (nested sequences or an ndarray); strings, bools and complex values are refused.
+    ndim : int, optional
+        The number of dimensions required.
+    dtype : numpy dtype
+        The dtype of the result.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not made of real numbers.
+    ValueError
+        If it has the wrong number of dimensions or holds NaN or inf.
+    """
+    if isinstance(value, (str, bytes)):
+        raise TypeError(f"{name} must be numeric, got the text {value!r}")
     try:
-        arr = np.asarray(value, dtype=dtype)
+        raw = np.asarray(value)
     except (TypeError, ValueError):
-        raise ValueError(f"{name} must be numeric, got {value!r}") from None
+        raise TypeError(f"{name} must be numeric, got {type(value).__name__}") from None
+    if raw.dtype.kind not in "iuf":
+        what = {"b": "booleans", "c": "complex numbers", "U": "text", "S": "text",
+                "O": "objects"}.get(raw.dtype.kind, f"values of type {raw.dtype}")
+        if raw.dtype.kind == "O":
+            # A ragged list or a list holding something that is not a number.
+            raise TypeError(f"{name} must be numeric (a regular array of real numbers), "
+                            f"got {type(value).__name__}")
+        raise TypeError(f"{name} must hold real numbers, got {what}")
+    arr = raw.astype(dtype)
     if ndim is not None and arr.ndim != ndim:
         shape = {0: "a number", 1: "a 1-D sequence", 2: "a 2-D matrix"}[ndim]
         raise ValueError(f"{name} must be {shape}, got an array of shape {arr.shape}")
@@ -19,12 +63,33 @@ def finite_array(name, value, ndim=None, dtype=float):
     return arr
 
 
-def real_number(name, value, minimum=None, strict=False, allow_none=False):
-    """Return ``value`` as a float, checking it is finite and (optionally) bounded below."""
+def real_number(name, value, minimum=None, strict=False, allow_none=False, maximum=None):
+    """Return ``value`` as a finite float, optionally bounded.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name, for the message.
+    value : real number
+        An int or float (numpy scalars too); bools and strings are refused.
+    minimum, maximum : float, optional
+        Bounds; ``minimum`` is exclusive when ``strict`` is True.
+    strict : bool
+        Whether ``minimum`` itself is refused.
+    allow_none : bool
+        Whether None passes (and is returned).
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not a real number.
+    ValueError
+        If it is NaN, inf or out of bounds.
+    """
     if value is None and allow_none:
         return None
-    if isinstance(value, bool) or not isinstance(value, (numbers.Real, np.floating, np.integer)):
-        raise ValueError(f"{name} must be a real number, got {value!r}")
+    if not _is_real_scalar(value):
+        raise TypeError(f"{name} must be a real number, got {value!r}")
     x = float(value)
     if not np.isfinite(x):
         raise ValueError(f"{name} must be finite, got {x}")
@@ -33,10 +98,96 @@ def real_number(name, value, minimum=None, strict=False, allow_none=False):
             raise ValueError(f"{name} must be greater than {minimum}, got {x}")
         if not strict and not x >= minimum:
             raise ValueError(f"{name} must be at least {minimum}, got {x}")
+    if maximum is not None and not x <= maximum:
+        raise ValueError(f"{name} must be at most {maximum}, got {x}")
     return x
 
 
+def whole_number(name, value, minimum=None, maximum=None):
+    """Return ``value`` as an int, checking it is a whole number within bounds.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name, for the message.
+    value : int
+        An int or numpy integer (bools, floats and strings are refused).
+    minimum, maximum : int, optional
+        Inclusive bounds.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not an integer.
+    ValueError
+        If it is out of bounds.
+    """
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Integral,
+                                                                      np.integer)):
+        raise TypeError(f"{name} must be a whole number, got {value!r}")
+    v = int(value)
+    if minimum is not None and v < minimum:
+        raise ValueError(f"{name} must be at least {minimum}, got {v}")
+    if maximum is not None and v > maximum:
+        raise ValueError(f"{name} must be at most {maximum}, got {v}")
+    return v
+
+
+def index(name, value, n, what="mass"):
+    """Return the 0-based index of a mass (or mode) numbered from 1 to ``n``.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name (``"mass"``, ``"mode"``, ``"at"`` ...), for the message.
+    value : int
+        The 1-based number, as in the figures and the report.
+    n : int
+        How many there are.
+    what : str
+        What is numbered (``"mass"`` or ``"mode"``), for the message.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not a whole number.
+    ValueError
+        If it is not between 1 and n.
+
+    Examples
+    --------
+    >>> index("mass", 1, 6)
+    0
+    """
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Integral,
+                                                                      np.integer)):
+        raise TypeError(f"{name} must be a whole number from 1 to {n}, got {value!r}")
+    if not 1 <= value <= n:
+        plural = what + ("es" if what.endswith("s") else "s")
+        raise ValueError(f"{name} must be from 1 to {n} ({plural} are numbered from 1), "
+                         f"got {value}")
+    return int(value) - 1
+
+
 def square_matrix(name, value, n=None):
+    """Return ``value`` as a finite symmetric float matrix (symmetrised to rounding).
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name, for the message.
+    value : (n, n) array_like
+        The matrix.
+    n : int, optional
+        The size it must have (to match M).
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not numeric.
+    ValueError
+        If it is not square, of the wrong size, not finite, or not symmetric.
+    """
     arr = finite_array(name, value, ndim=2)
     if arr.shape[0] != arr.shape[1]:
         raise ValueError(f"{name} must be square, got shape {arr.shape}")
@@ -46,10 +197,29 @@ def square_matrix(name, value, n=None):
     if not np.allclose(arr, arr.T, rtol=0, atol=1e-10 * scale):
         raise ValueError(f"{name} must be symmetric; {name} - {name}.T has largest entry "
                          f"{np.abs(arr - arr.T).max():.3g}")
-    return 0.5 * (arr + arr.T)
+    out = 0.5 * arr + 0.5 * arr.T     # halves first: no overflow for entries near 1e308
+    if not np.all(np.isfinite(out)):
+        raise ValueError(f"{name} must be finite (no NaN or inf)")
+    return out
 
 
 def time_vector(t, name="t"):
+    """Return ``t`` as a strictly increasing 1-D float array of at least two times (s).
+
+    Parameters
+    ----------
+    t : array_like
+        The times (s).
+    name : str
+        The parameter's name, for the message.
+
+    Raises
+    ------
+    TypeError
+        If ``t`` is not numeric.
+    ValueError
+        If it has fewer than two times or is not strictly increasing.
+    """
     t = finite_array(name, t, ndim=1)
     if t.size < 2:
         raise ValueError(f"{name} must hold at least two times")
@@ -59,6 +229,49 @@ def time_vector(t, name="t"):
 
 
 def choice(name, value, allowed):
+    """Return ``value`` if it is one of ``allowed``.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name, for the message.
+    value : str
+        The choice made.
+    allowed : sequence of str
+        The choices allowed.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not a string.
+    ValueError
+        If it is not one of ``allowed``.
+    """
+    if not isinstance(value, str):
+        raise TypeError(f"{name} must be one of {', '.join(map(repr, allowed))}; "
+                        f"got {value!r}")
     if value not in allowed:
         raise ValueError(f"{name} must be one of {', '.join(map(repr, allowed))}; got {value!r}")
+    return value
+
+
+def system(name, value):
+    """Return ``value`` if it is a vibelib System.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name, for the message.
+    value : System
+        The system (from ``vl.chain`` or ``vl.System``).
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not a :class:`~vibelib.core.systems.System`.
+    """
+    from .systems import System   # systems imports this module
+    if not isinstance(value, System):
+        raise TypeError(f"{name} must be a vibelib System (from vl.chain or vl.System), "
+                        f"got {type(value).__name__}")
     return value

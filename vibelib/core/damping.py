@@ -48,13 +48,7 @@ def rayleigh(system, alpha, beta):
     alpha = checks.real_number("alpha", alpha, minimum=0.0)
     beta = checks.real_number("beta", beta, minimum=0.0)
     C = alpha * system.M + beta * system.K
-    if isinstance(system, Chain):
-        out = Chain(system.masses, system.springs, None, system.left, system.right)
-        out._set(system.M, system.K, C)
-    else:
-        out = System(system.M, system.K, C)
-    out.alpha, out.beta = alpha, beta
-    return out
+    return system.with_damping(C, alpha=alpha, beta=beta)
 
 
 def rayleigh_zeta(omega, alpha, beta):

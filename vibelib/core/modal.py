@@ -11,7 +11,7 @@ import functools
 import numpy as np
 import scipy.linalg
 
-from .systems import System
+from .systems import System, state_space
 
 __all__ = ["ModalAnalysis", "modal_analysis", "is_proportional", "kinetic_energy_fractions"]
 
@@ -84,12 +84,18 @@ class ModalAnalysis:
     eigenvalues : ndarray
         Complex eigenvalues of the state-space form, one per mode, ``Im >= 0`` (for an over-damped
         mode, the slower real root).
+    roots : tuple of two ndarray
+        Both roots ``s1, s2`` of each mode's ``s^2 + 2 zeta omega_n s + omega_n^2 = 0`` (1/s):
+        a conjugate pair for an under-damped mode, two real roots (slow first) otherwise.
+    state_modes : tuple (eigenvalues, eigenvectors) or None
+        For non-proportional damping, all 2n eigenvalues and eigenvectors of the state-space
+        matrix ``[[0, I], [-M^-1 K, -M^-1 C]]``, as solved; None for proportional damping.
     """
 
     def __init__(self, system):
         self.system = system
         self.n = system.n
-        band = system._banded
+        band = system.bands
         if band is not None:
             m, kd, ko = band[0], band[1], band[2]
             r = 1.0 / np.sqrt(m)
@@ -119,6 +125,7 @@ class ModalAnalysis:
         # For a chain, P = M^1/2 S is formed on first use: a 3000-mass chain needs only S.
         self._P = None if self._r is not None else V * signs
         self.omega_undamped = np.sqrt(lam)
+        self.state_modes = None
         self.Lambda_K_diag = lam
         self._modal_damping(system)
 
@@ -132,8 +139,8 @@ class ModalAnalysis:
         if not system.damped:
             c = np.zeros(self.n)
             self.proportional = True
-        elif system._banded is not None:
-            cd, co = system._banded[3], system._banded[4]
+        elif system.bands is not None:
+            cd, co = system.bands.c_diag, system.bands.c_off
             CS = cd[:, None] * S
             CS[:-1] += co[:, None] * S[1:]
             CS[1:] += co[:, None] * S[:-1]
@@ -169,12 +176,11 @@ class ModalAnalysis:
         s1 = np.where(under, -c / 2 + 0.5j * sq, slow)
         s2 = np.where(under, -c / 2 - 0.5j * sq, -(c + sq) / 2 + 0j)
         self.eigenvalues = s1.astype(complex)
-        self._roots = (s1.astype(complex), s2.astype(complex))
+        self.roots = (s1.astype(complex), s2.astype(complex))
 
     def _complex_modes(self, system):
         n = self.n
-        Minv = np.linalg.inv(system.M)
-        A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ system.K, -Minv @ system.C]])
+        A, _ = state_space(system)
         lam, X = np.linalg.eig(A)
         upper = lam.imag > 1e-12 * max(abs(lam).max(), 1.0)
         real = np.abs(lam.imag) <= 1e-12 * max(abs(lam).max(), 1.0)
@@ -202,7 +208,7 @@ class ModalAnalysis:
         # Scale each complex shape so its largest entry is real and positive.
         k = np.argmax(np.abs(Z), axis=0)
         self._complex_shapes = Z / (Z[k, np.arange(Z.shape[1])] / np.abs(Z[k, np.arange(Z.shape[1])]))
-        self._state = (lam, X)
+        self.state_modes = (lam, X)
 
     @property
     def complex_shapes(self):
@@ -261,7 +267,7 @@ def _commutes_banded(system):
 
     The commutator is antisymmetric and pentadiagonal, so its two upper bands say it all.
     """
-    m, k0, k1, c0, c1 = system._banded
+    m, k0, k1, c0, c1 = system.bands
     d = 1.0 / m
     band1 = (c0[:-1] * d[:-1] * k1 + c1 * d[1:] * k0[1:]
              - k0[:-1] * d[:-1] * c1 - k1 * d[1:] * c0[1:])
@@ -288,7 +294,7 @@ def is_proportional(system):
     """
     if not isinstance(system, System):
         raise ValueError("system must be a vibelib System")
-    if system._banded is not None:
+    if system.bands is not None:
         return _commutes_banded(system) if system.damped else True
     M, K, C = system.M, system.K, system.C
     D = C @ np.linalg.solve(M, K) - K @ np.linalg.solve(M, C)

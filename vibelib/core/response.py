@@ -18,6 +18,7 @@ Four methods, so that they can be compared (report, section 5):
 """
 
 import dataclasses
+import weakref
 
 import numpy as np
 import scipy.linalg
@@ -26,9 +27,9 @@ from . import checks
 from . import kernels
 from .excitation import Force, Piece
 from .modal import modal_analysis
-from .systems import System
+from .systems import System, state_space
 
-__all__ = ["Response", "response", "METHODS"]
+__all__ = ["Response", "response", "METHODS", "load_vectors", "initial_vector"]
 
 METHODS = ("modal", "lsim", "convolution", "ode")
 
@@ -58,19 +59,27 @@ class Response:
 
     def of(self, mass):
         """Displacement history of ``mass`` (1-based, as in the figures)."""
-        return self.x[_mass_index(mass, self.system.n)]
+        return self.x[checks.index("mass", mass, self.system.n)]
 
 
-def _mass_index(mass, n):
-    if isinstance(mass, bool) or not isinstance(mass, (int, np.integer)):
-        raise ValueError(f"mass must be a whole number from 1 to {n}, got {mass!r}")
-    if not 1 <= mass <= n:
-        raise ValueError(f"mass must be from 1 to {n} (masses are numbered from 1), got {mass}")
-    return int(mass) - 1
+def load_vectors(system, force, mass):
+    """The loads of a force on one or more masses, as (load vector, force history) pairs.
 
+    Parameters
+    ----------
+    system : System
+        The system loaded.
+    force : Force, list of Force or None
+        One Force applied to every mass named in ``mass``, or one Force per mass.
+    mass : int, list of int or "all"
+        The mass(es) the force acts on, numbered from 1.
 
-def _loads(system, force, mass):
-    """[(b, Force)]: load vectors (one entry per mass) and the force history they carry."""
+    Returns
+    -------
+    list of (ndarray, Force)
+        ``b`` (one entry per mass, 1 where the force acts) with the force history it carries;
+        an empty list when ``force`` is None.
+    """
     n = system.n
     if force is None:
         return []
@@ -83,7 +92,7 @@ def _loads(system, force, mass):
             raise ValueError("mass must name at least one mass")
     else:
         masses = [mass]
-    idx = [_mass_index(m, n) for m in masses]
+    idx = [checks.index("mass", m, n) for m in masses]
     if isinstance(force, Force):
         b = np.zeros(n)
         for i in idx:
@@ -103,7 +112,22 @@ def _loads(system, force, mass):
     return out
 
 
-def _initial(name, value, n):
+def initial_vector(name, value, n):
+    """An initial displacement or velocity: one finite entry per mass, zeros for None.
+
+    Parameters
+    ----------
+    name : str
+        ``"x0"`` or ``"v0"``, for the message.
+    value : array_like or None
+        The values (m or m/s).
+    n : int
+        The number of masses.
+
+    Returns
+    -------
+    ndarray, shape (n,)
+    """
     if value is None:
         return np.zeros(n)
     value = checks.finite_array(name, value, ndim=1)
@@ -157,10 +181,10 @@ def response(system, force=None, t=None, mass=1, method="modal", x0=None, v0=Non
     if t is None:
         raise ValueError("t must be given: the output times (s)")
     t = checks.time_vector(t)
-    loads = _loads(system, force, mass)
+    loads = load_vectors(system, force, mass)
     hold = _resolve_hold(loads, hold)
-    x0 = _initial("x0", x0, system.n)
-    v0 = _initial("v0", v0, system.n)
+    x0 = initial_vector("x0", x0, system.n)
+    v0 = initial_vector("v0", v0, system.n)
     solver = {"modal": _modal, "lsim": _lsim, "convolution": _convolution, "ode": _ode}[method]
     x, v = solver(system, loads, t, x0, v0, hold)
     return Response(t, x, v, method, system)
@@ -181,21 +205,25 @@ def _resolve_hold(loads, hold):
 
 
 # --------------------------------------------------------------------------- modal (exact)
+# Systems are read-only, so the modes of one can be kept while it lives (weakly: a system
+# that is dropped takes its modes with it).
+_MODES = weakref.WeakKeyDictionary()
+
+
 def _modes(system):
-    # Systems are read-only, so their modes can be kept with them.
-    if system._modal is None:
-        system._modal = modal_analysis(system)
-    if getattr(system, "_modes", None) is None:
-        m = system._modal
-        system._modes = _SecondOrderModes(m) if m.proportional else _FirstOrderModes(system, m)
-    return system._modes
+    modes = _MODES.get(system)
+    if modes is None:
+        m = modal_analysis(system)
+        modes = _SecondOrderModes(m) if m.proportional else _FirstOrderModes(system, m)
+        _MODES[system] = modes
+    return modes
 
 
 class _SecondOrderModes:
     """Classical modes: states (r, r') of ``r'' + c r' + w^2 r = g`` per mode, shape (2, N, ...)."""
 
     def __init__(self, m):
-        s1, s2 = m._roots
+        s1, s2 = m.roots
         self.S = m.shapes
         self.M = m.system.M
         self.s1 = s1[:, None]
@@ -299,7 +327,7 @@ class _FirstOrderModes:
     def __init__(self, system, m):
         n = system.n
         Minv = np.linalg.inv(system.M)
-        lam, X = m._state   # the state-space eigenproblem the modal analysis solved
+        lam, X = m.state_modes   # the state-space eigenproblem the modal analysis solved
         if np.linalg.cond(X) > 1e10:
             raise ValueError("system has (nearly) repeated complex modes, so modal superposition "
                              "is ill-conditioned; use method='lsim' or 'ode'")
@@ -432,13 +460,6 @@ def _modal(system, loads, t, x0, v0, hold):
 
 
 # --------------------------------------------------------------------------- lsim
-def _state_space(system):
-    n = system.n
-    Minv = np.linalg.inv(system.M)
-    A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ system.K, -Minv @ system.C]])
-    return A, Minv
-
-
 def _sampled_input(loads, t):
     """Force on each mass sampled on t, shape (nt, n); Dirac impulses left out."""
     U = 0
@@ -449,7 +470,7 @@ def _sampled_input(loads, t):
 
 def _lsim(system, loads, t, x0, v0, hold):
     n = system.n
-    A, Minv = _state_space(system)
+    A, Minv = state_space(system)
     B = np.vstack([np.zeros((n, n)), Minv])
     U = _sampled_input(loads, t)
     if np.isscalar(U):
@@ -528,7 +549,7 @@ def _convolution(system, loads, t, x0, v0, hold):
 def _ode(system, loads, t, x0, v0, hold):
     import scipy.integrate
     n = system.n
-    A, Minv = _state_space(system)
+    A, Minv = state_space(system)
     MinvB = [(Minv @ b, f) for b, f in loads]
 
     def rhs(tt, z):

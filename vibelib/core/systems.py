@@ -5,15 +5,25 @@ Two constructors: :func:`chain` builds the report's Figure 1 for any number of m
 modal analysis of a long chain needs no dense O(N^3) work.
 """
 
+import collections
+
 import numpy as np
 
 from . import checks
 
-__all__ = ["System", "Chain", "chain", "report_system", "report_one_mode_system"]
+__all__ = ["System", "Chain", "Bands", "chain", "state_space", "report_system", "report_one_mode_system",
+           "REPORT_MASSES", "REPORT_SPRINGS", "REPORT_ALPHA", "REPORT_BETA"]
 
 #: The report's Figure 1: masses (kg) and springs (N/m), numbered from the left.
 REPORT_MASSES = (10.0, 20.0, 30.0, 20.0, 40.0, 60.0)
 REPORT_SPRINGS = (200.0, 200.0, 300.0, 300.0, 300.0, 400.0, 400.0)
+#: The report's proportional damping ``C = alpha M + beta K`` (section 4): alpha in 1/s, beta in s.
+REPORT_ALPHA = 0.1
+REPORT_BETA = 0.2
+
+#: The bands of a system whose M is diagonal and K, C tridiagonal (a chain): the masses (kg),
+#: K's diagonal and first off-diagonal (N/m), C's diagonal and first off-diagonal (N s/m).
+Bands = collections.namedtuple("Bands", ["m", "k_diag", "k_off", "c_diag", "c_off"])
 
 
 class System:
@@ -28,6 +38,19 @@ class System:
         rigid-body mode).
     C : (n, n) array_like, optional
         Viscous damping matrix (N s/m), symmetric positive semidefinite. Zeros if omitted.
+
+    Attributes
+    ----------
+    M, K, C : ndarray
+        The matrices, read-only (so that analyses kept for a system never go stale).
+    n : int
+        Number of degrees of freedom.
+    bands : Bands or None
+        For diagonal M and tridiagonal K and C (three or more masses), their bands, which the
+        O(n) chain algorithms use; None otherwise.
+    alpha, beta : float or None
+        The Rayleigh coefficients when the damping was built as ``alpha M + beta K`` by
+        :func:`vibelib.rayleigh` (1/s and s), else None.
 
     Examples
     --------
@@ -46,47 +69,60 @@ class System:
         K = checks.square_matrix("K", K, n)
         C = np.zeros((n, n)) if C is None else checks.square_matrix("C", C, n)
         self._set(M, K, C)
-        if self._banded is None:
+        if self.bands is None:
             try:
                 np.linalg.cholesky(M)
             except np.linalg.LinAlgError:
                 raise ValueError("M must be positive definite (every mass positive)") from None
-        elif np.any(self._banded[0] <= 0):
+        elif np.any(self.bands.m <= 0):
             raise ValueError("M must be positive definite: every diagonal mass must be > 0")
 
-    def _set(self, M, K, C):
-        # Read-only, so that cached modal analyses can never go stale.
+    def _set(self, M, K, C, alpha=None, beta=None):
+        # Read-only, so that analyses kept for this system can never go stale.
         for A in (M, K, C):
             A.setflags(write=False)
         self.M, self.K, self.C = M, K, C
-        self._modal = None
-        self._modes = None
         self.n = M.shape[0]
-        self._banded = _bands(M, K, C)
+        self.bands = _bands(M, K, C)
+        self.alpha, self.beta = alpha, beta
 
     @property
     def damped(self):
         """True when C is not all zeros."""
         return bool(np.any(self.C != 0))
 
-    def with_damping(self, C):
-        """A copy of this system with damping matrix ``C`` (N s/m)."""
-        return System(self.M, self.K, C)
+    def with_damping(self, C, alpha=None, beta=None):
+        """A copy of this system with damping matrix ``C`` (N s/m).
+
+        Parameters
+        ----------
+        C : (n, n) array_like
+            The new damping matrix (N s/m), symmetric.
+        alpha, beta : float, optional
+            Record that ``C = alpha M + beta K`` (as :func:`vibelib.rayleigh` does).
+
+        Returns
+        -------
+        System
+        """
+        out = System(self.M, self.K, C)
+        out.alpha, out.beta = alpha, beta
+        return out
 
     def __repr__(self):
         return f"<System n={self.n} damped={self.damped}>"
 
 
 def _bands(M, K, C):
-    """(m, k_diag, k_off, c_diag, c_off) when M is diagonal and K, C tridiagonal, else None."""
+    """:class:`Bands` when M is diagonal and K, C tridiagonal, else None."""
     n = M.shape[0]
     if n < 3:
         return None
     tri = np.abs(np.subtract.outer(np.arange(n), np.arange(n))) > 1
     if np.any(M[~np.eye(n, dtype=bool)] != 0) or np.any(K[tri] != 0) or np.any(C[tri] != 0):
         return None
-    return (np.diag(M).copy(), np.diag(K).copy(), np.diag(K, 1).copy(),
-            np.diag(C).copy(), np.diag(C, 1).copy())
+    return Bands(np.diag(M).copy(), np.diag(K).copy(), np.diag(K, 1).copy(),
+                 np.diag(C).copy(), np.diag(C, 1).copy())
 
 
 class Chain(System):
@@ -134,6 +170,26 @@ class Chain(System):
         K = _chain_matrix(springs, n, left, right)
         C = np.zeros((n, n)) if dampers is None else _chain_matrix(dampers, n, left, right)
         self._set(np.diag(masses), K, C)
+
+    def with_damping(self, C, alpha=None, beta=None):
+        """A copy of this chain with damping matrix ``C`` (N s/m); it stays a :class:`Chain`.
+
+        Parameters
+        ----------
+        C : (n, n) array_like
+            The new damping matrix (N s/m), symmetric. The copy's ``dampers`` are None: a
+            general C (``alpha M`` among it) is not made of dampers between masses.
+        alpha, beta : float, optional
+            Record that ``C = alpha M + beta K`` (as :func:`vibelib.rayleigh` does).
+
+        Returns
+        -------
+        Chain
+        """
+        C = checks.square_matrix("C", C, self.n)
+        out = Chain(self.masses, self.springs, None, self.left, self.right)
+        out._set(self.M, self.K, C, alpha, beta)
+        return out
 
     def __repr__(self):
         return (f"<Chain n={self.n} left={self.left!r} right={self.right!r} "
@@ -184,7 +240,17 @@ def chain(masses, springs, dampers=None, left="fixed", right="fixed"):
 
 
 def report_system(dampers=None):
-    """The report's six-mass chain of Figure 1 (masses in kg, springs in N/m)."""
+    """The report's six-mass chain of Figure 1 (masses in kg, springs in N/m).
+
+    Parameters
+    ----------
+    dampers : sequence of 7 float, optional
+        Damper coefficients c1..c7 (N s/m), or None for an undamped chain.
+
+    Returns
+    -------
+    Chain
+    """
     return chain(REPORT_MASSES, REPORT_SPRINGS, dampers=dampers)
 
 
@@ -202,3 +268,31 @@ def report_one_mode_system():
     (10.0, 102.295, 506.474)
     """
     return System([[10.0]], [[506.474]], [[102.295]])
+
+
+def state_space(system):
+    """The first-order form ``z' = A z + B f`` of ``M x'' + C x' + K x = f``, ``z = (x, x')``.
+
+    Parameters
+    ----------
+    system : System
+        The system.
+
+    Returns
+    -------
+    A : ndarray, shape (2n, 2n)
+        ``[[0, I], [-M^-1 K, -M^-1 C]]`` (1/s^2 and 1/s blocks).
+    M_inv : ndarray, shape (n, n)
+        ``M^-1`` (1/kg): ``B = [[0], [M^-1]]``.
+
+    Examples
+    --------
+    >>> A, M_inv = state_space(System([[2.0]], [[50.0]], [[4.0]]))
+    >>> A.tolist()
+    [[0.0, 1.0], [-25.0, -2.0]]
+    """
+    checks.system("system", system)
+    n = system.n
+    M_inv = np.linalg.inv(system.M)
+    A = np.block([[np.zeros((n, n)), np.eye(n)], [-M_inv @ system.K, -M_inv @ system.C]])
+    return A, M_inv

@@ -25,7 +25,7 @@ import dataclasses
 import numpy as np
 
 from ..core import checks
-from ..core.response import Response, _initial, _loads
+from ..core.response import Response, initial_vector, load_vectors
 from ..core.systems import System
 
 __all__ = ["FrictionResponse", "friction_response", "coulomb_oscillator", "decay_per_cycle",
@@ -87,16 +87,10 @@ class FrictionResponse(Response):
 
     def rest_time(self, mass):
         """When ``mass`` (1-based) stops for good (s), or None if it still moves at ``t[-1]``."""
-        intervals = self.stick[_mass_index(mass, self.system.n)]
+        intervals = self.stick[checks.index("mass", mass, self.system.n)]
         if intervals and intervals[-1][1] >= self.t[-1]:
             return intervals[-1][0]
         return None
-
-
-def _mass_index(mass, n):
-    if isinstance(mass, bool) or not isinstance(mass, (int, np.integer)) or not 1 <= mass <= n:
-        raise ValueError(f"mass must be a whole number from 1 to {n}, got {mass!r}")
-    return int(mass) - 1
 
 
 def _per_mass(name, value, n, default=None):
@@ -186,9 +180,9 @@ def friction_response(system, mu, t, x0=None, v0=None, force=None, mass=1, mu_st
                          "kinetic friction")
     g = checks.real_number("g", g, minimum=0.0, strict=True)
     t = checks.time_vector(t)
-    x0 = _initial("x0", x0, n)
-    v0 = _initial("v0", v0, n)
-    loads = _loads(system, force, mass)
+    x0 = initial_vector("x0", x0, n)
+    v0 = initial_vector("v0", v0, n)
+    loads = load_vectors(system, force, mass)
     for _, f in loads:
         if f.impulses:
             raise ValueError("force must not hold Dirac impulses for friction_response; give "

@@ -41,7 +41,7 @@ import numpy as np
 
 from ..core import checks
 from ..core.excitation import Force, impulse
-from ..core.response import Response, _mass_index, response
+from ..core.response import Response, response
 from ..core.systems import System
 from ..presentation.tables import Table
 
@@ -208,7 +208,7 @@ def compare_methods(system, inputs, t, mass=1, methods=("lsim", "convolution"), 
     _check_system(system)
     inputs = _inputs(inputs)
     t = checks.time_vector(t)
-    _mass_index(mass, system.n)
+    checks.index("mass", mass, system.n)
     if isinstance(methods, str):
         raise ValueError(f"methods must be a sequence of method names, got the string "
                          f"{methods!r}; write ({methods!r},)")
@@ -347,7 +347,7 @@ def compare_one_mode(system, one_mode, force, t, mass=1, hold=None, peak_dt=1e-3
     if not isinstance(force, Force):
         raise ValueError("force must be a vibelib Force")
     t = checks.time_vector(t)
-    _mass_index(mass, system.n)
+    checks.index("mass", mass, system.n)
     peak_dt = checks.real_number("peak_dt", peak_dt, minimum=0.0, strict=True)
     full = response(system, force, t, mass=mass, method="modal", hold=hold)
     one = response(one_mode, force, t, mass=1, method="modal", hold=hold)
@@ -674,7 +674,7 @@ def plot_method_comparison(comparison, mass=1, figsize=(8, 7)):
     handles = {}
     for ax, label in zip(axes[:, 0], labels):
         res = comparison.responses[label]
-        i = _mass_index(mass, res["modal"].system.n)
+        i = checks.index("mass", mass, res["modal"].system.n)
         for k, method in enumerate(order):
             if method not in res:
                 continue

@@ -142,12 +142,24 @@ def test_notebook_follows_the_suite_conventions(notebook):
         assert all(o["output_type"] != "error" for o in c["outputs"])
         assert "widgets" not in c.get("metadata", {})
     checks = [("".join(c["source"])) for c in code if "ex.check_" in "".join(c["source"])]
-    assert len(checks) == 3 and all("(None)" in s for s in checks)
+    assert len(checks) == 4 and all("(None)" in s for s in checks)
     assert "widgets" not in notebook["metadata"]                  # nbstripout removed the state
     md = " ".join("".join(c["source"]) for c in notebook["cells"] if c["cell_type"] == "markdown")
     assert "07_checking_the_report" in md and "not a half-sine" in md
-    # (5.8): the phase is wrong, not only its sign; the correct one is +arccos(zeta)
-    assert "+\\arccos\\zeta$ is needed" in md and "phase sign" not in md
+    # learning objectives and what is assumed, at the top
+    first = "".join(notebook["cells"][0]["source"])
+    assert "What you will learn here" in first and "What this notebook assumes" in first
+    assert "notebook 01" in first and "(03)" in first
+    # (5.8): sin where the textbook step response has cos(w_d t - phi), phi = arcsin(zeta)
+    assert "\\cos(\\omega_d t - \\phi)" in first and "\\arcsin\\zeta" in first
+    assert "\\sin(\\omega_d t - \\phi)$ where the textbook" in first
+    assert "phase sign" not in md and "is needed" not in md
+    # one true statement about MATLAB's lsim: it picks the hold itself; nothing claims which
+    assert "chooses between zero-order (`'zoh'`) and linear (`'foh'`) hold itself" in md
+    assert "what MATLAB's `lsim` does" not in md and "as MATLAB's `lsim` does" not in md
+    # the order of the convolution's error: first order from jumps, second for continuous forces
+    assert "the first order comes\nfrom the jumps of the force" in md
+    assert "continuous and starts from zero gives second order" in md
     # the after-pulse half-sine amplitude is an absolute value as a whole (negative for r = 0.4)
     assert "\\left|\\dfrac{2r\\cos\\big(\\pi/(2r)\\big)}{r^2 - 1}\\right|" in md
     assert " era" not in md
@@ -157,14 +169,25 @@ def test_static_figures_are_shown_as_images(notebook):
     figures = 0
     for c in notebook["cells"]:
         src = "".join(c["source"])
-        if c["cell_type"] != "code" or "shock.plot_" not in src:
+        if c["cell_type"] != "code" or "shock_plots.plot_" not in src:
             continue
         figures += 1
-        assert "vl.plotting.show(" in src, src
+        assert "vl.plotting.show(" in src and "alt=" in src, src
         kinds = [o["output_type"] for o in c["outputs"]]
         assert kinds == ["display_data"] and "image/png" in c["outputs"][0]["data"]
         assert "application/vnd.jupyter.widget-view+json" not in c["outputs"][0]["data"]
+        alt = c["outputs"][0]["metadata"]["image/png"]["alt"]
+        assert len(alt) > 80 and "No description" not in alt
     assert figures == 5
+    # the live figures store a still image of their first state, with alt text
+    live = [c for c in notebook["cells"] if c["cell_type"] == "code"
+            and "pulses." in "".join(c["source"])]
+    assert len(live) == 2
+    for c in live:
+        assert ".alt = (" in "".join(c["source"])
+        data = c["outputs"][0]["data"]
+        assert "image/png" in data and "VBox" not in "".join(data["text/plain"])
+        assert c["outputs"][0]["metadata"]["image/png"]["alt"].startswith("Live figure: ")
     for c in notebook["cells"]:
         if c["cell_type"] == "code":
             last = "".join(c["source"]).rstrip().splitlines()[-1].strip()
@@ -190,11 +213,30 @@ def test_impulse_velocities_and_modal_weights(notebook):
     assert re.search(r"0\.1000000000000\d*\)$", text) or text.endswith("0.1)")
 
 
+def test_duhamel_sum_in_the_open(notebook):
+    # the visible lines: the sum of impulses and np.convolve, then vibelib and the exact answer
+    sources = ["".join(c["source"]) for c in notebook["cells"] if c["cell_type"] == "code"]
+    src = "".join(s for s in sources if "x_impulses" in s and "for i in range(n)" in s)
+    assert "np.convolve(f, h11)[:n] * dt" in src and "x_impulses[i:] += f[i] * dt * h11[:n - i]" in src
+    text = output_of(notebook, "loop of impulses - np.convolve")
+    lines = text.splitlines()
+    assert lines[0].endswith(" 0.0 mm") and lines[1].endswith(" 0.0 mm")
+    # independent: the report's convolution from eigh's modes against the closed-form pulse
+    t = np.arange(501) * 0.1
+    f = np.where((t >= 5.0 - 1e-9) & (t < 15.0 - 1e-9), 1.0, 0.0)
+    conv = conv_report(f, t, 0.1)[0]
+    vib = vl.response(vl.rayleigh(vl.report_system(), 0.1, 0.2), vl.report_force_1(hold="zero"),
+                      t, method="convolution").x[0]
+    assert 1e3 * np.abs(conv - vib).max() < 5e-10               # printed as 0.0 mm
+    err = 1e3 * np.abs(conv - rect_exact(t)[0]).max()
+    assert lines[2].endswith(f" {err:.3f} mm") and f"{err:.3f}" == "0.401"
+
+
 def test_error_table_against_independent_convolution(notebook):
     t = np.arange(501) * 0.1
     f = np.where((t >= 5.0 - 1e-9) & (t < 15.0 - 1e-9), 1.0, 0.0)
     err = np.abs(conv_report(f, t, 0.1) - rect_exact(t)).max(axis=1)
-    text = output_of(notebook, "comparison.table()")
+    text = output_of(notebook, "shock_plots.method_table(comparison)")
     rows = {tuple(line.split()[:2]): line.split()[2:] for line in text.splitlines()[2:]}
     np.testing.assert_allclose([float(v) for v in rows[("Force_1.m", "convolution")]], err,
                                rtol=6e-3)
@@ -366,14 +408,46 @@ def test_widget_builders_reject_bad_arguments():
         pulses.pulse_explorer(t_end=-1.0)
     with pytest.raises(ValueError, match="dt"):
         pulses.pulse_explorer(dt=20.0)
-    with pytest.raises(ValueError, match="system"):
+    with pytest.raises(TypeError, match="system"):
         pulses.pulse_explorer(system="chain")
+    with pytest.raises(TypeError, match="t_end"):
+        pulses.pulse_explorer(t_end="50")
     with pytest.raises(ValueError, match="zeta"):
         pulses.shock_spectrum_explorer(zeta=1.5)
+    with pytest.raises(TypeError, match="zeta"):
+        pulses.shock_spectrum_explorer(zeta=None)
     with pytest.raises(ValueError, match="max_ratio"):
         pulses.shock_spectrum_explorer(max_ratio=0.0)
     with pytest.raises(ValueError, match="points"):
         pulses.shock_spectrum_explorer(points=3)
+    with pytest.raises(TypeError, match="points"):
+        pulses.shock_spectrum_explorer(points=400.0)
+
+
+def test_widget_builders_bound_their_work():
+    # issue 10: these asked for 1.5 GiB and 50 GiB; now refused at once with a message
+    import time
+    start = time.perf_counter()
+    with pytest.raises(ValueError, match="t_end / dt"):
+        pulses.pulse_explorer(t_end=1e6)
+    with pytest.raises(ValueError, match="t_end / dt"):
+        pulses.pulse_explorer(t_end=50.0, dt=1e-4)
+    with pytest.raises(ValueError, match="max_ratio"):
+        pulses.shock_spectrum_explorer(max_ratio=1e6)
+    with pytest.raises(ValueError, match="points"):
+        pulses.shock_spectrum_explorer(points=10 ** 7)
+    assert time.perf_counter() - start < 1.0
+    # the largest allowed values still build (and redraw) quickly
+    start = time.perf_counter()
+    w = pulses.shock_spectrum_explorer(max_ratio=pulses.MAX_RATIO, points=pulses.MAX_POINTS)
+    w.sliders["zeta"].value = 0.2
+    assert w.message.value == ""
+    w.close()
+    w = pulses.pulse_explorer(t_end=100.0, dt=100.0 / pulses.MAX_TIME_STEPS)
+    w.sliders["amplitude"].value = 2.0
+    assert w.message.value == "" and w.t.size == pulses.MAX_TIME_STEPS + 1
+    w.close()
+    assert time.perf_counter() - start < 10.0
 
 
 # ------------------------------------------------------------------ the spectrum widget
@@ -422,26 +496,54 @@ def test_check_static_deflection():
     assert not ex.check_static_deflection(np.nan)
 
 
-def test_check_short_pulse_peak():
-    answer = 2 * np.sin(np.pi / 5)
-    assert ex.check_short_pulse_peak(answer)
-    assert ex.check_short_pulse_peak(round(answer, 3))
-    assert ex.check_short_pulse_peak(round(answer, 2))          # 1.18: three significant figures
-    assert ex.check_short_pulse_peak(answer * (1 - 4.5e-3))
-    # within a few per cent: "close", with no physics hint (those are for answers far off)
-    for near in (answer * 1.012, answer * 0.985, answer * 1.025):
-        fb = ex.check_short_pulse_peak(near)
-        assert not fb and "close" in fb.reason and "3 decimals" in fb.reason
-        assert "too small" not in fb.reason and "too large" not in fb.reason
-        assert "1.17" not in fb.reason and "1.18" not in fb.reason
-    assert "too small" in ex.check_short_pulse_peak(answer * 0.9).reason
-    assert "too large" in ex.check_short_pulse_peak(1.5).reason
-    for bad in (2.0, 1 - np.cos(2 * np.pi / 5), 2 * np.sin(2 * np.pi / 5), 2 * np.sin(0.2),
-                0.5, 1.5, answer / 2):
-        fb = ex.check_short_pulse_peak(bad)
-        assert not fb
-        assert "1.17" not in fb.reason and "1.18" not in fb.reason
-    assert not ex.check_short_pulse_peak(None) and not ex.check_short_pulse_peak(True)
+def test_check_pulse_for_peak(notebook):
+    answer = np.arcsin(0.75) / np.pi                          # 2 sin(pi r) = 1.5, r < 1/2
+    assert 2 * np.sin(np.pi * answer) == pytest.approx(1.5)
+    assert ex.check_pulse_for_peak(answer) and ex.check_pulse_for_peak(str(round(answer, 3)))
+    assert ex.check_pulse_for_peak(round(answer, 3))
+    fb = ex.check_pulse_for_peak(1 - answer)                   # the other root of the sine
+    assert not fb and "overshoot" in fb.reason
+    assert "radians" in ex.check_pulse_for_peak(np.arcsin(0.75)).reason
+    assert "degrees" in ex.check_pulse_for_peak(np.degrees(np.arcsin(0.75))).reason
+    assert "too short" in ex.check_pulse_for_peak(0.2).reason
+    assert "too long" in ex.check_pulse_for_peak(0.3).reason
+    for bad in (0.75, 0.375, 0.5, 1.0, -0.27, 0.0):
+        fb = ex.check_pulse_for_peak(bad)
+        assert not fb and "0.27" not in fb.reason and "0.26" not in fb.reason
+    assert "None" in ex.check_pulse_for_peak(None).reason
+    # the answer is printed nowhere in the notebook
+    assert "0.269" not in json.dumps(notebook) and "0.270" not in json.dumps(notebook)
+
+
+def test_check_duhamel_peak(notebook):
+    # independent reference: scipy's lsim of the 12-state model on a 1 ms grid, linear hold
+    fine = np.arange(20001) * 1e-3
+    u = np.where(fine < 1.0, 2.0 * np.sin(np.pi * fine), 0.0)
+    answer = 1e3 * np.abs(lsim_full(u, fine, interp=True)).max()          # mm
+    # the student's way: the report's convolution with dt = 0.01 s
+    t = np.arange(2001) * 0.01
+    f = np.where(t < 1.0, 2.0 * np.sin(np.pi * t), 0.0)
+    student = 1e3 * np.abs(conv_report(f, t, 0.01)[0]).max()
+    assert student == pytest.approx(answer, rel=1e-3)
+    assert ex.check_duhamel_peak(answer) and ex.check_duhamel_peak(student)
+    assert ex.check_duhamel_peak(f"{answer:.2f}")
+    coarse = np.arange(201) * 0.1                              # the report's dt: not within 1 %
+    fc = np.where(coarse < 1.0, 2.0 * np.sin(np.pi * coarse), 0.0)
+    fb = ex.check_duhamel_peak(1e3 * np.abs(conv_report(fc, coarse, 0.1)[0]).max())
+    assert not fb and "smaller dt" in fb.reason
+    assert "metres" in ex.check_duhamel_peak(answer / 1e3).reason
+    assert "2 N" in ex.check_duhamel_peak(answer / 2).reason
+    assert "multiply" in ex.check_duhamel_peak(answer / 0.01).reason
+    # the report's one-mode model: tf(0.1, [1 10.2295 50.6474]) by scipy's lsim
+    _, y, _ = scipy.signal.lsim(([0.1], [1, 10.2295, 50.6474]), u, fine)
+    assert "one-mode" in ex.check_duhamel_peak(1e3 * np.abs(y).max()).reason
+    for bad in (0.0, -answer, 3 * answer, 0.5):
+        fb = ex.check_duhamel_peak(bad)
+        assert not fb and f"{answer:.2f}" not in fb.reason and f"{answer:.1f}" not in fb.reason
+    assert not ex.check_duhamel_peak("x" * 10 ** 6)
+    assert len(ex.check_duhamel_peak("x" * 10 ** 6).reason) < 300       # not echoed whole
+    text = json.dumps(notebook)
+    assert f"{answer:.2f}" not in text and f"{answer:.3f}" not in text
 
 
 def test_check_impulse():

@@ -1,4 +1,4 @@
-"""Tests of vibelib.shock: the shock spectrum and the method comparisons of notebook 04.
+"""Tests of vibelib.shock and its figures: the shock spectrum and the method comparisons of 04.
 
 Every reference here is independent of vibelib: textbook closed forms typed in, the modes of
 ``scipy.linalg.eigh(K, M)``, ``scipy.signal.lsim`` and ``scipy.integrate.solve_ivp``.
@@ -16,6 +16,7 @@ import scipy.signal  # noqa: E402
 
 import vibelib as vl  # noqa: E402
 from vibelib import shock  # noqa: E402
+from vibelib.presentation import shock as shock_plots  # noqa: E402
 
 MASSES = np.array([10.0, 20.0, 30.0, 20.0, 40.0, 60.0])
 SPRINGS = np.array([200.0, 200.0, 300.0, 300.0, 300.0, 400.0, 400.0])
@@ -220,13 +221,47 @@ def test_sdof_pulse_response_closed_forms():
     (dict(ratios=[[0.1, 0.2]]), "ratios"),
     (dict(ratios=0.5, zeta=-0.1), "zeta"),
     (dict(ratios=0.5, zeta=1.0), "zeta"),
-    (dict(ratios=0.5, zeta="a"), "zeta"),
     (dict(ratios=0.5, shape="triangle"), "shape"),
     (dict(ratios=0.5, per_period=2), "per_period"),
+    (dict(ratios=0.5, per_period=10 ** 6), "per_period"),
+    (dict(ratios=[1e-300, 0.5], shape="half-sine"), "ratios must be at least"),
 ])
 def test_spectrum_bad_input(kwargs, match):
     with pytest.raises(ValueError, match=match):
         shock.shock_spectrum(**kwargs)
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    (dict(ratios=0.5, zeta="a"), "zeta"),
+    (dict(ratios=["a"]), "ratios"),
+    (dict(ratios=0.5, per_period=17.0), "per_period"),
+    (dict(ratios=0.5, per_period=True), "per_period"),
+])
+def test_spectrum_wrong_types(kwargs, match):
+    with pytest.raises(TypeError, match=match):
+        shock.shock_spectrum(**kwargs)
+
+
+def test_spectrum_work_is_bounded():
+    # issue 10: long half-sine pulses asked for 50 GiB; now refused, naming the parameter
+    import tracemalloc
+    for ratios in (np.linspace(1e6 / 400, 1e6, 400), [1e9], np.linspace(0.1, 4, 10 ** 6)):
+        with pytest.raises(ValueError, match="ratios asks for .* points"):
+            shock.shock_spectrum(ratios, 0.05, "half-sine")
+    # the shortest half-sine allowed is an impulse 2 F0 t_d / pi: R = 4 (t_d/T_n) for zeta = 0
+    assert shock.shock_spectrum(1e-9, 0.0, "half-sine") == pytest.approx(4e-9, rel=1e-6)
+    # rectangular pulses need no search: any length is fine, in closed form
+    assert shock.shock_spectrum([1e6, 1e9], 0.0).tolist() == [2.0, 2.0]
+    # just inside the bound, memory stays small (the search runs in blocks)
+    ratios = np.linspace(0.05, 20, 2000)
+    tracemalloc.start()
+    R = shock.shock_spectrum(ratios, 0.05, "half-sine")
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    assert peak < 200e6
+    i = [10, 700, 1999]
+    np.testing.assert_allclose(R[i], [sdof_peak_ode(ratios[k], 0.05, "half-sine") for k in i],
+                               rtol=1e-8)
 
 
 def test_sdof_pulse_response_bad_input():
@@ -265,7 +300,7 @@ def test_compare_methods_table_and_noise_floor(system):
     t = np.arange(501) * 0.1
     c = shock.compare_methods(system, {"F1": vl.report_force_1(hold="zero"),
                                        "hs": (vl.half_sine_pulse(1.0, 5.0, 2.0), "linear")}, t)
-    text = str(c.table())
+    text = str(shock_plots.method_table(c))
     lines = text.splitlines()
     assert "force on mass 1" in lines[0] and "x6 (m)" in lines[1]
     assert lines[2].split()[:2] == ["F1", "lsim"] and lines[2].count("< 1e-12") == 6
@@ -273,7 +308,7 @@ def test_compare_methods_table_and_noise_floor(system):
     assert conv_row[:2] == ["F1", "convolution"]
     assert float(conv_row[2]) == pytest.approx(4.01e-4, abs=1e-6)
     assert len(lines) == 2 + 4
-    assert "<table>" in c.table()._repr_html_()
+    assert "<table>" in shock_plots.method_table(c)._repr_html_()
     assert c.methods == ["lsim", "convolution"] and c.labels == ["F1", "hs"]
 
 
@@ -298,26 +333,36 @@ def test_extra_methods_for_one_input_against_independent_ode(system):
     ref = ode_response(t, lambda s: np.sin(np.pi * (s - 5) / 2) if 5 <= s < 7 else 0.0, [5, 7])
     np.testing.assert_allclose(c.responses["hs"]["ode"].x, ref, rtol=0, atol=1e-11)
     assert c.errors["hs"]["ode"].max() < 1e-11
-    lines = str(c.table()).splitlines()
+    lines = str(shock_plots.method_table(c)).splitlines()
     assert [ln.split()[:2] for ln in lines[2:]] == [
         ["F1", "lsim"], ["F1", "convolution"], ["hs", "lsim"], ["hs", "convolution"],
         ["hs", "ode"]]
-    fig = shock.plot_method_comparison(c)
-    assert [len(ax.lines) for ax in fig.axes] == [3, 4]
-    texts = [tx.get_text() for tx in fig.axes[0].get_legend().get_texts()]
-    assert texts[-1] == shock.METHOD_LABELS["ode"] + " (hs only)" and len(texts) == 4
+    fig = shock_plots.plot_method_comparison(c)
+    # rows: F1, hs; columns: x and x - x_modal
+    assert [len(ax.lines) for ax in fig.axes] == [3, 3, 4, 4]
+    texts = [tx.get_text() for tx in fig.legends[0].get_texts()]
+    assert texts[-1] == shock_plots.METHOD_LABELS["ode"] + " (hs only)" and len(texts) == 4
     # a method keeps its colour and dash in every panel
     style = lambda ln: (ln.get_color(), str(ln.get_linestyle()))        # noqa: E731
-    assert [style(ln) for ln in fig.axes[0].lines] == [style(ln) for ln in fig.axes[1].lines[:3]]
+    assert [style(ln) for ln in fig.axes[0].lines] == [style(ln) for ln in fig.axes[2].lines[:3]]
+    assert [style(ln) for ln in fig.axes[2].lines] == [style(ln) for ln in fig.axes[3].lines]
+    # the right-hand panels are the differences from the modal solution, in micrometres
+    for ax, label in ((fig.axes[1], "F1"), (fig.axes[3], "hs")):
+        assert "(µm)" in ax.get_ylabel()
+        ref = c.responses[label]["modal"].x[0]
+        for ln, method in zip(ax.lines, ["modal"] + list(c.errors[label])):
+            np.testing.assert_allclose(ln.get_ydata(),
+                                       1e6 * (c.responses[label][method].x[0] - ref), atol=1e-9)
+        assert np.abs(ax.lines[0].get_ydata()).max() == 0
     with pytest.raises(ValueError, match="extra names the input 'x'"):
         shock.compare_methods(system, {"hs": hs}, t, extra={"x": ["ode"]})
     with pytest.raises(ValueError, match=r"extra\['hs'\]"):
         shock.compare_methods(system, {"hs": hs}, t, extra={"hs": ["euler"]})
-    with pytest.raises(ValueError, match=r"extra\['hs'\] must be a sequence"):
+    with pytest.raises(TypeError, match=r"extra\['hs'\] must be a list"):
         shock.compare_methods(system, {"hs": hs}, t, extra={"hs": "ode"})
-    with pytest.raises(ValueError, match="extra must be a dict"):
+    with pytest.raises(TypeError, match="extra must be a dict"):
         shock.compare_methods(system, {"hs": hs}, t, extra=["ode"])
-    with pytest.raises(ValueError, match="methods must be a sequence"):
+    with pytest.raises(TypeError, match="methods must be a list"):
         shock.compare_methods(system, {"hs": hs}, t, methods="ode")
 
 
@@ -325,8 +370,10 @@ def test_compare_methods_bad_input(system):
     t = np.arange(11) * 0.1
     with pytest.raises(ValueError, match="inputs"):
         shock.compare_methods(system, {}, t)
-    with pytest.raises(ValueError, match="inputs"):
+    with pytest.raises(TypeError, match="inputs"):
         shock.compare_methods(system, {"a": 3.0}, t)
+    with pytest.raises(TypeError, match="inputs"):
+        shock.compare_methods(system, [vl.step()], t)
     with pytest.raises(ValueError, match="hold"):
         shock.compare_methods(system, {"a": (vl.step(), "cubic")}, t)
     with pytest.raises(ValueError, match="samples are held 'linear'"):
@@ -335,8 +382,17 @@ def test_compare_methods_bad_input(system):
         shock.compare_methods(system, {"a": vl.step()}, t, methods=("euler",))
     with pytest.raises(ValueError, match="mass"):
         shock.compare_methods(system, {"a": vl.step()}, t, mass=7)
-    with pytest.raises(ValueError, match="system"):
+    with pytest.raises(TypeError, match="system"):
         shock.compare_methods("chain", {"a": vl.step()}, t)
+    with pytest.raises(TypeError, match="mass"):
+        shock.compare_methods(system, {"a": vl.step()}, t, mass=1.5)
+    # the convolution costs steps^2: refused past MAX_CONVOLUTION_STEPS times
+    long = np.arange(shock.MAX_CONVOLUTION_STEPS + 2) * 0.01
+    with pytest.raises(ValueError, match="t asks for .* points"):
+        shock.compare_methods(system, {"a": vl.step()}, long, methods=["convolution"])
+    with pytest.raises(ValueError, match="t asks for .* points"):
+        shock.compare_methods(system, {"a": vl.step()}, long, methods=[],
+                              extra={"a": ["convolution"]})
 
 
 def test_impulse_response_against_modal_formula(system):
@@ -384,6 +440,13 @@ def test_one_mode_against_closed_form_and_full_state_space(system):
         shock.compare_one_mode(system, system, vl.step(), t)
     with pytest.raises(ValueError, match="peak_dt"):
         shock.compare_one_mode(system, vl.report_one_mode_system(), vl.step(), t, peak_dt=0.0)
+    # issue 10: the peak grid is bounded (1e-9 s over 50 s would be 5e10 points)
+    with pytest.raises(ValueError, match="peak_dt asks for .* points"):
+        shock.compare_one_mode(system, vl.report_one_mode_system(), vl.step(), t, peak_dt=1e-9)
+    with pytest.raises(TypeError, match="force"):
+        shock.compare_one_mode(system, vl.report_one_mode_system(), 1.0, t)
+    with pytest.raises(TypeError, match="one_mode"):
+        shock.compare_one_mode(system, "tf", vl.step(), t)
 
 
 def test_convolution_error_orders_against_independent_convolution(system):
@@ -410,6 +473,12 @@ def test_convolution_errors_bad_input(system):
         shock.convolution_errors(system, vl.step(), [-0.1])
     with pytest.raises(ValueError, match="analytic"):
         shock.convolution_errors(system, vl.report_force_1(), [0.1])
+    with pytest.raises(TypeError, match="force"):
+        shock.convolution_errors(system, np.ones(3), [0.1])
+    with pytest.raises(ValueError, match="dts asks for .* points"):     # O(steps^2) work
+        shock.convolution_errors(system, vl.step(), [1e-6])
+    with pytest.raises(ValueError, match="dts asks for .* points"):
+        shock.convolution_errors(system, vl.step(), [0.1], t_end=1e9)
     with pytest.raises(ValueError, match="t_end"):
         shock.convolution_errors(system, vl.step(), [0.1], t_end=0.0)
     with pytest.raises(ValueError, match="same length"):
@@ -418,35 +487,165 @@ def test_convolution_errors_bad_input(system):
         shock.observed_order([0.1, 0.05], [1.0, 0.0])
 
 
+# ------------------------------------------------------------------ one pulse, one mass
+def test_pulse_and_pulse_response_against_independent_modes(system):
+    t = np.arange(1001) * 0.05
+    f = shock.pulse("rectangular", 2.0, 5.0, 10.0)
+    np.testing.assert_array_equal(f(np.array([4.9, 5.0, 14.9, 15.0])), [0, 2, 2, 0])
+    hs = shock.pulse("half-sine", 1.5, 1.0, 4.0)
+    np.testing.assert_allclose(hs(np.array([0.5, 3.0, 5.0])), [0, 1.5, 0], atol=1e-12)
+    r = shock.pulse_response(system, t, "rectangular", 2.0, 5.0, 10.0, pushed=1, watched=3)
+    exact = exact_rectangular(t, 2.0, 5.0, 15.0)
+    np.testing.assert_allclose(r.x, exact[2], atol=1e-14)
+    M, K, _ = report_matrices()
+    assert r.static == pytest.approx(2.0 * np.linalg.inv(K)[2, 0], rel=1e-12)
+    k = int(np.argmax(np.abs(exact[2])))
+    assert r.peak == pytest.approx(abs(exact[2, k]), rel=1e-12) and r.t_peak == t[k]
+    assert (r.pushed, r.watched) == (1, 3)
+    np.testing.assert_array_equal(r.force, f(t))
+
+
+def test_pulse_response_bad_input(system):
+    t = np.arange(1001) * 0.05
+    with pytest.raises(ValueError, match="window"):
+        shock.pulse_response(system, t, "rectangular", 1.0, 45.0, 10.0)
+    with pytest.raises(ValueError, match="shape"):
+        shock.pulse_response(system, t, "triangle")
+    with pytest.raises(ValueError, match="watched"):
+        shock.pulse_response(system, t, watched=7)
+    with pytest.raises(TypeError, match="pushed"):
+        shock.pulse_response(system, t, pushed=1.0)
+    with pytest.raises(TypeError, match="amplitude"):
+        shock.pulse_response(system, t, amplitude="1")
+    with pytest.raises(TypeError, match="system"):
+        shock.pulse_response(None, t)
+    free = vl.System(np.eye(2), [[1.0, -1.0], [-1.0, 1.0]])
+    with pytest.raises(ValueError, match="wall"):
+        shock.pulse_response(free, t)
+    with pytest.raises(ValueError, match="t asks for .* points"):
+        shock.pulse_response(system, np.arange(shock.MAX_SAMPLES + 1) * 1e-4)
+    with pytest.raises(ValueError, match="duration"):
+        shock.pulse("rectangular", 1.0, 0.0, 0.0)
+
+
+def test_motion_window_against_the_slowest_decay(system):
+    t = np.arange(0, 100.0001, 0.01)
+    h = shock.impulse_response(system, t)
+    end = shock.motion_window(h.t, h.x, 0.01)
+    # every |h_j| is below 1 % of its peak after `end`, and some reaches it just before
+    a = np.abs(exact_impulse_response(t))
+    peaks = a.max(axis=1, keepdims=True)
+    assert np.all(a[:, t > end] < 0.01 * peaks)
+    assert np.any(a[:, (t <= end) & (t > end - 0.05)] >= 0.01 * peaks)
+    # the envelope of the slowest mode, e^(-zeta_1 omega_1 t), sets the scale: tens of seconds
+    w, z, _, _ = modes()
+    assert 0.5 * np.log(100) / (z[0] * w[0]) < end < 2 * np.log(100) / (z[0] * w[0])
+    assert shock.motion_window(t[:3], np.zeros((2, 3))) == 0.0
+    with pytest.raises(ValueError, match="fraction"):
+        shock.motion_window(t, h.x, 0.0)
+    with pytest.raises(ValueError, match="x must have shape"):
+        shock.motion_window(t, h.x[:, :5])
+
+
 # ------------------------------------------------------------------ the figures
 def test_figures_have_units_and_the_computed_data(system):
     t = np.arange(501) * 0.1
     inputs = {"F1": vl.report_force_1(hold="zero"), "F2": vl.report_force_2()}
-    fig = shock.plot_inputs(t, inputs)
-    ax = fig.axes[0]
+    ax = shock_plots.plot_inputs(t, inputs)
     assert "(N)" in ax.get_ylabel() and "(s)" in ax.get_xlabel()
     xs, ys = ax.lines[0].get_data()
     np.testing.assert_allclose(ys, np.where((xs >= 5 - 1e-9) & (xs < 15 - 1e-9), 1.0, 0.0))
     c = shock.compare_methods(system, inputs, t)
-    fig = shock.plot_method_comparison(c)
-    assert len(fig.axes) == 2
-    for ax, label in zip(fig.axes, inputs):
-        assert ax.get_title() == label and ax.get_ylabel() == "x1 (mm)"
-        assert len(ax.lines) == 3
-        styles = {(ln.get_color(), str(ln.get_linestyle())) for ln in ax.lines}
+    fig = shock_plots.plot_method_comparison(c)
+    assert len(fig.axes) == 4
+    for row, label in zip((fig.axes[:2], fig.axes[2:]), inputs):
+        assert row[0].get_title() == label and row[0].get_ylabel() == "x1 (mm)"
+        assert len(row[0].lines) == 3 and len(row[1].lines) == 3
+        styles = {(ln.get_color(), str(ln.get_linestyle())) for ln in row[0].lines}
         assert len(styles) == 3                              # colour and dash both differ
-        np.testing.assert_allclose(ax.lines[0].get_ydata(), 1e3 * c.responses[label]["modal"].x[0])
-    fig = shock.plot_impulse_responses(shock.impulse_response(system, t))
-    assert "m/(N s)" in fig.axes[0].get_ylabel() and len(fig.axes[0].lines) == 6
+        np.testing.assert_allclose(row[0].lines[0].get_ydata(),
+                                   1e3 * c.responses[label]["modal"].x[0])
+    ax = shock_plots.plot_impulse_responses(shock.impulse_response(system, t))
+    assert "m/(N s)" in ax.get_ylabel() and len(ax.lines) == 6
+    # cropped to where the motion is: a whole 5 s past the 1 % time, not the 50 s window
+    end = shock.motion_window(t, exact_impulse_response(t), 0.01)
+    assert ax.get_xlim()[1] == pytest.approx(5 * np.ceil(end / 5)) and ax.get_xlim()[1] < 50
     one = shock.compare_one_mode(system, vl.report_one_mode_system(), vl.report_force_1(), t)
-    fig = shock.plot_one_mode_comparison(one)
-    assert fig.axes[0].get_ylabel() == "x1 (mm)" and len(fig.axes[0].lines) == 2
+    ax = shock_plots.plot_one_mode_comparison(one)
+    assert ax.get_ylabel() == "x1 (mm)" and len(ax.lines) == 2
     dts = [0.2, 0.1]
-    fig = shock.plot_convolution_errors(dts, {"a": [2e-3, 1e-3], "b": [4e-3, 1e-3]})
-    ax = fig.axes[0]
+    ax = shock_plots.plot_convolution_errors(dts, {"a": [2e-3, 1e-3], "b": [4e-3, 1e-3]})
     assert ax.get_xscale() == "log" and "(s)" in ax.get_xlabel() and "(m)" in ax.get_ylabel()
     assert len(ax.lines) == 4
+    ratios = np.linspace(0.1, 2, 20)
+    ax = shock_plots.plot_shock_spectrum(ratios, {"r": shock.shock_spectrum(ratios)})
+    assert ax.lines[0].get_gid() == "r" and "(-)" in ax.get_ylabel()
     with pytest.raises(ValueError, match="one value per dt"):
-        shock.plot_convolution_errors(dts, {"a": [1.0]})
-    with pytest.raises(ValueError, match="compare_methods"):
-        shock.plot_method_comparison(one)
+        shock_plots.plot_convolution_errors(dts, {"a": [1.0]})
+    with pytest.raises(TypeError, match="compare_methods"):
+        shock_plots.plot_method_comparison(one)
+    with pytest.raises(TypeError, match="compare_one_mode"):
+        shock_plots.plot_one_mode_comparison(c)
+    with pytest.raises(TypeError, match="h must be a Response"):
+        shock_plots.plot_impulse_responses(np.zeros(3))
+    with pytest.raises(TypeError, match="spectra"):
+        shock_plots.plot_shock_spectrum(ratios, [1.0])
+    with pytest.raises(TypeError, match="digits"):
+        shock_plots.method_table(c, digits=2.5)
+    import matplotlib.pyplot as plt
+    plt.close("all")
+
+
+# ------------------------------------------------------------------ fuzz (issue 10)
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+VALUES = st.one_of(st.none(), st.booleans(), st.text(max_size=5), st.just([0.5]),
+                   st.floats(allow_nan=True, allow_infinity=True), st.integers(-5, 10 ** 7))
+
+
+def step_unit(t, z):
+    """Typed in: unit step response of x'' + 2 z w x' + w^2 x = w^2, T_n = 1, zero for t < 0."""
+    w = 2 * np.pi
+    wd = w * np.sqrt(1 - z * z)
+    T = np.maximum(t, 0.0)
+    return np.where(t >= 0, 1 - np.exp(-z * w * T) * (np.cos(wd * T) + z * w / wd * np.sin(wd * T)),
+                    0.0)
+
+
+@settings(max_examples=25, deadline=None)
+@given(ratio=st.floats(0.01, 5.0), zeta=st.floats(0.0, 0.95))
+def test_fuzz_rectangular_spectrum_against_a_fine_grid(ratio, zeta):
+    R = shock.shock_spectrum(ratio, zeta)
+    t = np.linspace(0.0, ratio + 1.5, 30001)
+    ref = np.abs(step_unit(t, zeta) - step_unit(t - ratio, zeta)).max()
+    assert ref * (1 - 1e-9) <= R <= ref * (1 + 2e-5) + 1e-12     # the grid can only miss the top
+
+
+@settings(max_examples=60, deadline=None)
+@given(ratios=VALUES, zeta=VALUES, shape=st.sampled_from(["rectangular", "half-sine", "x", 3]),
+       per_period=VALUES)
+def test_fuzz_spectrum_refuses_clearly_or_answers(ratios, zeta, shape, per_period):
+    try:
+        R = shock.shock_spectrum(ratios, zeta, shape, per_period)
+    except (TypeError, ValueError) as error:
+        assert any(p in str(error) for p in ("ratios", "zeta", "shape", "per_period")), error
+        return
+    R = np.atleast_1d(R)
+    assert np.all(np.isfinite(R)) and np.all(R >= 0) and np.all(R <= 2 + 1e-12)
+
+
+@settings(max_examples=40, deadline=None)
+@given(amplitude=VALUES, start=VALUES, duration=VALUES, pushed=VALUES, watched=VALUES,
+       shape=st.sampled_from(["rectangular", "half-sine", ""]))
+def test_fuzz_pulse_response_refuses_clearly_or_answers(amplitude, start, duration, pushed,
+                                                        watched, shape):
+    system = vl.rayleigh(vl.report_system(), ALPHA, BETA)
+    t = np.arange(201) * 0.25
+    try:
+        r = shock.pulse_response(system, t, shape, amplitude, start, duration, pushed, watched)
+    except (TypeError, ValueError) as error:
+        names = ("amplitude", "start", "duration", "pushed", "watched", "shape", "window")
+        assert any(p in str(error) for p in names), error
+        return
+    assert np.all(np.isfinite(r.x)) and np.isfinite(r.static) and r.peak >= 0

@@ -1,39 +1,29 @@
 """Exercise checks of notebook 04_pulse_responses.
 
-Each check takes the student's answer (a number) and returns a
-:class:`~vibelib.exercises.Feedback` saying whether it is right and, if not, what to look at;
-it never shows the expected value.
+Each check takes the student's answer (a number, or a numeric string) and returns a
+:class:`~vibelib.exercises.Feedback` saying whether it is right and, if not, what to look at; it
+never shows the expected value, and nothing here returns it.
 
 1. :func:`check_static_deflection`: the static deflection of mass 1 (m) under a steady 1 N on
-   mass 1, the level the response to Force_1 settles on during the pulse.
-2. :func:`check_short_pulse_peak`: the peak factor of an undamped oscillator under a rectangular
-   pulse lasting a fifth of its natural period.
-3. :func:`check_impulse`: the impulse (N s) that Force_1, which the report calls an "impulse
-   force", delivers.
+   mass 1, the level the response to Force_1 settles on during the pulse (compute: K x = f).
+2. :func:`check_pulse_for_peak`: the shortest rectangular pulse, as t_d / T_n, that drives an
+   undamped oscillator to 1.5 static deflections (design: invert the shock spectrum).
+3. :func:`check_duhamel_peak`: the largest |x1| (mm) of the report's chain under a 2 N, 1 s
+   half-sine pulse on mass 1 (compute: Duhamel's integral in your own code).
+4. :func:`check_impulse`: the impulse (N s) that Force_1, which the report calls an "impulse
+   force", delivers, and whether it is short.
 """
 
 import numpy as np
 
+from ..core.damping import rayleigh
 from ..core.modal import modal_analysis
-from ..core.systems import report_system
-from ._feedback import close_to, right, wrong
+from ..core.systems import REPORT_ALPHA, REPORT_BETA, report_one_mode_system, report_system
+from ..topics import shock
+from ._feedback import close_to, read_number, right, wrong
 
-__all__ = ["check_static_deflection", "check_short_pulse_peak", "check_impulse"]
-
-
-def _number(answer, what, unit):
-    """None (not answered yet) or a non-number gives a Feedback; else the float."""
-    if answer is None:
-        return wrong(f"replace None by your value of {what}{' in ' + unit if unit else ''}")
-    if isinstance(answer, bool):
-        return wrong(f"{what} should be a number, not {answer!r}")
-    try:
-        value = float(answer)
-    except (TypeError, ValueError):
-        return wrong(f"{what} should be a number{' in ' + unit if unit else ''}, got {answer!r}")
-    if not np.isfinite(value):
-        return wrong(f"{what} must be finite")
-    return value
+__all__ = ["check_static_deflection", "check_pulse_for_peak", "check_duhamel_peak",
+           "check_impulse"]
 
 
 def check_static_deflection(answer):
@@ -42,10 +32,19 @@ def check_static_deflection(answer):
     Solve ``K x = f`` with ``f = (1, 0, 0, 0, 0, 0)`` N: ``x1 = (K^-1)_11``. The report's (5.7)
     divides by ``k1`` alone, as if mass 1 were held by one spring; its one-mode model has static
     deflection ``0.1 / 50.6474`` m.
+
+    Parameters
+    ----------
+    answer : float or str
+        The static deflection ``x1`` (m).
+
+    Returns
+    -------
+    Feedback
     """
-    value = _number(answer, "the static deflection x1", "m")
-    if not isinstance(value, float):
-        return value
+    value, feedback = read_number(answer, "the static deflection x1", "m")
+    if feedback is not None:
+        return feedback
     if value == 0:
         return wrong("a steady force on a mass held only by springs moves it: x1 is not zero")
     if value < 0:
@@ -70,42 +69,116 @@ def check_static_deflection(answer):
                     hint_high="too large: check that both walls hold the chain")
 
 
-def check_short_pulse_peak(answer):
-    """Peak factor ``max |x| / (F0/k)`` of an undamped oscillator, rectangular pulse, t_d = T_n/5.
+def check_pulse_for_peak(answer):
+    """The shortest rectangular pulse ``t_d / T_n`` that gives an undamped peak factor of 1.5.
 
-    The pulse ends before the first overshoot, so the peak comes after it: the free vibration
-    from the state at ``t_d`` has amplitude ``2 sin(pi t_d / T_n)`` static deflections.
+    Below half a period the peak comes after the pulse, ``R = 2 sin(pi t_d / T_n)``; from half a
+    period on it is 2. So ``R = 1.5`` needs ``sin(pi t_d / T_n) = 0.75`` with
+    ``t_d / T_n < 1/2``.
+
+    Parameters
+    ----------
+    answer : float or str
+        ``t_d / T_n`` (dimensionless).
+
+    Returns
+    -------
+    Feedback
     """
-    value = _number(answer, "the peak factor", "")
-    if not isinstance(value, float):
-        return value
-    ratio = 0.2
-    expected = 2 * np.sin(np.pi * ratio)
-    rtol = 5e-3                          # three significant figures are enough
-    if np.isclose(value, 2.0, rtol=1e-3):
-        return wrong("that is the long-pulse value, reached only when the pulse lasts at least "
-                     "half a natural period. This one ends sooner.")
-    if np.isclose(value, 1 - np.cos(2 * np.pi * ratio), rtol=1e-3):
-        return wrong("that is the displacement when the pulse ends; the mass is still moving "
-                     "then, and swings further in the free vibration after the pulse")
-    if np.isclose(value, 2 * np.sin(2 * np.pi * ratio), rtol=1e-3) or \
-            np.isclose(value, 2 * np.sin(ratio), rtol=1e-3):
-        return wrong("check the argument of the sine: it is pi t_d / T_n (radians)")
-    if not np.isclose(value, expected, rtol=rtol) and np.isclose(value, expected, rtol=0.03):
-        return wrong("close, but not within 0.5 %: give 3 decimals, and keep full precision "
-                     "until the end (do not round the sine first)")
-    return close_to(value, expected, rtol=rtol, what="the peak factor",
-                    hint_low="too small: use the amplitude of the free vibration after the "
-                             "pulse, sqrt(x^2 + (v/omega_n)^2) at its end",
-                    hint_high="too large: a pulse this short cannot reach the step response's "
-                              "overshoot")
+    value, feedback = read_number(answer, "the ratio t_d / T_n")
+    if feedback is not None:
+        return feedback
+    if value <= 0:
+        return wrong("a pulse lasts a positive time: t_d / T_n is a positive number")
+    expected = np.arcsin(0.75) / np.pi
+    if np.isclose(value, 1 - expected, rtol=2e-3):
+        return wrong("sin(pi t_d/T_n) is 0.75 there too, but a pulse that long lasts past half "
+                     "a period: the mass reaches the step response's overshoot, 2 static "
+                     "deflections, while the force is still on")
+    if np.isclose(value, np.arcsin(0.75), rtol=2e-3):
+        return wrong("that is the angle pi t_d / T_n in radians; the question asks for "
+                     "t_d / T_n")
+    if np.isclose(value, np.degrees(np.arcsin(0.75)), rtol=2e-3):
+        return wrong("that is an angle in degrees; t_d / T_n is a ratio of two times")
+    if np.isclose(value, 0.75, rtol=2e-3) or np.isclose(value, 0.375, rtol=2e-3):
+        return wrong("R is 2 sin(pi t_d / T_n), not proportional to t_d / T_n: solve the "
+                     "sine for its argument")
+    if 0.5 <= value:
+        return wrong("from half a period on the peak factor is 2 whatever the length: look "
+                     "among shorter pulses")
+    return close_to(value, expected, rtol=3e-3, what="the ratio t_d / T_n",
+                    hint_low="too short: such a pulse gives a peak factor below 1.5",
+                    hint_high="too long: such a pulse gives a peak factor above 1.5")
+
+
+def _duhamel_problem():
+    """The chain and pulse of exercise 3, and the exact largest |x1| (mm) on a 1 ms grid."""
+    system = rayleigh(report_system(), REPORT_ALPHA, REPORT_BETA)
+    t = np.arange(20001) * 1e-3
+    full = shock.pulse_response(system, t, "half-sine", 2.0, 0.0, 1.0).peak
+    one = shock.pulse_response(report_one_mode_system(), t, "half-sine", 2.0, 0.0, 1.0).peak
+    return 1e3 * full, 1e3 * one
+
+
+def check_duhamel_peak(answer):
+    """Largest ``|x1|`` (mm) under a 2 N half-sine pulse of 1 s on mass 1, from t = 0.
+
+    The report's chain with ``C = 0.1 M + 0.2 K``; ``x1 = int_0^t f(xi) h11(t - xi) d xi`` with
+    ``h11`` the impulse response of section 2. A convolution with ``dt = 0.01`` s gets it to
+    about 1e-4; the exact modal solution on a 1 ms grid is the reference.
+
+    Parameters
+    ----------
+    answer : float or str
+        The largest ``|x1|`` (mm).
+
+    Returns
+    -------
+    Feedback
+    """
+    value, feedback = read_number(answer, "the largest |x1|", "mm")
+    if feedback is not None:
+        return feedback
+    if value <= 0:
+        return wrong("the question asks for the largest |x1|, a positive number of mm")
+    expected, one_mode = _duhamel_problem()
+    near = lambda a, b, rtol=1e-2: bool(np.isclose(a, b, rtol=rtol))     # noqa: E731
+    if near(value, expected / 1e3):
+        return wrong("the value looks right but in metres: give it in mm")
+    if near(value, expected / 2):
+        return wrong("that is the response to a 1 N pulse: the force is linear in F0, and "
+                     "this pulse has F0 = 2 N")
+    if any(near(value, expected / dt) for dt in (0.1, 0.01, 0.001)):
+        return wrong("the sum over the impulses f(t_i) dt: multiply the convolution by dt")
+    if near(value, one_mode, rtol=2e-2):
+        return wrong("that is the report's one-mode model (mode 6 only). Use the impulse "
+                     "response of the whole chain, all six modes.")
+    if not near(value, expected) and near(value, expected, rtol=0.06):
+        return wrong("close, but not within 1 %: use a smaller dt (0.01 s or less), so that "
+                     "both the sum and the peak between samples are accurate")
+    return close_to(value, expected, rtol=1e-2, what="the largest |x1|", unit="mm",
+                    hint_low="too small: does your time window contain the first swing, and "
+                             "does h11 use every mode?",
+                    hint_high="too large: check the pulse (2 N, 1 s) and the damping "
+                              "C = 0.1 M + 0.2 K")
 
 
 def check_impulse(answer):
-    """The impulse ``int f dt`` (N s) of Force_1: 1 N held from 5 s to 15 s."""
-    value = _number(answer, "the impulse", "N s")
-    if not isinstance(value, float):
-        return value
+    """The impulse ``int f dt`` (N s) of Force_1: 1 N held from 5 s to 15 s.
+
+    Parameters
+    ----------
+    answer : float or str
+        The impulse (N s).
+
+    Returns
+    -------
+    Feedback
+        When right, it also says how long the pulse is against the slowest natural period.
+    """
+    value, feedback = read_number(answer, "the impulse", "N s")
+    if feedback is not None:
+        return feedback
     expected = 1.0 * (15.0 - 5.0)
     if np.isclose(value, 1.0, rtol=1e-6):
         return wrong("that is the force in N; the impulse is the force integrated over time "

@@ -15,7 +15,15 @@ MATLAB's ``impulse``, ``lsim`` and ``conv(f, h)*dt``. This module holds what not
 * :func:`shock_spectrum` -- the peak response of a single-degree-of-freedom oscillator to a
   rectangular or half-sine pulse against pulse duration / natural period (the shock response
   spectrum), in closed form;
-* ``plot_*`` -- the notebook's figures (matplotlib is imported only when one is drawn).
+* :func:`pulse` and :func:`pulse_response` -- one pulse on one mass and the response of another
+  (what the notebook's pulse explorer draws);
+* :func:`motion_window` -- how long a response lasts before it has died away (to crop a figure).
+
+Numbers only: the figures of these results are in :mod:`vibelib.presentation.shock`.
+
+Work is bounded: a request that would evaluate more than :data:`MAX_SAMPLES` points (a time grid,
+or the grid a half-sine spectrum is searched on) is refused with a ValueError naming the
+parameter, instead of allocating gigabytes.
 
 The shock spectrum
 ------------------
@@ -39,45 +47,79 @@ import dataclasses
 
 import numpy as np
 
-from ..core import checks
-from ..core.excitation import Force, impulse
+from ..core import checks, sdof
+from ..core.excitation import Force, half_sine_pulse, impulse, rectangular_pulse
 from ..core.response import Response, response
-from ..core.systems import System
-from ..presentation.tables import Table
 
-__all__ = ["SHAPES", "MethodComparison", "compare_methods", "OneModeComparison",
-           "compare_one_mode", "convolution_errors", "observed_order", "shock_spectrum",
-           "sdof_pulse_response", "impulse_response", "plot_inputs", "plot_impulse_responses",
-           "plot_method_comparison", "plot_one_mode_comparison", "plot_convolution_errors",
-           "plot_shock_spectrum", "METHOD_LABELS", "IMPULSE_LABEL"]
+__all__ = ["SHAPES", "METHODS", "MAX_SAMPLES", "MAX_CONVOLUTION_STEPS", "MIN_HALF_SINE_RATIO",
+           "input_forces",
+           "MethodComparison", "compare_methods", "OneModeComparison", "compare_one_mode",
+           "convolution_errors", "observed_order", "shock_spectrum", "sdof_pulse_response",
+           "impulse_response", "motion_window", "pulse", "PulseResponse", "pulse_response"]
 
-#: Pulse shapes of the shock spectrum.
+#: Pulse shapes of the shock spectrum and of :func:`pulse`.
 SHAPES = ("rectangular", "half-sine")
 
-#: How the notebook names the methods of :func:`vibelib.response`.
-METHOD_LABELS = {"modal": "modal (exact)", "lsim": "linear simulation (lsim)",
-                 "convolution": "convolution conv(f, h) dt", "ode": "ODE solver (solve_ivp)"}
+#: Methods of :func:`vibelib.response` that :func:`compare_methods` compares with "modal".
+METHODS = ("lsim", "convolution", "ode")
 
-IMPULSE_LABEL = "impulse response h (m/(N s))"
+#: Largest number of points one call evaluates on a grid (times, or ratios x samples of the
+#: half-sine spectrum search): about 10^6 points of a six-mass chain is 50 MB and a second.
+MAX_SAMPLES = 1_000_000
+
+#: Largest number of time steps of one ``conv(f, h)*dt``: np.convolve costs steps^2 per mass.
+MAX_CONVOLUTION_STEPS = 20_000
+
+#: Shortest half-sine pulse of :func:`shock_spectrum`, as t_d / T_n.
+MIN_HALF_SINE_RATIO = 1e-9
+
+
+def _grid_size(name, steps, limit=MAX_SAMPLES, hint=""):
+    """Refuse a grid of more than ``limit`` points, naming the parameter that sets it."""
+    if not steps <= limit:                      # also catches NaN
+        raise ValueError(f"{name} asks for {steps:.3g} points, more than the {limit:.0e} "
+                         f"allowed{': ' + hint if hint else ''}")
 
 
 # --------------------------------------------------------------------------------------------
 # Four methods on one system
 # --------------------------------------------------------------------------------------------
 
-def _check_system(system):
-    if not isinstance(system, System):
-        raise ValueError("system must be a vibelib System (vl.chain, vl.System, vl.rayleigh)")
-    return system
+def _check_force(name, force):
+    if not isinstance(force, Force):
+        raise TypeError(f"{name} must be a vibelib Force (vl.rectangular_pulse, vl.sampled, "
+                        f"...), got {type(force).__name__}")
+    return force
 
 
-def _inputs(inputs):
-    """{label: (Force, hold)} from {label: Force or (Force, hold)}.
+def input_forces(inputs):
+    """The inputs of :func:`compare_methods` as ``{label: (Force, hold)}``.
 
     A sampled force carries its own hold; "lsim" and "convolution" must use the same one, so it
-    is the default, and asking for the other is an error.
+    is the default, and asking for the other is an error. An analytic force without a hold is
+    held linearly.
+
+    Parameters
+    ----------
+    inputs : dict
+        label -> Force, or label -> (Force, hold) with hold "linear" or "zero".
+
+    Returns
+    -------
+    dict
+        str(label) -> (Force, hold), in the order given.
+
+    Raises
+    ------
+    TypeError
+        If ``inputs`` is not a dict or a value is not a Force or a (Force, hold) pair.
+    ValueError
+        If ``inputs`` is empty, a hold is unknown, or it contradicts the hold of the samples.
     """
-    if not isinstance(inputs, dict) or not inputs:
+    if not isinstance(inputs, dict):
+        raise TypeError(f"inputs must be a dict: label -> Force or (Force, hold), "
+                        f"got {type(inputs).__name__}")
+    if not inputs:
         raise ValueError("inputs must be a non-empty dict: label -> Force or (Force, hold)")
     out = {}
     for label, value in inputs.items():
@@ -87,8 +129,8 @@ def _inputs(inputs):
             force, hold = value
             checks.choice(f"hold of inputs[{label!r}]", hold, ("linear", "zero"))
         else:
-            raise ValueError(f"inputs[{label!r}] must be a Force or a (Force, hold) pair, "
-                             f"got {value!r}")
+            raise TypeError(f"inputs[{label!r}] must be a Force or a (Force, hold) pair, "
+                            f"got {type(value).__name__}")
         own = {smp.hold for smp in force.samples}
         if len(own) > 1:
             raise ValueError(f"inputs[{label!r}] mixes sampled forces with different holds")
@@ -127,6 +169,7 @@ class MethodComparison:
 
     @property
     def labels(self):
+        """The input labels, in order."""
         return list(self.responses)
 
     @property
@@ -136,32 +179,6 @@ class MethodComparison:
         for per in self.errors.values():
             out += [m for m in per if m not in out]
         return out
-
-    def table(self, digits=3, floor=1e-12):
-        """Largest difference from the exact modal solution, per input, method and mass (m).
-
-        Parameters
-        ----------
-        digits : int
-            Significant digits shown.
-        floor : float
-            Differences below this (m) are rounding noise and are shown as ``< floor``.
-
-        Returns
-        -------
-        vibelib.tables.Table
-            One row per (input, method); one column per mass, in metres, in scientific
-            notation.
-        """
-        rows = [(label, method, err) for label, per in self.errors.items()
-                for method, err in per.items()]
-        n = rows[0][2].size
-        cols = {"input": [r[0] for r in rows], "method": [r[1] for r in rows]}
-        for i in range(n):
-            cols[f"x{i + 1} (m)"] = [f"< {floor:.0e}" if r[2][i] < floor
-                                     else f"{r[2][i]:.{digits - 1}e}" for r in rows]
-        return Table(cols, title="max |x - x_modal| over 0 <= t <= "
-                                 f"{self.t[-1]:g} s, force on mass {self.mass}")
 
 
 def compare_methods(system, inputs, t, mass=1, methods=("lsim", "convolution"), extra=None):
@@ -174,10 +191,11 @@ def compare_methods(system, inputs, t, mass=1, methods=("lsim", "convolution"), 
     Parameters
     ----------
     system : System
+        The chain or general system, with its damping.
     inputs : dict
         label -> Force, or label -> (Force, hold) with hold "linear" or "zero": how "lsim" and
         "convolution" hold an analytic force between the times ``t``. A sampled force
-        (:func:`vibelib.sampled`) is always held as it was built.
+        (:func:`vibelib.sampled`) is always held as it was built (see :func:`input_forces`).
     t : array_like
         Output times (s), equally spaced (the convolution needs a fixed dt).
     mass : int
@@ -192,6 +210,12 @@ def compare_methods(system, inputs, t, mass=1, methods=("lsim", "convolution"), 
     -------
     MethodComparison
 
+    Raises
+    ------
+    ValueError
+        For a method "convolution" on more than :data:`MAX_CONVOLUTION_STEPS` times (its cost
+        grows like their square).
+
     Examples
     --------
     Force_1 held with zero order is exactly a 1 N pulse on [5, 15) s, which lsim integrates
@@ -205,28 +229,24 @@ def compare_methods(system, inputs, t, mass=1, methods=("lsim", "convolution"), 
     >>> float(c.errors["Force_1"]["convolution"][0].round(6))    # m, mass 1
     0.000401
     """
-    _check_system(system)
-    inputs = _inputs(inputs)
+    checks.system("system", system)
+    inputs = input_forces(inputs)
     t = checks.time_vector(t)
+    _grid_size("t", t.size)
     checks.index("mass", mass, system.n)
-    if isinstance(methods, str):
-        raise ValueError(f"methods must be a sequence of method names, got the string "
-                         f"{methods!r}; write ({methods!r},)")
-    methods = list(methods)
-    for m in methods:
-        checks.choice("methods", m, ("lsim", "convolution", "ode"))
+    methods = _method_list("methods", methods)
     extra = {} if extra is None else extra
     if not isinstance(extra, dict):
-        raise ValueError("extra must be a dict: input label -> sequence of further methods")
+        raise TypeError(f"extra must be a dict: input label -> sequence of further methods, "
+                        f"got {type(extra).__name__}")
     for label, more in extra.items():
         if label not in inputs:
             raise ValueError(f"extra names the input {label!r}, which is not in inputs "
                              f"({', '.join(map(repr, inputs))})")
-        if isinstance(more, str):
-            raise ValueError(f"extra[{label!r}] must be a sequence of method names, "
-                             f"e.g. [{more!r}]")
-        for m in more:
-            checks.choice(f"extra[{label!r}]", m, ("lsim", "convolution", "ode"))
+        _method_list(f"extra[{label!r}]", more)
+    if "convolution" in methods or any("convolution" in m for m in extra.values()):
+        _grid_size("t", t.size, MAX_CONVOLUTION_STEPS,
+                   "the convolution's cost grows like the square of the number of times")
     responses, errors = {}, {}
     for label, (force, hold) in inputs.items():
         ref = response(system, force, t, mass=mass, method="modal", hold=hold)
@@ -239,15 +259,81 @@ def compare_methods(system, inputs, t, mass=1, methods=("lsim", "convolution"), 
     return MethodComparison(t, int(mass), responses, errors)
 
 
+def _method_list(name, methods):
+    """A list of method names of :data:`METHODS` (a bare string is refused: say which)."""
+    if isinstance(methods, str) or not isinstance(methods, (list, tuple)):
+        raise TypeError(f"{name} must be a list or tuple of method names, got "
+                        f"{methods!r}" + (f"; write ({methods!r},)" if isinstance(methods, str)
+                                          else ""))
+    for m in methods:
+        checks.choice(name, m, METHODS)
+    return list(methods)
+
+
 def impulse_response(system, t, mass=1):
     """The exact response of every mass to a unit impulse (1 N s) on ``mass`` at ``t[0]``.
 
     ``x(t) = h(t)``: the impulse response of (5.3), ``h_ij(t) = sum_k S_ik S_jk
     e^(-zeta_k omega_k t) sin(omega_dk t) / omega_dk`` for an under-damped system (m/(N s)).
+
+    Parameters
+    ----------
+    system : System
+        The damped system.
+    t : array_like
+        Times (s), increasing; the impulse acts at ``t[0]``.
+    mass : int
+        The mass struck (1-based).
+
+    Returns
+    -------
+    Response
+        ``x`` (m/(N s)) and ``v`` of every mass; ``v[:, 0]`` is ``M^-1 b`` (m/s per N s).
     """
-    _check_system(system)
+    checks.system("system", system)
     t = checks.time_vector(t)
+    _grid_size("t", t.size)
     return response(system, impulse(1.0, time=float(t[0])), t, mass=mass, method="modal")
+
+
+def motion_window(t, x, fraction=0.01):
+    """The time after which every ``|x_i|`` stays below ``fraction`` of its largest value.
+
+    Used to crop a figure of an impulse response to where the motion is: after this time the
+    curves are flat to within ``fraction`` of their peaks.
+
+    Parameters
+    ----------
+    t : array_like
+        Times (s), increasing, shape (nt,).
+    x : array_like
+        One row per mass, shape (n, nt) (or one curve, shape (nt,)).
+    fraction : float
+        Share of each curve's peak that counts as still moving, in (0, 1).
+
+    Returns
+    -------
+    float
+        The last time (s) at which some ``|x_i|`` reaches ``fraction`` of its peak (``t[-1]``
+        if the motion lasts to the end, ``t[0]`` if every curve is zero).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> t = np.linspace(0, 10, 1001)
+    >>> round(motion_window(t, np.exp(-t) * np.sin(20 * t)), 1)       # e^-t = 0.01 at 4.6 s
+    4.5
+    """
+    t = checks.time_vector(t)
+    x = np.atleast_2d(checks.finite_array("x", x))
+    if x.ndim != 2 or x.shape[1] != t.size:
+        raise ValueError(f"x must have shape (n, {t.size}), one row per mass; got {x.shape}")
+    fraction = checks.real_number("fraction", fraction, minimum=0.0, strict=True, maximum=1.0)
+    a = np.abs(x)
+    moving = a >= fraction * a.max(axis=1, keepdims=True)
+    moving &= a > 0
+    hits = np.flatnonzero(moving.any(axis=0))
+    return float(t[hits[-1]]) if hits.size else float(t[0])
 
 
 @dataclasses.dataclass
@@ -279,12 +365,16 @@ class OneModeComparison:
 
     @property
     def ratio(self):
+        """``peak_full / peak_one_mode`` (dimensionless)."""
         return self.peak_full / self.peak_one_mode
 
 
 def _peak(system, force, t0, t1, mass, hold, dt):
     """max |x_mass| over [t0, t1] (m): exact modal solution on a grid of step <= dt, refined."""
-    steps = max(2, int(np.ceil((t1 - t0) / dt - 1e-9)))
+    steps = (t1 - t0) / dt
+    _grid_size("peak_dt", steps, hint=f"the peak search over {t1 - t0:g} s needs "
+                                      "peak_dt >= window / 1e6")
+    steps = max(2, int(np.ceil(steps - 1e-9)))
     tf = np.linspace(t0, t1, steps + 1)
     a = np.abs(response(system, force, tf, mass=mass, method="modal", hold=hold).x[mass - 1])
     k = int(np.argmax(a))
@@ -316,11 +406,13 @@ def compare_one_mode(system, one_mode, force, t, mass=1, hold=None, peak_dt=1e-3
     one_mode : System
         A one-degree-of-freedom system.
     force : Force
+        The force on ``mass`` (and on the one-mode system's mass).
     t : array_like
         Times (s).
     mass : int
         The mass pushed and watched in ``system`` (1-based).
-    hold : {"linear", "zero"}
+    hold : {"linear", "zero"}, optional
+        How a force is held between the times ``t`` (a sampled force keeps its own).
     peak_dt : float
         Largest step (s) of the grid on which the peaks are searched.
 
@@ -340,13 +432,13 @@ def compare_one_mode(system, one_mode, force, t, mass=1, hold=None, peak_dt=1e-3
     >>> round(1e3 * c.peak_one_mode, 4), round(1e3 * c.peak_full, 4)     # mm
     (2.0512, 4.5116)
     """
-    _check_system(system)
-    _check_system(one_mode)
+    checks.system("system", system)
+    checks.system("one_mode", one_mode)
     if one_mode.n != 1:
         raise ValueError(f"one_mode must have one degree of freedom, got {one_mode.n}")
-    if not isinstance(force, Force):
-        raise ValueError("force must be a vibelib Force")
+    _check_force("force", force)
     t = checks.time_vector(t)
+    _grid_size("t", t.size)
     checks.index("mass", mass, system.n)
     peak_dt = checks.real_number("peak_dt", peak_dt, minimum=0.0, strict=True)
     full = response(system, force, t, mass=mass, method="modal", hold=hold)
@@ -369,10 +461,12 @@ def convolution_errors(system, force, dts, t_end=50.0, mass=1):
     Parameters
     ----------
     system : System
+        The damped system.
     force : Force
         An analytic force (a sampled one has its own fixed time step).
     dts : sequence of float
-        Time steps (s), each dividing ``t_end`` into a whole number of steps.
+        Time steps (s), each dividing ``t_end`` into a whole number of steps, at most
+        :data:`MAX_CONVOLUTION_STEPS` of them.
     t_end : float
         Length of the time window (s), from 0.
     mass : int
@@ -383,9 +477,8 @@ def convolution_errors(system, force, dts, t_end=50.0, mass=1):
     ndarray
         ``max |x_conv - x_modal|`` over every mass and every time of the grid (m), per dt.
     """
-    _check_system(system)
-    if not isinstance(force, Force):
-        raise ValueError("force must be a vibelib Force")
+    checks.system("system", system)
+    _check_force("force", force)
     if force.samples:
         raise ValueError("force must be analytic (vl.rectangular_pulse, vl.half_sine_pulse, "
                          "...): a sampled force fixes its own time step")
@@ -396,6 +489,8 @@ def convolution_errors(system, force, dts, t_end=50.0, mass=1):
     out = []
     for dt in dts:
         steps = t_end / dt
+        _grid_size("dts", steps, MAX_CONVOLUTION_STEPS,
+                   f"dt = {dt:g} s over {t_end:g} s; np.convolve costs steps^2")
         if abs(steps - round(steps)) > 1e-9 * steps:
             raise ValueError(f"dts must divide t_end = {t_end:g} s into whole steps; "
                              f"{dt:g} s does not")
@@ -409,6 +504,20 @@ def convolution_errors(system, force, dts, t_end=50.0, mass=1):
 def observed_order(dts, errors):
     """Observed order of accuracy, ``log(e_i / e_(i+1)) / log(dt_i / dt_(i+1))``, step to step.
 
+    Parameters
+    ----------
+    dts : sequence of float
+        Time steps (s), positive, at least two.
+    errors : sequence of float
+        The errors at those steps, positive, one per step.
+
+    Returns
+    -------
+    ndarray
+        One order per pair of successive steps (dimensionless).
+
+    Examples
+    --------
     >>> observed_order([0.2, 0.1, 0.05], [4e-3, 2e-3, 1e-3]).tolist()
     [1.0, 1.0]
     """
@@ -426,6 +535,7 @@ def observed_order(dts, errors):
 # --------------------------------------------------------------------------------------------
 
 def _check_ratios(ratios):
+    """``ratios`` as a float array (0-D or 1-D), every value > 0."""
     r = checks.finite_array("ratios", ratios)
     if r.ndim > 1:
         raise ValueError(f"ratios must be a number or a 1-D sequence, got shape {r.shape}")
@@ -435,39 +545,50 @@ def _check_ratios(ratios):
 
 
 def _check_zeta(zeta):
-    z = checks.real_number("zeta", zeta, minimum=0.0)
+    z = checks.real_number("zeta", zeta, minimum=0.0)    # TypeError for a non-number
     if not z < 1.0:
         raise ValueError(f"zeta must be in [0, 1) (an under-damped oscillator), got {z:g}")
     return z
 
 
 class _Oscillator:
-    """``x'' + 2 s x' + w^2 x = w^2 p(tau)`` with ``T_n = 1`` (so ``w = 2 pi``), x in ``x_st``."""
+    """``x'' + 2 s x' + w^2 x = w^2 p(tau)`` with ``T_n = 1`` (so ``w = 2 pi``), x in ``x_st``.
+
+    The single-oscillator closed forms (step, impulse and free responses) are those of
+    :mod:`vibelib.core.sdof`; what is added here is the half sine's steady-state part and the
+    search for the peaks.
+    """
 
     def __init__(self, zeta):
+        self.zeta = zeta
         self.w = 2 * np.pi
         self.s = zeta * self.w
-        self.wd = self.w * np.sqrt(1 - zeta * zeta)
+        self.wd = sdof.damped_frequency(self.w, zeta)
+
+    def _unit(self, tau):
+        """Unit-mass impulse response h, h' and free response y, y' from x = 1 (at tau >= 0)."""
+        h, hd = sdof.impulse_response(tau, self.w, self.zeta, velocity=True)
+        # sdof.free_response from x0 = 1 is y = h' + 2 zeta w h, y' = -w^2 h: one kernel call.
+        return h, hd, hd + 2 * self.s * h, -self.w ** 2 * h
 
     def forced(self, shape, rho, tau):
         """x and v during the pulse (from rest), rho = t_d/T_n broadcast against tau."""
-        w, s, wd = self.w, self.s, self.wd
-        e = np.exp(-s * tau)
-        c, sn = np.cos(wd * tau), np.sin(wd * tau)
+        w, s = self.w, self.s
+        tau = np.broadcast_to(tau, np.broadcast(rho, tau).shape)
         if shape == "rectangular":
-            # Step response: x = 1 - e^(-s tau) (cos wd tau + s/wd sin wd tau).
-            return 1 - e * (c + (s / wd) * sn), (w * w / wd) * e * sn
+            # The step response, in static deflections (k = 1, F0 = 1).
+            return sdof.step_response(tau, w, self.zeta, k=1.0, F0=1.0, velocity=True)
         W = np.pi / rho                                   # the half sine's angular frequency
         # Undamped resonance (t_d = T_n / 2) has its own form; elsewhere
-        # x = Im(H e^(i W tau)) + free vibration cancelling x(0) and v(0).
+        # x = Im(H e^(i W tau)) + the free vibration from (A, V) that cancels x(0) and v(0).
         res = (s == 0) & (np.abs(W - w) <= 1e-8 * w)
         den = w * w - W * W + 2j * s * W
         H = w * w / np.where(res, 1.0, den)
         E = H * np.exp(1j * W * tau)
-        A = -H.imag
-        B = (s * A - W * H.real) / wd
-        x = E.imag + e * (A * c + B * sn)
-        v = W * E.real + e * ((wd * B - s * A) * c - (wd * A + s * B) * sn)
+        A, V = -H.imag, -W * H.real
+        h, hd, y, yd = self._unit(tau)
+        x = E.imag + A * y + V * h
+        v = W * E.real + A * yd + V * hd
         if np.any(res):
             # x = (sin w tau - w tau cos w tau) / 2,  v = w^2 tau sin(w tau) / 2.
             x = np.where(res, 0.5 * (np.sin(w * tau) - w * tau * np.cos(w * tau)), x)
@@ -475,12 +596,13 @@ class _Oscillator:
         return x, v
 
     def force(self, shape, rho, tau):
+        """The pulse p(tau) (in units of F0)."""
         return np.ones_like(tau) if shape == "rectangular" else np.sin(np.pi * tau / rho)
 
     def free(self, x0, v0, tau):
         """x after the pulse, tau measured from its end."""
-        s, wd = self.s, self.wd
-        return np.exp(-s * tau) * (x0 * np.cos(wd * tau) + (v0 + s * x0) / wd * np.sin(wd * tau))
+        h, _, y, _ = self._unit(tau)
+        return x0 * y + v0 * h
 
     def residual_peak(self, x0, v0):
         """max |x| for tau >= 0 of free vibration from (x0, v0): at tau = 0 or the first v = 0."""
@@ -490,6 +612,15 @@ class _Oscillator:
         P, Q = v0, (s * v0 + w * w * x0) / wd
         theta = np.mod(np.pi / 2 - np.arctan2(Q, P), np.pi)
         return np.maximum(np.abs(x0), np.abs(self.free(x0, v0, theta / wd)))
+
+
+def _search_samples(rho, per_period):
+    """Grid points per ratio of the half-sine search: per_period per natural period, >= 33."""
+    return max(33, int(np.ceil(per_period * max(float(rho.max()), 1.0))) + 1)
+
+
+#: Points of one block of the half-sine search (ratios x samples): bounds its temporaries.
+_BLOCK = 100_000
 
 
 def _forced_peak(osc, shape, rho, per_period):
@@ -503,7 +634,7 @@ def _forced_peak(osc, shape, rho, per_period):
         return np.where(rho >= first, top, np.abs(x0)), x0, v0
     # Half sine: a grid over the pulse, then Newton steps on v = 0 from each local maximum of
     # |x| on it (the grid resolves every oscillation, so each true maximum is bracketed).
-    samples = max(33, int(np.ceil(per_period * max(rho.max(), 1.0))) + 1)
+    samples = _search_samples(rho, per_period)
     u = np.linspace(0.0, 1.0, samples)
     tau = R * u[None, :]
     x, _ = osc.forced(shape, R, tau)
@@ -545,13 +676,17 @@ def shock_spectrum(ratios, zeta=0.0, shape="rectangular", per_period=17):
     Parameters
     ----------
     ratios : float or 1-D array_like
-        Pulse duration over natural period, ``t_d / T_n`` (dimensionless), all > 0.
+        Pulse duration over natural period, ``t_d / T_n`` (dimensionless), all > 0 (at least
+        :data:`MIN_HALF_SINE_RATIO` for a half-sine).
     zeta : float
         Damping ratio, ``0 <= zeta < 1``.
     shape : {"rectangular", "half-sine"}
+        The pulse.
     per_period : int
         Grid points per natural period over a half-sine pulse, where the Newton search starts
-        (at least 33 in all); 17 resolve every oscillation of the response.
+        (at least 33 in all), 8 to 1000; 17 resolve every oscillation of the response. The
+        search evaluates about ``per_period * max(ratios)`` points per ratio; more than
+        :data:`MAX_SAMPLES` in all is refused.
 
     Returns
     -------
@@ -573,11 +708,24 @@ def shock_spectrum(ratios, zeta=0.0, shape="rectangular", per_period=17):
     z = _check_zeta(zeta)
     checks.choice("shape", shape, SHAPES)
     rho = np.atleast_1d(r).astype(float)
-    if (isinstance(per_period, bool) or not isinstance(per_period, (int, np.integer))
-            or per_period < 8):
-        raise ValueError(f"per_period must be a whole number >= 8, got {per_period!r}")
+    per_period = checks.whole_number("per_period", per_period, minimum=8, maximum=1000)
     osc = _Oscillator(z)
-    forced, x0, v0 = _forced_peak(osc, shape, rho, int(per_period))
+    if shape == "rectangular" or rho.size == 0:
+        forced, x0, v0 = _forced_peak(osc, shape, rho, per_period)
+    else:
+        if rho.min() < MIN_HALF_SINE_RATIO:
+            # (pi/t_d)^2 overflows for the shortest pulses; they act as impulses anyway.
+            raise ValueError(f"ratios must be at least {MIN_HALF_SINE_RATIO:g} for a half-sine "
+                             f"pulse, got {rho.min():.3g}: a pulse that short is an impulse, "
+                             "and R grows in proportion to t_d / T_n below it")
+        _grid_size("ratios", rho.size * _search_samples(rho, per_period),
+                   hint="the half-sine search takes about per_period * max(ratios) points per "
+                        "ratio: use fewer ratios or shorter pulses")
+        # In blocks of ratios, so that the temporaries stay small (the work is bounded above).
+        rows = max(1, _BLOCK // _search_samples(rho, per_period))
+        parts = [_forced_peak(osc, shape, rho[i:i + rows], per_period)
+                 for i in range(0, rho.size, rows)]
+        forced, x0, v0 = (np.concatenate(a) for a in zip(*parts))
     peak = np.maximum(forced, osc.residual_peak(x0, v0))
     return float(peak[0]) if r.ndim == 0 else peak
 
@@ -588,6 +736,26 @@ def sdof_pulse_response(t, duration, period, zeta=0.0, shape="rectangular"):
     ``x(t) / (F0 / k)`` for the oscillator and pulse of :func:`shock_spectrum` (natural period
     ``period``, pulse length ``duration``), in closed form.
 
+    Parameters
+    ----------
+    t : array_like
+        Times (s), >= 0, measured from the start of the pulse.
+    duration : float
+        Pulse length ``t_d`` (s), > 0.
+    period : float
+        Natural period ``T_n`` (s), > 0.
+    zeta : float
+        Damping ratio, ``0 <= zeta < 1``.
+    shape : {"rectangular", "half-sine"}
+        The pulse.
+
+    Returns
+    -------
+    ndarray
+        ``x / x_st`` (dimensionless), the shape of ``t``.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> sdof_pulse_response([0.5, 1.0], duration=2.0, period=1.0).round(12).tolist()
     [2.0, 0.0]
@@ -599,6 +767,9 @@ def sdof_pulse_response(t, duration, period, zeta=0.0, shape="rectangular"):
     checks.choice("shape", shape, SHAPES)
     if np.any(t < 0):
         raise ValueError("t must be >= 0 (s): the pulse starts at t = 0")
+    if shape == "rectangular":                    # in static deflections: k = 1, F0 = 1
+        return sdof.rectangular_pulse_response(t, 2 * np.pi / period, z, k=1.0, F0=1.0,
+                                               start=0.0, stop=duration)
     osc = _Oscillator(z)
     rho = duration / period
     tau = t / period
@@ -610,184 +781,132 @@ def sdof_pulse_response(t, duration, period, zeta=0.0, shape="rectangular"):
 
 
 # --------------------------------------------------------------------------------------------
-# Figures of notebook 04
+# One pulse on one mass (the pulse explorer of notebook 04)
 # --------------------------------------------------------------------------------------------
 
-def _line_style(i, n_points):
-    from ..presentation.plotting import style
-    st = style(i)
-    step = max(1, n_points // 12)
-    return dict(color=st["color"], linestyle=st["linestyle"], marker=st["marker"],
-                markevery=((i * step) // 4 % step, step), markersize=5)
+def pulse(shape, amplitude=1.0, start=0.0, duration=1.0):
+    """A rectangular or half-sine pulse as a :class:`~vibelib.Force` (N).
 
-
-def _figure(nrows=1, ncols=1, figsize=(8, 4), **kw):
-    import matplotlib.pyplot as plt
-
-    from ..presentation.plotting import new_figure
-    with plt.ioff():                  # shown once, by the notebook, as a still image
-        return new_figure(nrows, ncols, figsize=figsize, **kw)
-
-
-def plot_inputs(t, inputs, figsize=(8, 3.2)):
-    """The forces of ``inputs`` (label -> Force or (Force, hold)) against time (N).
-
-    A sampled force is drawn as it is held ("zero": steps; "linear": straight segments).
-    """
-    from ..presentation.plotting import TIME_LABEL, legend_outside
-    inputs = _inputs(inputs)
-    t = checks.time_vector(t)
-    fig, ax = _figure(figsize=figsize)
-    fine = np.linspace(t[0], t[-1], 20 * (t.size - 1) + 1)
-    for i, (label, (force, _)) in enumerate(inputs.items()):
-        ax.plot(fine, force(fine), label=label, **_line_style(i, fine.size))
-    ax.set_xlabel(TIME_LABEL)
-    ax.set_ylabel("force f(t) on mass 1 (N)")
-    ax.set_xlim(t[0], t[-1])
-    legend_outside(ax)
-    return fig
-
-
-def plot_impulse_responses(h, figsize=(8, 3.5)):
-    """Every mass's impulse response ``h`` (a Response from :func:`impulse_response`)."""
-    from ..presentation.plotting import plot_time_response
-    if not isinstance(h, Response):
-        raise ValueError("h must be a Response, from impulse_response(system, t)")
-    fig, ax = _figure(figsize=figsize)
-    plot_time_response(ax, h.t, h.x, ylabel=IMPULSE_LABEL)
-    ax.set_title("unit impulse (1 N s) on mass 1 at t = 0")
-    return fig
-
-
-def plot_method_comparison(comparison, mass=1, figsize=(8, 7)):
-    """``x_mass`` by every method, one panel per input of a :class:`MethodComparison`.
-
-    Each method has the same colour and line style in every panel; the legend (beside the
-    first panel) names the inputs a method was run on when it was not run on all of them.
-    """
-    from ..presentation.plotting import TIME_LABEL, legend_outside
-    if not isinstance(comparison, MethodComparison):
-        raise ValueError("comparison must come from compare_methods")
-    labels = comparison.labels
-    fig, axes = _figure(len(labels), 1, figsize=figsize, sharex=True, squeeze=False)
-    order = ["modal"] + comparison.methods      # one style per method, the same in every panel
-    handles = {}
-    for ax, label in zip(axes[:, 0], labels):
-        res = comparison.responses[label]
-        i = checks.index("mass", mass, res["modal"].system.n)
-        for k, method in enumerate(order):
-            if method not in res:
-                continue
-            r = res[method]
-            line, = ax.plot(r.t, 1e3 * r.x[i], label=METHOD_LABELS[method],
-                            **_line_style(k, r.t.size))
-            handles.setdefault(method, line)
-        ax.set_ylabel(f"x{mass} (mm)")
-        ax.set_title(label, fontsize="medium")
-    axes[-1, 0].set_xlabel(TIME_LABEL)
-    axes[-1, 0].set_xlim(comparison.t[0], comparison.t[-1])
-
-    def legend_label(method):            # a method run on some inputs only says which
-        where = [lb for lb in labels if method in comparison.responses[lb]]
-        only = "" if len(where) == len(labels) else f" ({', '.join(where)} only)"
-        return METHOD_LABELS[method] + only
-
-    legend_outside(axes[0, 0], [handles[m] for m in order], [legend_label(m) for m in order])
-    return fig
-
-
-def plot_one_mode_comparison(comparison, figsize=(8, 3.5)):
-    """The full system's ``x`` against the one-mode model (a :class:`OneModeComparison`)."""
-    from ..presentation.plotting import TIME_LABEL
-    if not isinstance(comparison, OneModeComparison):
-        raise ValueError("comparison must come from compare_one_mode")
-    fig, ax = _figure(figsize=figsize)
-    i = comparison.mass - 1
-    for k, (r, row, label) in enumerate(
-            ((comparison.full, i, f"full system, x{comparison.mass}"),
-             (comparison.one_mode, 0, "the report's one-mode model"))):
-        ax.plot(r.t, 1e3 * r.x[row], label=label, **_line_style(k, r.t.size))
-    ax.set_xlabel(TIME_LABEL)
-    ax.set_ylabel(f"x{comparison.mass} (mm)")
-    ax.set_xlim(comparison.full.t[0], comparison.full.t[-1])
-    ax.legend(loc="upper right")
-    return fig
-
-
-def plot_convolution_errors(dts, errors, figsize=(7, 4)):
-    """Log-log plot of the convolution's error against dt, with slope-1 and slope-2 guides.
+    ``F0`` for ``start <= t < start + duration`` (rectangular), or
+    ``F0 sin(pi (t - start) / duration)`` there (half-sine); zero elsewhere (section 5).
 
     Parameters
     ----------
-    dts : sequence of float
-        Time steps (s).
-    errors : dict
-        label -> errors (m), one per dt (from :func:`convolution_errors`). The guides start
-        from the first and the last series' error at the largest dt.
-    """
-    dts = checks.finite_array("dts", dts, ndim=1)
-    if not isinstance(errors, dict) or not errors:
-        raise ValueError("errors must be a dict: label -> one error per dt")
-    fig, ax = _figure(figsize=figsize)
-    series = []
-    for k, (label, e) in enumerate(errors.items()):
-        e = checks.finite_array(f"errors[{label!r}]", e, ndim=1)
-        if e.size != dts.size:
-            raise ValueError(f"errors[{label!r}] must hold one value per dt ({dts.size})")
-        ax.loglog(dts, e, label=label, **dict(_line_style(k, dts.size), markevery=1))
-        series.append(e)
-    ends = np.array([dts.max(), dts.min()])
-    for order, e, dash in ((1, series[0], (0, (4, 3))), (2, series[-1], (0, (1, 2)))):
-        start = e[np.argmax(dts)] * 0.5
-        ax.loglog(ends, start * (ends / ends[0]) ** order, color="#555555", linestyle=dash,
-                  linewidth=1.3, label=f"slope {order}: error ~ dt^{order}")
-    from matplotlib.ticker import FixedLocator, NullFormatter, NullLocator
-    ax.xaxis.set_major_locator(FixedLocator(np.sort(dts)))
-    ax.xaxis.set_major_formatter(lambda x, pos: f"{x:g}")
-    ax.xaxis.set_minor_locator(NullLocator())
-    ax.xaxis.set_minor_formatter(NullFormatter())
-    ax.set_xlabel("time step dt (s)")
-    ax.set_ylabel("max |x_conv - x_modal| (m)")
-    ax.legend(loc="lower right")
-    return fig
-
-
-def plot_shock_spectrum(ax, ratios, spectra, styles=None):
-    """Draw shock spectra on ``ax``: ``spectra`` maps label -> peak factors at ``ratios``.
-
-    Parameters
-    ----------
-    ax : Axes
-    ratios : 1-D array
-        ``t_d / T_n`` (dimensionless).
-    spectra : dict
-        label -> peak factors ``R`` (dimensionless), one per ratio.
-    styles : sequence of dict, optional
-        Line properties per curve (default :func:`vibelib.plotting.style`, without markers).
+    shape : {"rectangular", "half-sine"}
+        The pulse shape.
+    amplitude : float
+        ``F0`` (N).
+    start : float
+        When the pulse begins (s).
+    duration : float
+        How long it lasts (s), > 0.
 
     Returns
     -------
-    list of Line2D
-        For widgets to update, in the order of ``spectra``.
+    Force
+
+    Examples
+    --------
+    >>> pulse("half-sine", 2.0, start=1.0, duration=2.0)([0.5, 2.0, 3.5]).round(12).tolist()
+    [0.0, 2.0, 0.0]
     """
-    from ..presentation.plotting import style
-    ratios = _check_ratios(ratios)
-    if ratios.ndim != 1:
-        raise ValueError("ratios must be a 1-D sequence")
-    if not isinstance(spectra, dict) or not spectra:
-        raise ValueError("spectra must be a non-empty dict: label -> peak factors")
-    for label, values in spectra.items():
-        if np.shape(values) != ratios.shape:
-            raise ValueError(f"spectra[{label!r}] must hold one value per ratio ({ratios.size})")
-    if styles is not None and len(styles) != len(spectra):
-        raise ValueError(f"styles must hold one dict per curve ({len(spectra)})")
-    lines = []
-    for k, (label, values) in enumerate(spectra.items()):
-        st = style(k) if styles is None else styles[k]
-        line, = ax.plot(ratios, values, label=label,
-                        **{key: st[key] for key in st if key != "marker"})
-        lines.append(line)
-    ax.set_xlabel("pulse duration / natural period  t_d / T_n (-)")
-    ax.set_ylabel("peak |x| / (F0/k) (-)")
-    ax.set_xlim(0, float(np.max(ratios)))
-    return lines
+    checks.choice("shape", shape, SHAPES)
+    duration = checks.real_number("duration", duration, minimum=0.0, strict=True)
+    start = checks.real_number("start", start)
+    if shape == "rectangular":
+        return rectangular_pulse(amplitude, start, start + duration)
+    return half_sine_pulse(amplitude, start, duration)
+
+
+@dataclasses.dataclass
+class PulseResponse:
+    """One mass's response to a pulse on another (build with :func:`pulse_response`).
+
+    Attributes
+    ----------
+    t : ndarray
+        Times (s).
+    force : ndarray
+        The pulse at those times (N).
+    x : ndarray
+        Displacement of the mass watched (m), exact (modal solution).
+    static : float
+        Static deflection of the mass watched under a steady ``F0`` on the mass pushed,
+        ``F0 (K^-1)_(watched, pushed)`` (m).
+    peak : float
+        Largest ``|x|`` on the grid (m).
+    t_peak : float
+        When it happens (s).
+    pushed, watched : int
+        The mass pushed and the mass watched (1-based).
+    """
+    t: np.ndarray
+    force: np.ndarray
+    x: np.ndarray
+    static: float
+    peak: float
+    t_peak: float
+    pushed: int
+    watched: int
+
+
+def pulse_response(system, t, shape="rectangular", amplitude=1.0, start=5.0, duration=10.0,
+                   pushed=1, watched=1):
+    """The response of mass ``watched`` to a pulse on mass ``pushed`` (section 5).
+
+    ``M x'' + C x' + K x = b_pushed f(t)`` from rest, solved exactly by modal superposition
+    (:func:`vibelib.response`, method "modal"), with ``f`` from :func:`pulse`. The pulse must end
+    inside the time window, so that its whole effect is seen.
+
+    Parameters
+    ----------
+    system : System
+        The damped system, held by at least one wall (K invertible: the static deflection is
+        returned).
+    t : array_like
+        Times (s), increasing, at most :data:`MAX_SAMPLES` of them.
+    shape : {"rectangular", "half-sine"}
+        The pulse shape.
+    amplitude : float
+        ``F0`` (N).
+    start, duration : float
+        When the pulse begins and how long it lasts (s).
+    pushed, watched : int
+        The mass pushed and the mass watched (1-based).
+
+    Returns
+    -------
+    PulseResponse
+
+    Examples
+    --------
+    A long rectangular pulse (10 s) on mass 1 of the report's chain: mass 1 overshoots its
+    static deflection, at 7 s, two seconds after the pulse begins:
+
+    >>> import numpy as np, vibelib as vl
+    >>> s = vl.rayleigh(vl.report_system(), 0.1, 0.2)
+    >>> r = pulse_response(s, np.arange(1001) * 0.05)
+    >>> bool(r.peak > r.static > 0), r.t_peak
+    (True, 7.0)
+    """
+    checks.system("system", system)
+    t = checks.time_vector(t)
+    _grid_size("t", t.size)
+    p = checks.index("pushed", pushed, system.n)
+    w = checks.index("watched", watched, system.n)
+    force = pulse(shape, amplitude, start, duration)
+    start, duration = float(start), float(duration)
+    if start + duration > t[-1] + 1e-9 * max(1.0, abs(t[-1])):
+        raise ValueError(f"The pulse must end inside the {t[-1]:g} s window: start + duration "
+                         f"= {start + duration:.3g} s. Shorten it or start it earlier.")
+    if start < t[0]:
+        raise ValueError(f"start must be inside the time window (at least {t[0]:g} s), "
+                         f"got {start:g}")
+    K = np.asarray(system.K, dtype=float)
+    if np.linalg.matrix_rank(K) < system.n:
+        raise ValueError("system must be held by at least one wall (K invertible): the static "
+                         "deflection F0 K^-1 b is returned")
+    static = float(amplitude) * float(np.linalg.solve(K, np.eye(system.n)[:, p])[w])
+    x = response(system, force, t, mass=p + 1, method="modal").x[w]
+    k = int(np.argmax(np.abs(x)))
+    return PulseResponse(t, force(t), x, static, abs(float(x[k])), float(t[k]), p + 1, w + 1)

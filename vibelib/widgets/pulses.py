@@ -11,23 +11,36 @@
 
 Both follow :class:`vibelib.widgets.base.LiveFigure`: the figure is made once, sliders update
 its artists, and a combination that is not allowed shows a one-line message instead of a
-traceback.
+traceback. The numbers come from :mod:`vibelib.topics.shock` (:func:`~vibelib.shock.pulse_response`,
+:func:`~vibelib.shock.shock_spectrum`), the spectrum's curves from
+:mod:`vibelib.presentation.shock`.
+
+The builders bound their work: at most :data:`MAX_TIME_STEPS` time steps per pulse response, a
+largest ``t_d / T_n`` of :data:`MAX_RATIO` and :data:`MAX_POINTS` points per spectrum, so that a
+slider move stays quick and nothing allocates gigabytes.
 """
 
 import ipywidgets as widgets
 import numpy as np
 
-from ..topics import shock
+from ..core import checks
 from ..core.damping import rayleigh
-from ..core.excitation import half_sine_pulse, rectangular_pulse
+from ..core.systems import report_system
+from ..presentation import shock as shock_plots
 from ..presentation.plotting import COLORS, TIME_LABEL, legend_outside, style
-from ..core.response import response
-from ..core.systems import System, report_system
+from ..topics import shock
 from .base import LiveFigure, int_slider, slider
 from .limits import follow_limits
 
-__all__ = ["PulseExplorer", "pulse_explorer", "ShockSpectrumExplorer",
-           "shock_spectrum_explorer"]
+__all__ = ["MAX_TIME_STEPS", "MAX_RATIO", "MAX_POINTS", "PulseExplorer", "pulse_explorer",
+           "ShockSpectrumExplorer", "shock_spectrum_explorer"]
+
+#: Largest number of time steps of the pulse explorer (each slider move solves them all).
+MAX_TIME_STEPS = 20_000
+#: Largest t_d / T_n of the shock spectrum explorer.
+MAX_RATIO = 20.0
+#: Largest number of points per curve of the shock spectrum explorer.
+MAX_POINTS = 2000
 
 
 def _line(i, **kw):
@@ -37,6 +50,17 @@ def _line(i, **kw):
 
 class PulseExplorer(LiveFigure):
     """A pulse on one mass of a chain, the response of another (see :func:`pulse_explorer`).
+
+    Parameters
+    ----------
+    sliders : dict
+        name -> widget, the keyword arguments of :meth:`redraw`.
+    base_system : System
+        Masses and springs; the damping is set by the alpha and beta sliders.
+    t_end, dt : float
+        Time window and step (s).
+    **kw
+        Figure options, passed to :class:`~vibelib.widgets.base.LiveFigure`.
 
     Attributes
     ----------
@@ -53,11 +77,11 @@ class PulseExplorer(LiveFigure):
         self.base = base_system
         self.t_end = float(t_end)
         self.t = np.arange(int(round(t_end / dt)) + 1) * dt
-        self._K_inv = np.linalg.inv(base_system.K)
         self.peak = np.nan
         super().__init__(sliders, **kw)
 
     def setup(self):
+        """Create the force, response, static-deflection and peak artists (once)."""
         ax_f, ax_x = self.axes
         t = self.t
         self.force_line, = ax_f.plot(t, 0 * t, label="force f(t)", **_line(0))
@@ -80,32 +104,38 @@ class PulseExplorer(LiveFigure):
         legend_outside(ax_f)
 
     def redraw(self, amplitude, start, duration, shape, pushed, watched, alpha, beta):
-        if start + duration > self.t_end + 1e-9:
-            raise ValueError(f"The pulse must end inside the {self.t_end:g} s window: "
-                             f"start + duration = {start + duration:.3g} s. Shorten it or "
-                             "start it earlier.")
-        if shape == "rectangular":
-            force = rectangular_pulse(amplitude, start, start + duration)
-        elif shape == "half-sine":
-            force = half_sine_pulse(amplitude, start, duration)
-        else:
-            raise ValueError(f"shape must be 'rectangular' or 'half-sine', got {shape!r}")
+        """Solve and draw the response for the slider values.
+
+        Parameters
+        ----------
+        amplitude : float
+            ``F0`` (N).
+        start, duration : float
+            When the pulse begins and how long it lasts (s).
+        shape : {"rectangular", "half-sine"}
+            The pulse shape.
+        pushed, watched : int
+            The mass pushed and the mass watched (1-based).
+        alpha, beta : float
+            Rayleigh coefficients (1/s and s) of ``C = alpha M + beta K``.
+        """
         system = rayleigh(self.base, alpha, beta)
-        x = response(system, force, self.t, mass=int(pushed), method="modal").x[int(watched) - 1]
-        mm = 1e3 * x
-        k = int(np.argmax(np.abs(mm)))
-        self.peak = abs(float(x[k]))
-        static = 1e3 * amplitude * self._K_inv[int(watched) - 1, int(pushed) - 1]
-        self.force_line.set_ydata(force(self.t))
+        r = shock.pulse_response(system, self.t, shape, amplitude, start, duration,
+                                 pushed=pushed, watched=watched)
+        mm = 1e3 * r.x
+        self.peak = r.peak
+        static = 1e3 * r.static
+        self.force_line.set_ydata(r.force)
         self.response_line.set_ydata(mm)
         self.static_line.set_ydata([static, static])
-        self.peak_marker.set_data([self.t[k]], [mm[k]])
+        k = int(np.searchsorted(r.t, r.t_peak))
+        self.peak_marker.set_data([r.t_peak], [mm[k]])
         ax_f, ax_x = self.axes
-        for ax, label in ((ax_f, f"f on mass {int(pushed)} (N)"), (ax_x, f"x{int(watched)} (mm)")):
+        for ax, label in ((ax_f, f"f on mass {r.pushed} (N)"), (ax_x, f"x{r.watched} (mm)")):
             if ax.get_ylabel() != label:          # an unchanged label keeps the figure blitting
                 ax.set_ylabel(label)
-        ax_x.set_title(f"largest |x{int(watched)}| = {1e3 * self.peak:.3g} mm at "
-                       f"t = {self.t[k]:.3g} s", fontsize="medium")
+        ax_x.set_title(f"largest |x{r.watched}| = {1e3 * self.peak:.3g} mm at "
+                       f"t = {r.t_peak:.3g} s", fontsize="medium")
         for ax, lo, hi in ((ax_f, min(0.0, amplitude), max(0.0, amplitude)),
                            (ax_x, min(mm.min(), static, 0.0), max(mm.max(), static, 0.0))):
             # The response is linear in F0: keep the scale until the curve fills less than a
@@ -124,28 +154,26 @@ def pulse_explorer(system=None, t_end=50.0, dt=0.05):
 
     Parameters
     ----------
-    system : Chain, optional
-        Masses and springs (its damping is replaced by ``alpha M + beta K``); default the
-        report's six-mass chain.
+    system : System, optional
+        Masses and springs (its damping is replaced by ``alpha M + beta K``), held by at least
+        one wall; default the report's six-mass chain.
     t_end, dt : float
-        Time window 0..t_end and its step (s).
+        Time window 0..t_end and its step (s): at most :data:`MAX_TIME_STEPS` steps.
 
     Returns
     -------
     PulseExplorer
     """
-    base = report_system() if system is None else system
-    if not isinstance(base, System):
-        raise ValueError("system must be a vibelib System (vl.chain(...), vl.report_system())")
+    base = report_system() if system is None else checks.system("system", system)
     if np.linalg.matrix_rank(base.K) < base.n:
         raise ValueError("system must be held by at least one wall (K invertible): the static "
                          "deflection F0 K^-1 is drawn")
-    t_end = float(t_end)
-    dt = float(dt)
-    if not (np.isfinite(t_end) and t_end > 0):
-        raise ValueError(f"t_end must be a positive time (s), got {t_end}")
-    if not (np.isfinite(dt) and 0 < dt <= t_end / 10):
-        raise ValueError(f"dt must be positive and at most t_end/10 (s), got {dt}")
+    t_end = checks.real_number("t_end", t_end, minimum=0.0, strict=True)
+    dt = checks.real_number("dt", dt, minimum=0.0, strict=True, maximum=t_end / 10)
+    if not t_end / dt <= MAX_TIME_STEPS:
+        raise ValueError(f"t_end / dt = {t_end / dt:.3g} time steps, more than the "
+                         f"{MAX_TIME_STEPS} a slider move can solve quickly: make dt larger "
+                         f"or t_end shorter")
     n = base.n
     sliders = {
         "amplitude": slider("amplitude F0", 1.0, -5.0, 5.0, 0.1, unit="N"),
@@ -165,6 +193,15 @@ def pulse_explorer(system=None, t_end=50.0, dt=0.05):
 class ShockSpectrumExplorer(LiveFigure):
     """The shock spectra of :func:`vibelib.shock.shock_spectrum` for the zeta on the slider.
 
+    Parameters
+    ----------
+    sliders : dict
+        name -> widget (``zeta``).
+    ratios : ndarray
+        ``t_d / T_n`` of the curves (dimensionless).
+    **kw
+        Figure options, passed to :class:`~vibelib.widgets.base.LiveFigure`.
+
     Attributes
     ----------
     ratios : ndarray
@@ -178,23 +215,31 @@ class ShockSpectrumExplorer(LiveFigure):
         super().__init__(sliders, **kw)
 
     def setup(self):
+        """Draw the undamped spectra (fixed) and the damped ones (updated)."""
         ax = self.ax
         # The undamped spectra never change: drawn once, thin, as the reference.
         undamped = {f"{shape}, undamped": shock.shock_spectrum(self.ratios, 0.0, shape)
                     for shape in shock.SHAPES}
         ref_styles = [dict(color=style(k)["color"], linestyle=(0, (1, 2)), linewidth=1.3)
                       for k in range(2)]
-        self.reference = dict(zip(shock.SHAPES, shock.plot_shock_spectrum(
-            ax, self.ratios, undamped, styles=ref_styles)))
+        shock_plots.plot_shock_spectrum(self.ratios, undamped, styles=ref_styles, ax=ax)
         damped = {f"{shape}, zeta on the slider": np.zeros_like(self.ratios)
                   for shape in shock.SHAPES}
-        self.lines = dict(zip(shock.SHAPES, shock.plot_shock_spectrum(ax, self.ratios, damped)))
+        shock_plots.plot_shock_spectrum(self.ratios, damped, ax=ax)
+        by_gid = {line.get_gid(): line for line in ax.lines}
+        self.reference = {shape: by_gid[label] for shape, label in zip(shock.SHAPES, undamped)}
+        self.lines = {shape: by_gid[label] for shape, label in zip(shock.SHAPES, damped)}
         ax.set_ylim(0, 2.1)
         legend_outside(ax)
 
     def redraw(self, zeta):
-        if not 0 <= zeta < 1:
-            raise ValueError(f"zeta must be in [0, 1), got {zeta:g}")
+        """Redraw the damped spectra.
+
+        Parameters
+        ----------
+        zeta : float
+            Damping ratio, in [0, 1).
+        """
         for shape, line in self.lines.items():
             line.set_ydata(shock.shock_spectrum(self.ratios, zeta, shape))
         self.ax.set_title(f"damping ratio zeta = {zeta:.2f}", fontsize="medium")
@@ -208,22 +253,18 @@ def shock_spectrum_explorer(zeta=0.05, max_ratio=4.0, points=400):
     zeta : float
         Initial damping ratio, in [0, 0.95].
     max_ratio : float
-        Largest ``t_d / T_n`` shown.
+        Largest ``t_d / T_n`` shown, in (0, :data:`MAX_RATIO`].
     points : int
-        Points per curve.
+        Points per curve, 10 to :data:`MAX_POINTS`.
 
     Returns
     -------
     ShockSpectrumExplorer
     """
-    zeta = float(zeta)
-    if not 0 <= zeta <= 0.95:
-        raise ValueError(f"zeta must be in [0, 0.95], got {zeta}")
-    max_ratio = float(max_ratio)
-    if not (np.isfinite(max_ratio) and max_ratio > 0):
-        raise ValueError(f"max_ratio must be positive, got {max_ratio}")
-    if isinstance(points, bool) or not isinstance(points, (int, np.integer)) or points < 10:
-        raise ValueError(f"points must be a whole number >= 10, got {points!r}")
+    zeta = checks.real_number("zeta", zeta, minimum=0.0, maximum=0.95)
+    max_ratio = checks.real_number("max_ratio", max_ratio, minimum=0.0, strict=True,
+                                   maximum=MAX_RATIO)
+    points = checks.whole_number("points", points, minimum=10, maximum=MAX_POINTS)
     ratios = np.linspace(max_ratio / points, max_ratio, int(points))
     sliders = {"zeta": slider("zeta", zeta, 0.0, 0.95, 0.01, readout_format=".2f")}
     return ShockSpectrumExplorer(sliders, ratios, figsize=(8.5, 4))

@@ -186,7 +186,7 @@ def test_matrices_rejects_time_varying_and_higher_derivatives():
         lagrange.matrices([x(1).diff(t, 3) + x(1)], q)
     with pytest.raises(ValueError, match="eom"):
         lagrange.matrices([x(1)], [x(1), x(2)])
-    with pytest.raises(ValueError, match="q"):
+    with pytest.raises(TypeError, match="q"):           # a symbol, not a function of time
         lagrange.matrices([x(1)], [sp.Symbol("y")])
 
 
@@ -316,26 +316,85 @@ def test_matrix_equation_latex(six):
 
 # --- input checks ----------------------------------------------------------------------------
 
-@pytest.mark.parametrize("n", [0, -1, 2.0, "3", True, None])
-def test_bad_n(n):
-    with pytest.raises(ValueError, match=r"\bn\b"):
+@pytest.mark.parametrize("n, error", [(0, ValueError), (-1, ValueError),
+                                      (lagrange.MAX_MASSES + 1, ValueError), (10**9, ValueError),
+                                      (2.0, TypeError), ("3", TypeError), (True, TypeError),
+                                      (None, TypeError)])
+def test_bad_n(n, error):
+    # A wrong kind of value is a TypeError, a number out of range a ValueError; a huge n is
+    # refused at once instead of deriving for hours.
+    with pytest.raises(error, match=r"\bn\b"):
         lagrange.chain_energies(n)
-    with pytest.raises(ValueError, match=r"\bn\b"):
+    with pytest.raises(error, match=r"\bn\b"):
         lagrange.derive(n)
 
 
 @pytest.mark.parametrize("kw", ["left", "right"])
-@pytest.mark.parametrize("value", ["pinned", "Fixed", None])
-def test_bad_ends(kw, value):
-    with pytest.raises(ValueError, match=kw):
+@pytest.mark.parametrize("value, error", [("pinned", ValueError), ("Fixed", ValueError),
+                                          (None, TypeError), (1, TypeError)])
+def test_bad_ends(kw, value, error):
+    with pytest.raises(error, match=kw):
         lagrange.chain_energies(3, **{kw: value})
-    with pytest.raises(ValueError, match=kw):
+    with pytest.raises(error, match=kw):
         lagrange.derive(3, **{kw: value})
 
 
 def test_bad_damped():
-    with pytest.raises(ValueError, match="damped"):
+    with pytest.raises(TypeError, match="damped"):
         lagrange.chain_energies(3, damped="yes")
+    with pytest.raises(TypeError, match="damped"):
+        lagrange.derive(3, damped=1)
+
+
+# --- no text is ever evaluated (issue 10: non-strict sympify runs strings through eval) -----
+
+HOSTILE = ["__import__('os').system('echo hacked')", "x1(t)**2", "9**9**9**9", "lambda: 0"]
+
+
+@pytest.mark.parametrize("text", HOSTILE)
+def test_energies_given_as_text_are_refused_unevaluated(text, monkeypatch):
+    import builtins
+
+    def no_eval(*args, **kwargs):                      # any eval of the text fails the test
+        raise AssertionError("text was evaluated")
+
+    monkeypatch.setattr(builtins, "eval", no_eval)
+    T, V, D, q = lagrange.chain_energies(2)
+    for kw in ({"T": text}, {"V": text}, {"D": text}):
+        args = {"T": T, "V": V, "D": D, **kw}
+        with pytest.raises(TypeError, match=f"{next(iter(kw))} must be a sympy expression"):
+            lagrange.equations_of_motion(args["T"], args["V"], args["D"], q)
+    with pytest.raises(TypeError, match="forces"):
+        lagrange.equations_of_motion(T, V, D, q, forces=[text, 0])
+    with pytest.raises(TypeError, match="forces"):
+        lagrange.equations_of_motion(T, V, D, q, forces=text)
+    with pytest.raises(TypeError, match="eom"):
+        lagrange.matrices([text, 0], q)
+    with pytest.raises(TypeError, match="T must be"):
+        lagrange.equation_terms(text, V, D, q, 1)
+    with pytest.raises(TypeError, match="expr"):
+        lagrange.dot_latex(text)
+    with pytest.raises(TypeError, match="eom"):
+        lagrange.equation_latex(text, q)
+    with pytest.raises(TypeError, match="true"):
+        lagrange.missing_terms(V, text)
+    d = lagrange.derive(2)
+    with pytest.raises(TypeError, match=r"K\[0, 0\]"):
+        lagrange.matrix_equation_latex(d.M, d.C, [[text, 0], [0, 0]], d.q)
+    with pytest.raises(TypeError, match="A"):
+        lagrange.substitute([[text]], springs=[1])
+    with pytest.raises(TypeError, match="M"):
+        lagrange.numeric_matrices(text, d.C, d.K, [1, 1], [1, 1, 1])
+
+
+def test_coordinates_of_the_wrong_kind_are_type_errors():
+    T, V, D, q = lagrange.chain_energies(2)
+    with pytest.raises(TypeError, match="q must"):
+        lagrange.equations_of_motion(T, V, D, "x1")
+    with pytest.raises(TypeError, match="q must"):
+        lagrange.equations_of_motion(T, V, D, [sp.Symbol("x1"), sp.Symbol("x2")])
+    with pytest.raises(TypeError, match="q must"):
+        lagrange.matrices([0, 0], 5)
 
 
 # --- teaching helpers: equation_terms, equation_terms_latex, dot_latex, equation_latex,
@@ -371,10 +430,11 @@ def test_equation_terms_of_a_pendulum_keep_dT_dq():
                                      + m * g * l * sp.sin(th))) == 0
 
 
-@pytest.mark.parametrize("i", [0, 7, 1.0, True, "1"])
-def test_equation_terms_rejects_bad_coordinate_number(i):
+@pytest.mark.parametrize("i, error", [(0, ValueError), (7, ValueError), (1.0, TypeError),
+                                      (True, TypeError), ("1", TypeError)])
+def test_equation_terms_rejects_bad_coordinate_number(i, error):
     T, V, D, q = lagrange.chain_energies(6)
-    with pytest.raises(ValueError, match="i must be a coordinate number from 1 to 6"):
+    with pytest.raises(error, match="i must be"):
         lagrange.equation_terms(T, V, D, q, i)
 
 

@@ -1,6 +1,7 @@
 """Notebook 00 (overview): the drawings it shows, its road map and its exercise checks.
 
-References are typed in from the report's Figure 1 and counted by hand, never taken from vibelib.
+References are typed in from the report's Figure 1 and counted or computed by hand, never taken
+from vibelib.
 """
 
 import json
@@ -24,10 +25,13 @@ FIGURE_1_MASSES = {1: 10, 2: 20, 3: 30, 4: 20, 5: 40, 6: 60}                  # 
 FIGURE_1_SPRINGS = {1: 200, 2: 200, 3: 300, 4: 300, 5: 300, 6: 400, 7: 400}    # N/m
 # c_j = beta k_j with beta = 0.2 s, by hand: 0.2 * 200 = 40 and so on (N s/m).
 DRAWN_DAMPERS = {1: 40, 2: 40, 3: 60, 4: 60, 5: 60, 6: 80, 7: 80}
+# alpha m_i with alpha = 0.1 1/s, by hand (N s/m): the grounded dashpots, printed, not drawn.
+GROUNDED = [1, 2, 3, 2, 4, 6]
 
 ROAD_MAP = ["00_overview", "01_lagrange_equations", "02_natural_frequencies_and_modes",
             "03_modal_analysis", "04_pulse_responses", "05_other_excitation",
-            "06_damping_models", "07_checking_the_report"]
+            "06_damping_models", "07_checking_the_report", "08_waves_and_the_continuum",
+            "09_absorbers_and_wall_motion", "10_measured_vibration"]
 
 
 @pytest.fixture(scope="module")
@@ -88,7 +92,19 @@ def test_report_numbers_the_notebook_prints(notebook):
     # 6 masses, 6 - 1 inner springs + 2 wall springs = 7, one damper per spring.
     assert out.splitlines()[0] == "6 masses, 7 springs, 7 dampers"
     assert out.splitlines()[1] == "c (N s/m): [40. 40. 60. 60. 60. 80. 80.]"
+    assert out.splitlines()[2] == ("not drawn, alpha m_i to the ground (N s/m): "
+                                   "[1. 2. 3. 2. 4. 6.]")
+    np.testing.assert_allclose(0.1 * np.array([FIGURE_1_MASSES[i] for i in range(1, 7)]),
+                               GROUNDED)
 
+
+def test_the_text_says_plainly_what_is_drawn(notebook):
+    text = _markdown(notebook)
+    assert "this drawing does not show" in text and "from every mass to the ground" in text
+    assert r"$C = \alpha M + \beta K$" in text and r"$C = \beta K$" in text
+    # the drawing indeed has no grounded dashpot: one damper per spring, seven
+    _, ax = report_drawing()
+    assert len(_gids(ax.lines, r"damper\d+")) == 7
 
 def test_second_chain_free_fixed(notebook):
     small = vl.chain(masses=[1, 2, 3], springs=[100, 200, 300], left="free", right="fixed")
@@ -106,13 +122,27 @@ def test_second_chain_free_fixed(notebook):
 
 # --- the text -----------------------------------------------------------------------------
 
-def test_road_map_lists_the_eight_notebooks_in_order(notebook):
+def test_road_map_lists_the_eleven_notebooks_in_order(notebook):
     text = _markdown(notebook)
     table = [ln for ln in text.splitlines() if ln.startswith("| [")]
-    names = [re.match(r"\| \[(\w+)\]", ln).group(1) for ln in table]
+    names = [re.match(r"\| \[(\w+)\]\((\w+)\.ipynb\)", ln).group(1) for ln in table]
     assert names == ROAD_MAP
     for ln in table:
-        assert re.search(r"§\d|all", ln.split("|")[3]), ln        # mapped to report sections
+        name = re.match(r"\| \[(\w+)\]\((\w+)\.ipynb\)", ln)
+        assert name.group(1) == name.group(2), ln                # the link goes to its notebook
+        assert re.search(r"§\d|all|beyond the report", ln.split("|")[3]), ln
+    rows = dict(zip(names, table))
+    for words in ("waves", "cut-off", "bar", "band gaps"):
+        assert words in rows["08_waves_and_the_continuum"]
+    for words in ("transmissibility", "tuned mass damper", "Den Hartog"):
+        assert words in rows["09_absorbers_and_wall_motion"]
+    for words in ("random excitation", "modal testing", "identifying"):
+        assert words in rows["10_measured_vibration"]
+
+
+def test_objectives_and_assumptions_open_the_notebook(notebook):
+    first = "".join(notebook["cells"][0]["source"])
+    assert "After this notebook you can" in first and "It assumes" in first
 
 
 def test_notebook_says_how_to_run_it(notebook):
@@ -137,6 +167,9 @@ def test_static_figures_are_shown_as_images(notebook):
             kinds = [set(o.get("data", {})) for o in cell["outputs"]]
             assert kinds == [{"image/png", "text/plain"}]          # a PNG, no live canvas
             assert "nbval-ignore-output" not in cell["metadata"].get("tags", [])
+            (out,) = cell["outputs"]
+            alt = out["metadata"]["image/png"]["alt"]               # alt text says what it shows
+            assert len(alt) > 80 and "chain" in alt and "No description" not in alt
 
 
 def test_drawing_labels_are_explained_in_the_text(notebook):
@@ -145,70 +178,97 @@ def test_drawing_labels_are_explained_in_the_text(notebook):
     assert "`m1 = 10 kg` is $m_1 = 10$ kg" in text and "`x1` is $x_1$" in text
 
 
-def test_exercise_2_does_not_point_at_the_answer_before_the_check(notebook):
-    cells = notebook["cells"]
-    i = next(k for k, c in enumerate(cells) if "".join(c["source"]).startswith("**Exercise 2.**"))
-    question = "".join(cells[i]["source"])
-    assert "Table 2" not in question and "N s/m" not in question
-    assert "".join(cells[i + 1]["source"]) == "ex.check_2(None)"
-    after = "".join(cells[i + 2]["source"])
-    assert "Table 2" in after and "07_checking_the_report" in after
-
-
 def test_exercise_cells_call_the_checks_with_placeholders(notebook):
     sources = ["".join(c["source"]) for c in notebook["cells"] if c["cell_type"] == "code"]
-    assert "ex.check_1(None)" in sources and "ex.check_2(None)" in sources
+    for k in (1, 2, 3):
+        assert f"ex.check_{k}(None)" in sources
 
 
-# --- exercise 1: springs of a 10-mass fixed-fixed chain (9 inner + 2 walls = 11) -----------
+def test_answers_of_exercises_2_and_3_are_printed_nowhere(notebook):
+    # Exercise 2: a watt (W = J/s); exercise 3: sqrt((200 + 200) / 10) = 6.3246 rad/s.
+    parts = []
+    for c in notebook["cells"]:
+        parts.append("".join(c["source"]))
+        for o in c.get("outputs", []):
+            parts.append("".join(o.get("text", "")))
+            parts += ["".join(v) for k, v in o.get("data", {}).items() if k != "image/png"]
+            parts.append(json.dumps(o.get("metadata", {})))          # the alt texts
+    everything = "\n".join(parts)
+    for shown in ("6.32", "sqrt(40)", "k1 + k2", "J/s", "kg m^2/s^3", "n + 1", "n+1"):
+        assert shown not in everything, shown
+    text = _markdown(notebook)
+    i = text.index("**Exercise 2.**")
+    assert " W " not in text[i:text.index("**Exercise 3.**")] and "watt" not in text[:i]
 
-def test_check_1_right():
-    assert ex.check_1(11)
-    assert ex.check_1(11.0)
-    assert ex.check_1(np.int64(11))
+
+# --- exercise 1: the spring count as a formula in n (n - 1 gaps + 2 walls = n + 1) ----------
+
+@pytest.mark.parametrize("answer", ["n + 1", "1+n", "(n - 1) + 2", "n+2-1", "2*(n+1)/2",
+                                    "n^1 + 1"])
+def test_check_1_right(answer):
+    assert ex.check_1(answer)
 
 
-@pytest.mark.parametrize("answer", [None, 9, 10, 12, 3, 0, -11, 10.5, "x", True, float("nan")])
-def test_check_1_wrong_without_the_answer(answer):
+@pytest.mark.parametrize("answer, hint", [
+    (None, "no answer"), ("n - 1", "walls"), ("n", "wall spring is missing"),
+    ("n + 2", "too many"), ("2*n", "grow by one"), ("n^2", "grow by one"), (11, "one count"),
+    (7, "one count"), ("7", "grows with n"), ("m + 1", "in n alone"), ("k1", "in n alone"),
+    ("n +", "cannot read"), ("__import__('os')", "cannot read"), ("n - 3 + 1", "fit the formula"),
+    (True, "missing"), ([1], "one expression")])
+def test_check_1_wrong_without_the_answer(answer, hint):
     fb = ex.check_1(answer)
     assert not fb
-    assert "11" not in fb.reason and "eleven" not in fb.reason.lower()
-    assert fb.reason
+    assert hint in fb.reason, fb.reason
+    assert "n + 1" not in fb.reason and "n+1" not in fb.reason
 
 
-def test_check_1_reasons_point_at_the_slip():
-    assert "walls" in ex.check_1(9).reason
-    assert "wall" in ex.check_1(10).reason
-    assert "too many" in ex.check_1(12).reason
+# --- exercise 2: the unit of c v^2, the power a damper dissipates (W = kg m^2 s^-3) ---------
 
-
-# --- exercise 2: unit of a damper coefficient (N s/m = kg/s) --------------------------------
-
-@pytest.mark.parametrize("answer", ["N s/m", "Ns/m", "N*s/m", "N·s/m", "kg/s", "kg s^-1",
-                                    "kg*s**-1", "N s m⁻¹", " kg / s ",
-                                    # parentheses are honoured: a force per velocity
-                                    "N/(m/s)", "N/(m s^-1)", "(N s)/m", "(kg/s)", "kg^2/(kg s)",
-                                    "N/(m/s)^1"])
+@pytest.mark.parametrize("answer", ["W", "J/s", "N m/s", "Nm/s", "kg m^2/s^3", "kg m^2 s^-3",
+                                    "kg*m**2*s**-3", "(N s/m) (m/s)^2", "(N s/m)*(m/s)^2",
+                                    "watt", "joules per second", " W "])
 def test_check_2_right(answer):
     assert ex.check_2(answer)
 
 
 @pytest.mark.parametrize("answer, hint", [
-    ("N/m", "stiffness"), ("1/s", "rate"), ("", "could not read"), ("N", "force"),
-    ("Nm/s", "power"), ("kg", "powers"), ("m/s", "velocity"), ("abc", "could not read"),
-    (None, "no answer"), (3, "could not read"), ("-", "could not read"),
-    # N/(m s) = kg s^-3 and N/m/s = (N/m)/s: honoured as written, not a force per velocity
-    ("N/(m s)", "powers"), ("N/m/s", "powers"), ("kg/(s m s)", "powers"), ("kg/(s m^0 s)", "stiffness"),
-    # more than one factor after '/' without parentheses: refused, not guessed
-    ("N/m s", "ambiguous"), ("N/m*s", "ambiguous"), ("kg m/s m", "ambiguous"),
-    ("(kg m", "not closed"), ("kg m)/s", "no matching"), ("kg/()", "holds no unit"),
-    ("kg m/", "at the end")])
+    ("J", "energy"), ("N", "force"), ("N s/m", "c itself"), ("kg/s", "c itself"),
+    ("N s", "square the velocity"), ("m^2/s^2", "velocity squared"), ("N/m", "stiffness"),
+    ("1", "no unit"), ("kg", "collect the powers"), ("", "could not read"),
+    ("abc", "could not read"), (None, "no answer"), (3, "could not read"),
+    ("N/m s", "ambiguous"), ("(kg m", "not closed"), ("x" * 1_000_000, "characters long")])
 def test_check_2_wrong_with_reason(answer, hint):
     fb = ex.check_2(answer)
     assert not fb
     assert hint in fb.reason
-    for form in ("N s/m", "Ns/m", "kg/s", "kg s^-1"):
-        assert form not in fb.reason
+    # ("could not read" messages list the symbols the parser knows, W among them)
+    for form in ("J/s", "watt", "kg m^2/s^3") + (() if "could not read" in fb.reason else ("W",)):
+        assert not re.search(rf"(?<![\w']){re.escape(form)}(?![\w'])", fb.reason
+                             .replace(repr(answer) if isinstance(answer, str) else "", "")), \
+            (form, fb.reason)
+    assert len(fb.reason) < 400
+
+
+# --- exercise 3: mass 1 alone between k1 and k2: sqrt((200 + 200) / 10) = 6.32456 rad/s -----
+
+OMEGA_3 = (400 / 10) ** 0.5
+
+
+@pytest.mark.parametrize("answer", [OMEGA_3, 6.3246, "6.32", np.float64(6.33)])
+def test_check_3_right(answer):
+    assert ex.check_3(answer)
+
+
+@pytest.mark.parametrize("answer, hint", [
+    ((200 / 10) ** 0.5, "k1 alone"), (OMEGA_3 / (2 * 3.141592653589793), "hertz"),
+    (40.0, "squared"), ((100 / 10) ** 0.5, "series"), (-6.3, "positive"), (0, "positive"),
+    (None, "no answer"), ("six", "the text"), ("1e999", "finite"), (float("nan"), "finite"),
+    ([6.3], "one number"), (True, "not True"), (20.0, "too large")])
+def test_check_3_wrong_with_a_hint(answer, hint):
+    fb = ex.check_3(answer)
+    assert not fb
+    assert hint in fb.reason, fb.reason
+    assert "6.3" not in fb.reason and "40" not in fb.reason
 
 
 def test_parse_unit_dimensions_by_hand():
@@ -221,7 +281,7 @@ def test_parse_unit_dimensions_by_hand():
     assert ex.parse_unit("m/s^2") == (0, 1, -2)
     assert ex.parse_unit("kg m^2") == (1, 2, 0)
     assert ex.parse_unit("rad/s") == (0, 0, -1)
-    with pytest.raises(ValueError, match="text must be a string"):
+    with pytest.raises(TypeError, match="text must be a string"):
         ex.parse_unit(5)
     with pytest.raises(ValueError, match="cannot read"):
         ex.parse_unit("furlong")

@@ -128,7 +128,8 @@ def test_one_source_of_truth_and_2_8(notebook):
     np.testing.assert_array_equal(M, np.diag(MASSES))
     s = vl.chain(MASSES, SPRINGS, DAMPERS)
     assert np.array_equal(M, s.M) and np.array_equal(C, s.C) and np.array_equal(K, s.K)
-    assert _stream(notebook, "dampers = [40").strip() == "True"
+    assert _stream(notebook, "dampers = [40").strip() == \
+        "largest |lambdified - vl.chain| in M, C, K: 0.0"
     printed = _stream(notebook, "print(\"K (N/m)")
     assert "[-200.  500. -300.    0.    0.    0.]" in printed
     assert "[   0.    0.    0.    0. -400.  800.]" in printed
@@ -152,6 +153,69 @@ def test_substituted_2_8_keeps_dampers_symbolic(notebook):
     assert r"\left[\begin{matrix}10 & 0 & 0 & 0 & 0 & 0" in shown
     assert r"400 & -200 & 0" in shown and r"-400 & 800\end{matrix}" in shown
     assert r"c_{6} + c_{7}\end{matrix}" in shown
+
+
+# --- the lesson in the open: one mass by hand, Newton's check, Q_i, grounded dashpots ------
+
+def test_one_mass_by_hand_agrees_with_the_library(notebook):
+    # By hand: m x'' + k x + c x' = F, the four derivatives of (2.1).
+    shown = _latex(notebook, "t = lg.t")
+    assert shown == [r"$\displaystyle m \ddot{x} + k x + c \dot{x} - F = 0$"]
+    assert _stream(notebook, "T_1, V_1, D_1, q_1").strip() == "by hand - vibelib: 0"
+    source = "".join("".join(c["source"]) for c in notebook["cells"])
+    for step in ("sp.diff(T1, xdot)", "sp.diff(dT_dxdot, t)", "sp.diff(T1, x)",
+                 "sp.diff(V1, x)", "sp.diff(D1, xdot)"):
+        assert step in source
+
+
+def test_the_two_routes_print_their_differences(notebook):
+    assert _stream(notebook, "print([sp.expand(lg.equation_terms").strip() == \
+        "[0, 0, 0, 0, 0, 0]"
+
+
+def test_newtons_free_body_check_of_mass_1(notebook):
+    assert _stream(notebook, "x1, x2 = q[0], q[1]").strip() == "Newton - Lagrange, mass 1: 0"
+    # independently: Newton on mass 1 by hand against the library's first equation
+    m1, k1, k2, c1, c2 = (sym(n) for n in ("m1", "k1", "k2", "c1", "c2"))
+    newton = (m1 * x(1).diff(lg.t, 2) + k1 * x(1) - k2 * (x(2) - x(1))
+              + c1 * x(1).diff(lg.t) - c2 * (x(2).diff(lg.t) - x(1).diff(lg.t)))
+    assert sp.expand(newton - lg.derive(6).eom[0]) == 0
+
+
+def test_generalised_force_of_a_force_on_mass_1(notebook):
+    out = _stream(notebook, "dx = sp.symbols").splitlines()
+    assert out == ["Q = [F(t), 0, 0, 0, 0, 0]", "with F - without F: [-F(t), 0, 0, 0, 0, 0]"]
+
+
+def test_modelling_assumptions_and_objectives_are_stated(notebook):
+    text = "\n".join("".join(c["source"]) for c in notebook["cells"]
+                     if c["cell_type"] == "markdown")
+    for words in ("unstretched", "small motion", "gravity plays no part", "After this notebook",
+                  "It assumes"):
+        assert words in text
+
+
+def test_grounded_dashpots_give_the_reports_damping(notebook):
+    (shown,) = _latex(notebook, "a = sp.Symbol(\"alpha\"")
+    assert shown.startswith(r"$\displaystyle C_\mathrm{ground} = ")
+    for i in range(1, 7):
+        assert rf"\alpha m_{{{i}}}" in shown
+    assert _stream(notebook, "a = sp.Symbol(\"alpha\"").strip() == \
+        "largest |(C + C_ground) - (0.1 M + 0.2 K)| (N s/m): 0.0"
+    # independently, by hand: Figure 1's C (HAND_C) plus 0.1 m_i on the diagonal equals
+    # 0.1 M + 0.2 K of the report's chain (with K of 2.8)
+    np.testing.assert_allclose(HAND_C + 0.1 * np.diag(MASSES), 0.1 * np.diag(MASSES)
+                               + 0.2 * REPORT_K, atol=1e-12)
+
+
+def test_explorer_output_has_alt_text(notebook):
+    (cell,) = [c for c in notebook["cells"] if c["cell_type"] == "code"
+               and "lagrange_explorer(" in "".join(c["source"])
+               and "import" not in "".join(c["source"])]
+    (out,) = cell["outputs"]
+    alt = out["metadata"]["image/png"]["alt"]
+    assert "6 masses" in alt and "k1 to k7" in alt and "between two walls" in alt
+    assert "".join(out["data"]["text/plain"]) == alt
 
 
 # --- the explorer widget ----------------------------------------------------------------
@@ -297,12 +361,14 @@ def test_revisiting_a_chain_reuses_its_drawing(explorer):
     assert w.derivation.K == tridiagonal("k", 6)
 
 
-@pytest.mark.parametrize("kw, word", [({"n": 0}, "n"), ({"n": 9}, "n"), ({"n": 2.5}, "n"),
-                                      ({"left": "wall"}, "left"), ({"right": None}, "right")])
-def test_explorer_rejects_bad_arguments(kw, word):
-    with pytest.raises(ValueError, match=word):
+@pytest.mark.parametrize("kw, word, error", [
+    ({"n": 0}, "n", ValueError), ({"n": 9}, "n", ValueError), ({"n": 2.5}, "n", TypeError),
+    ({"left": "wall"}, "left", ValueError), ({"right": None}, "right", TypeError)])
+def test_explorer_rejects_bad_arguments(kw, word, error):
+    # wrong kind of value: TypeError; right kind, not allowed: ValueError (vibelib.core.checks)
+    with pytest.raises(error, match=word):
         wl.lagrange_explorer(**kw)
-    with pytest.raises(ValueError, match=word):
+    with pytest.raises(error, match=word):
         wl.matrices_latex(**{"n": 2, **kw})
 
 
@@ -353,7 +419,7 @@ def test_check_1_right(answer):
 @pytest.mark.parametrize("answer, hint", [
     (None, "no answer"), ("k3", "missing"), ("k4 + k5", "not attached"),
     ("2*k3 + k4", "once"), ("-k3 - k4", "positive"), ("k3*k4", "products"),
-    ("m3 + k3", "stiffnesses only"), ("k +", "could not read"), (600, "number"),
+    ("m3 + k3", "stiffnesses only"), ("k +", "cannot read"), (600, "number"),
     ("k2 + k3", "not attached")])
 def test_check_1_wrong(answer, hint):
     fb = ex.check_1(answer)
@@ -403,11 +469,11 @@ def test_check_3_right():
     ([["c1", "-c2", 0], ["-c1", "c1 + c2", "-c2"], [0, "-c2", "c2 + c3"]], "symmetric"),
     # fixed-free by mistake: the first row no longer sums to zero
     ([["c1 + c2", "-c2", 0], ["-c2", "c2 + c3", "-c3"], [0, "-c3", "c3"]], "sums to zero"),
-    ([["c1", "-c1", 0], ["-c1", "c1 + c2 +", "-c2"], [0, "-c2", "c2 + c3"]], "could not read")])
+    ([["c1", "-c1", 0], ["-c1", "c1 + c2 +", "-c2"], [0, "-c2", "c2 + c3"]], "cannot read")])
 def test_check_3_wrong(answer, hint):
     fb = ex.check_3(answer)
     assert not fb and hint in fb.reason
-    if hint != "could not read":          # that one repeats the student's own text
+    if hint != "cannot read":          # that one repeats the student's own text
         assert_wrong_without_answer(fb)
 
 
@@ -419,3 +485,22 @@ def test_parse_expression_rejects_non_expressions():
     with pytest.raises(ValueError, match="one expression"):
         ex.parse_expression("[k1, k2]")
     assert ex.parse_expression("k_2 - m1") == sym("k2") - sym("m1")
+
+
+# --- exercise 4: an actuator pushing masses 1 and 2 apart: dW = F (dx2 - dx1) -------------
+
+@pytest.mark.parametrize("answer", [["-F", "F", "0"], ["-F", "F", 0], ["-1*F", "F + 0", "0*F"],
+                                    [-sym("F"), sym("F"), 0], ("-F", "2*F - F", "F - F")])
+def test_check_4_right(answer):
+    assert ex.check_4(answer)
+
+
+@pytest.mark.parametrize("answer, hint", [
+    (None, "no answer"), ("F", "list"), (["F"], "three"), (["F", "F", "0"], "equal"),
+    (["F", "-F", "0"], "swapped"), (["-2*F", "2*F", "0"], "size"), (["-F", "F", "F"], "mass 3"),
+    (["-k1", "k1", "0"], "F alone"), (["0", "F", "0"], "virtual work"),
+    (["-F", "F +", "0"], "cannot read"), (["().__class__", "F", "0"], "cannot read")])
+def test_check_4_wrong_with_a_hint(answer, hint):
+    fb = ex.check_4(answer)
+    assert not fb and hint in fb.reason, fb.reason
+    assert "-F" not in fb.reason and "Q1 = -" not in fb.reason

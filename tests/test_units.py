@@ -116,9 +116,35 @@ def test_ambiguity_messages_show_parentheses_but_no_exercise_answer(text):
 
 
 def test_not_a_string():
+    # a wrong kind of value is a TypeError; every string that cannot be read is a UnitError
     for bad in (5, None, 1.0, b"N"):
-        with pytest.raises(ValueError, match="text must be a string"):
+        with pytest.raises(TypeError, match="text must be a string"):
             parse_unit(bad)
+
+
+HOSTILE = ["(" * 300 + "m" + ")" * 300,          # RecursionError at about 500 characters before
+           "(" * 9 + "m" + ")" * 9,
+           "m^" + "9" * 5000,                     # Python's int-digit limit before
+           "m^" + "9" * 50, "m^-" + "1" * 50, "m^(" + "9" * 30 + ")", "s" + "9" * 40,
+           "m^99", "(m^12)^2", "s " * 13, "N" * 100, "N" * 500, "x" * 1_000_000,
+           "m " + "1" * 100, "\x00", "m\u200b", "ℵ", "N/m)" * 30, "((" * 60]
+
+
+@pytest.mark.parametrize("text", HOSTILE, ids=[repr(h[:20]) for h in HOSTILE])
+def test_any_bad_text_raises_only_unit_error_quickly_and_short(text):
+    import time
+
+    start = time.perf_counter()
+    with pytest.raises(UnitError) as info:
+        parse_unit(text)
+    assert time.perf_counter() - start < 0.2
+    assert len(str(info.value)) < 400 and len(info.value.reason) < 300
+
+
+def test_the_bounds_still_read_every_unit_of_the_course():
+    assert parse_unit("(" * units.MAX_DEPTH + "m" + ")" * units.MAX_DEPTH) == (0, 1, 0)
+    assert parse_unit("m^12") == (0, 12, 0) and parse_unit("s^-12") == (0, 0, -12)
+    assert parse_unit("kilograms metres squared per second cubed") == (1, 2, -3)
 
 
 def test_symbols_table_matches_the_definitions():

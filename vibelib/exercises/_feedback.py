@@ -6,8 +6,52 @@ import numbers
 import numpy as np
 
 
+#: Longest piece of a student's text quoted back in a message (characters).
+QUOTE_LIMIT = 40
+#: Longest reason a Feedback shows (characters).
+MAX_REASON = 600
+
+
+def quote(text, limit=QUOTE_LIMIT):
+    """A student's text quoted for a message, cut short so a huge answer is never echoed whole.
+
+    Parameters
+    ----------
+    text : str or object
+        The answer (anything else is quoted by its ``repr``).
+    limit : int
+        Most characters of the text shown.
+
+    Returns
+    -------
+    str
+        ``'k1 +'`` in quotes, or the first ``limit`` characters, an ellipsis and the length.
+
+    Examples
+    --------
+    >>> quote("k1 +")
+    "'k1 +'"
+    >>> quote("k" * 1_000_000)
+    "'kkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkk...' (1000000 characters)"
+    """
+    if not isinstance(text, str):
+        text = repr(text) if not isinstance(text, (list, tuple, dict, set)) \
+            else f"a {type(text).__name__}"
+        return text if len(text) <= limit else text[:limit] + "..."
+    if len(text) <= limit:
+        return repr(text)
+    return repr(text[:limit] + "...") + f" ({len(text)} characters)"
+
+
 class Feedback:
     """Right or wrong, with a reason that never gives the answer away.
+
+    Parameters
+    ----------
+    ok : bool
+        Whether the answer is right.
+    reason : str
+        Why, in words for the student (never the expected value).
 
     >>> right("the units match")
     Right: the units match
@@ -17,6 +61,10 @@ class Feedback:
 
     def __init__(self, ok, reason):
         self.ok = bool(ok)
+        reason = str(reason)
+        # A last guard: no check may echo a huge answer whole into the notebook.
+        if len(reason) > MAX_REASON:
+            reason = reason[:MAX_REASON] + "..."
         self.reason = reason
 
     def __bool__(self):
@@ -36,27 +84,104 @@ def as_number(answer):
     """A student's answer as one finite float, or None when it is not one.
 
     Accepts ints, floats, numpy scalars and numeric strings ("6", " 2.5e-3 "); not booleans.
+    :func:`read_number` gives the message that goes with a None.
+
+    Parameters
+    ----------
+    answer : object
+        The answer.
+
+    Returns
+    -------
+    float or None
 
     >>> as_number("6"), as_number(6.0), as_number(True), as_number("six")
     (6.0, 6.0, None, None)
     """
+    return read_number(answer, "the answer")[0]          # one reading of a number
+
+
+def read_number(answer, what, unit=""):
+    """A numeric answer as a float, or the Feedback that says why it is not one.
+
+    The one reading of a number for every check: ints, floats, numpy scalars and numeric
+    strings (``"6"``, ``" 2.5e-3 "``) are numbers; None (the placeholder), True/False, other
+    text, lists and NaN or inf each get their own message, and a long text is not echoed whole.
+
+    Parameters
+    ----------
+    answer : object
+        What the student put in place of None.
+    what : str
+        How the quantity is named ("the frequency").
+    unit : str
+        Its unit, for the message ("rad/s"); "" for none.
+
+    Returns
+    -------
+    (float, None) or (None, Feedback)
+
+    Examples
+    --------
+    >>> read_number(" 6.5 ", "the frequency", "rad/s")
+    (6.5, None)
+    >>> read_number(None, "the frequency", "rad/s")[1]
+    Not yet: no answer yet: put your value of the frequency (a number in rad/s) in place of None
+    >>> read_number("1e999", "the frequency", "rad/s")[1]
+    Not yet: the frequency must be a finite number, got '1e999'
+    >>> read_number("six", "the frequency")[1]
+    Not yet: the frequency should be a number, got the text 'six'
+    """
+    in_unit = f" in {unit}" if unit else ""
+    if answer is None:
+        return None, wrong(f"no answer yet: put your value of {what} (a number{in_unit}) in "
+                           "place of None")
+    if isinstance(answer, (bool, np.bool_)):
+        return None, wrong(f"{what} should be a number{in_unit}, not {bool(answer)!r}")
     if isinstance(answer, str):
         try:
-            answer = float(answer.strip())
+            x = float(answer.strip())
         except ValueError:
-            return None
-    if isinstance(answer, bool) or not isinstance(answer, (numbers.Real, np.floating,
-                                                            np.integer)):
-        return None
+            return None, wrong(f"{what} should be a number{in_unit}, got the text "
+                               f"{quote(answer)}")
+        if not np.isfinite(x):
+            return None, wrong(f"{what} must be a finite number, got {quote(answer)}")
+        return x, None
+    if not isinstance(answer, (numbers.Real, np.floating, np.integer)):
+        return None, wrong(f"{what} should be one number{in_unit}, got {quote(answer)}")
     x = float(answer)
-    return x if np.isfinite(x) else None
+    if not np.isfinite(x):
+        return None, wrong(f"{what} must be a finite number, got {x}")
+    return x, None
 
 
 def right(reason):
+    """A Feedback that says Right.
+
+    Parameters
+    ----------
+    reason : str
+        Why it is right (what the answer shows).
+
+    Returns
+    -------
+    Feedback
+    """
     return Feedback(True, reason)
 
 
 def wrong(reason):
+    """A Feedback that says Not yet.
+
+    Parameters
+    ----------
+    reason : str
+        What to look at, never the expected value.
+
+    Returns
+    -------
+    Feedback
+    """
     return Feedback(False, reason)
 
 
@@ -67,12 +192,31 @@ def close_to(answer, expected, rtol=1e-3, what="your answer", hint_low=None, hin
     Returns Feedback saying whether it is within ``rtol``, and if not whether it is too low or
     too high (and by roughly what factor, when that points at a common slip: a factor 2, 2 pi,
     or the square).
+
+    Parameters
+    ----------
+    answer : float or array_like
+        The student's value(s).
+    expected : float or array_like
+        The value(s) computed by the check (never shown).
+    rtol : float
+        Relative tolerance.
+    what : str
+        How the quantity is named in the message.
+    hint_low, hint_high : str, optional
+        Messages for an answer below or above the expected value.
+    unit : str
+        The unit, for the message.
+
+    Returns
+    -------
+    Feedback
     """
     try:
         a = np.asarray(answer, dtype=float)
     except (TypeError, ValueError):
         return wrong(f"{what} should be a number{' in ' + unit if unit else ''}, "
-                     f"got {answer!r}")
+                     f"got {quote(answer)}")
     e = np.asarray(expected, dtype=float)
     if a.shape != e.shape:
         return wrong(f"{what} should have shape {e.shape} (got {a.shape})")

@@ -9,9 +9,15 @@ at the right, with k1 = 300 N/m (wall to mass 1), k2 = 200 N/m and k3 = 100 N/m.
 Exercise 3: the symbolic damping matrix C of a chain of three masses free at the left and fixed
 at the right, in c1, c2, c3 (c1 joins masses 1 and 2, c3 joins mass 3 to the wall).
 
-Answers are compared with :func:`sympy.simplify` of the difference (exercise 2: numerically), and
-a wrong matrix is told which entries are wrong, by position, never what they should be. A string
-answer is read with :func:`sympy.parse_expr`; symbol names ``k3`` and ``k_3`` are the same.
+Exercise 4: the generalised forces Q1, Q2, Q3 of an actuator between masses 1 and 2 of the
+report's chain that pushes them apart with a force F (virtual work).
+
+A string answer is read by :func:`vibelib.exercises.answers.read_answer`, a small grammar of
+symbols, numbers, ``+ - * / ^`` and parentheses that never runs the text as Python (sympy's
+``parse_expr`` would); symbol names ``k3`` and ``k_3`` are the same. Answers are compared by
+evaluating both sides at random points (:func:`~vibelib.exercises.answers.equivalent`), so
+every correct form is accepted and no hostile answer can make the check hang. A wrong matrix is
+told which entries are wrong, by position, never what they should be.
 
 >>> check_1(None)
 Not yet: no answer yet: replace None by your expression, e.g. as a string
@@ -24,9 +30,11 @@ import re
 import numpy as np
 import sympy as sp
 
-from ._feedback import right, wrong
+from . import answers
+from ._feedback import quote, right, wrong
 
-__all__ = ["check_1", "check_2", "check_3", "parse_expression", "EXERCISE_2_SPRINGS"]
+__all__ = ["check_1", "check_2", "check_3", "check_4", "parse_expression",
+           "EXERCISE_2_SPRINGS"]
 
 #: Exercise 2: k1 (wall to mass 1), k2, k3 in N/m; fixed at the left, free at the right.
 EXERCISE_2_SPRINGS = (300.0, 200.0, 100.0)
@@ -38,17 +46,16 @@ def _symbol(name):
     return sp.Symbol(name, positive=True)
 
 
-def _normalise(expr):
-    """Every symbol as the positive symbol of the same name, underscores dropped (k_3 -> k3)."""
-    return expr.xreplace({s: _symbol(s.name.replace("_", "")) for s in expr.free_symbols})
-
-
 def parse_expression(answer, what="the answer"):
-    """An answer (sympy expression, number or string) as a sympy expression in positive symbols.
+    """An answer (string, number or sympy expression) as a sympy expression in positive symbols.
+
+    Read without ``eval`` by :func:`vibelib.exercises.answers.read_answer` (see its grammar and
+    limits); ``k_3`` is ``k3``.
 
     Parameters
     ----------
     answer : str, number or sympy.Expr
+        The answer.
     what : str
         How to name the answer in the error message.
 
@@ -59,7 +66,8 @@ def parse_expression(answer, what="the answer"):
     Raises
     ------
     ValueError
-        If the answer cannot be read.
+        If the answer cannot be read (an :class:`~vibelib.exercises.answers.AnswerError`,
+        whose ``reason`` says why).
 
     Examples
     --------
@@ -68,28 +76,21 @@ def parse_expression(answer, what="the answer"):
     >>> parse_expression("k1 +")
     Traceback (most recent call last):
     ...
-    ValueError: could not read the answer 'k1 +' as an expression; write it like 'k1 - 2*m2'
+    vibelib.exercises.answers.AnswerError: cannot read the answer 'k1 +': it ends with an operator: a term is missing after it; write it like 'k1 - 2*m2', with * for products and ^ for powers
     """
-    if isinstance(answer, bool) or answer is None:
-        raise ValueError(f"{what} is missing: give an expression such as 'k1 - 2*m2'")
-    if isinstance(answer, str):
-        text = answer.strip()
-        names = set(re.findall(r"[A-Za-z_]\w*", text))
-        local = {name: _symbol(name.replace("_", "")) for name in names}
-        try:
-            expr = sp.parse_expr(text, local_dict=local)
-        except Exception:          # SyntaxError, TokenError, TypeError...: all mean unreadable
-            raise ValueError(f"could not read {what} {answer!r} as an expression; write it "
-                             "like 'k1 - 2*m2'") from None
-    else:
-        try:
-            expr = sp.sympify(answer, strict=True)
-        except (sp.SympifyError, TypeError):
-            raise ValueError(f"{what} must be a sympy expression, a number or a string, "
-                             f"got {answer!r}") from None
-    if not isinstance(expr, sp.Expr):
-        raise ValueError(f"{what} must be one expression, got {expr!r}")
-    return _normalise(expr)
+    return answers.read_answer(answer, what)
+
+
+def _read(answer, what="the answer"):
+    """(expression, None) or (None, the Feedback saying why the answer cannot be read)."""
+    try:
+        return answers.read_answer(answer, what), None
+    except answers.AnswerError as error:
+        return None, wrong(str(error))
+
+
+def _same(a, b):
+    return answers.equivalent(a, b)
 
 
 def _position(i, j):
@@ -129,35 +130,59 @@ def check_1(answer):
     """
     if answer is None:
         return wrong("no answer yet: replace None by your expression, e.g. as a string")
-    try:
-        a = parse_expression(answer)
-    except ValueError as error:
-        return wrong(str(error))
+    a, bad = _read(answer)
+    if bad is not None:
+        return bad
     e = _expected_1()
-    if sp.simplify(a - e) == 0:
+    if _same(a, e):
         return right("a diagonal entry of K adds up every spring attached to that mass")
     letters = _letters(a)
     if letters - {"k"}:
         return wrong("K holds stiffnesses only: no masses, dampers or other symbols, just "
                      "spring symbols k followed by their number")
-    poly = sp.Poly(a, *sorted(a.free_symbols, key=lambda s: s.name)) if a.free_symbols else None
-    if poly is None:
+    if not a.free_symbols:
         return wrong("an entry of the symbolic K is written in the spring symbols, not as a "
                      "number")
-    if poly.total_degree() != 1 or a.as_coeff_Add()[0] != 0:
+    coeffs = _linear_coefficients(a)
+    if coeffs is None:
         return wrong("an entry of K is a plain sum of stiffnesses: no products, powers or "
                      "constants")
-    coeffs = {s: a.coeff(s) for s in a.free_symbols}
     if any(c < 0 for c in coeffs.values()):
         return wrong("a diagonal entry of K is positive: it is the force on a mass per unit of "
                      "its own displacement, every spring it touches pulling it back")
     want = set(e.free_symbols)
-    have = set(coeffs)
+    have = {s for s, c in coeffs.items() if c != 0}
     if have - want:
         return wrong("a spring in your answer is not attached to that mass")
     if want - have:
         return wrong("a spring attached to that mass is missing: it has a neighbour on each side")
     return wrong("each spring attached to the mass counts once, with coefficient one")
+
+
+def _linear_coefficients(a):
+    """{symbol: coefficient} if ``a`` is a linear form sum(c_s s) (tested by evaluation), else None.
+
+    A linear form is the only kind for which f(x + y) = f(x) + f(y) and f(2x) = 2 f(x) at random
+    points; its coefficients are then f(e_s), read at the unit vectors.
+    """
+    syms = sorted(a.free_symbols, key=lambda s: s.name)
+    rng = np.random.default_rng(7)
+    x, y = ({s: float(v) for s, v in zip(syms, rng.uniform(0.6, 2.4, len(syms)))}
+            for _ in range(2))
+    fx, fy = answers.evaluate(a, x), answers.evaluate(a, y)
+    fxy = answers.evaluate(a, {s: x[s] + y[s] for s in syms})
+    f2x = answers.evaluate(a, {s: 2 * x[s] for s in syms})
+    scale = max(1.0, abs(fx), abs(fy))
+    if not all(np.isfinite(v) for v in (fx, fy, fxy, f2x)) \
+            or abs(fxy - fx - fy) > 1e-12 * scale or abs(f2x - 2 * fx) > 1e-12 * scale:
+        return None
+    coeffs = {}
+    for s in syms:
+        c = answers.evaluate(a, {r: float(r == s) for r in syms})
+        if not np.isfinite(c) or abs(c.imag) > 1e-12:
+            return None
+        coeffs[s] = round(c.real, 9)
+    return coeffs
 
 
 # --- exercise 2 ---------------------------------------------------------------------------
@@ -244,6 +269,9 @@ def check_3(answer):
     """
     if answer is None:
         return wrong("no answer yet: replace None by a three-by-three list of expressions")
+    if isinstance(answer, (str, bytes)):
+        return wrong("C should be a three-by-three list of expressions, like "
+                     "[['a', 'b', 'c'], ['d', 'e', 'f'], ['g', 'h', 'i']]")
     try:
         rows = [list(r) for r in (answer.tolist() if hasattr(answer, "tolist") else answer)]
     except TypeError:
@@ -253,21 +281,86 @@ def check_3(answer):
         return wrong("C of a chain of three masses is a three-by-three matrix, one row and "
                      "one column per mass")
     try:
-        a = sp.Matrix([[parse_expression(x, "an entry") for x in r] for r in rows])
-    except ValueError as error:
+        a = sp.Matrix([[answers.read_answer(x, "an entry") for x in r] for r in rows])
+    except answers.AnswerError as error:
         return wrong(str(error))
     e = _expected_3()
-    diff = (a - e).applyfunc(sp.simplify)
-    if diff.is_zero_matrix:
+    bad = [(i, j) for i in range(3) for j in range(3) if not _same(a[i, j], e[i, j])]
+    if not bad:
         return right("C has the pattern of K, with each damper where its spring is")
     letters = set().union(*(_letters(x) for x in a))
     if letters - {"c"}:
         return wrong("C holds damper coefficients only: use c followed by the damper's number")
-    if (a - a.T).applyfunc(sp.simplify) != sp.zeros(3, 3):
+    if not all(_same(a[i, j], a[j, i]) for i in range(3) for j in range(i + 1, 3)):
         return wrong("C must be symmetric, like K: it comes from the quadratic form D")
-    bad = [(i, j) for i in range(3) for j in range(3) if diff[i, j] != 0]
     hint = ""
-    if sp.simplify(sum(a[0, :])) != 0:
+    if not answers.is_zero(sum(a[0, :])):
         hint = "; the first mass has no wall on its left, so its row sums to zero"
     return wrong(f"{'this entry is' if len(bad) == 1 else 'these entries are'} not right yet: "
                  f"{_listing(bad)}{hint}")
+
+
+# --- exercise 4 ---------------------------------------------------------------------------
+
+def _expected_4():
+    F = _symbol("F")
+    # Virtual work of +F on mass 2 and -F on mass 1: dW = F (dx2 - dx1).
+    return [-F, F, sp.Integer(0)]
+
+
+def check_4(answer):
+    """Exercise 4: Q1, Q2, Q3 of an actuator pushing masses 1 and 2 apart with a force F.
+
+    The generalised force of coordinate i is the virtual work per unit virtual displacement,
+    ``Q_i = dW / dx_i`` with ``dW = sum_k F_k dx_k``.
+
+    Parameters
+    ----------
+    answer : list of three str, numbers or sympy expressions
+        ``[Q1, Q2, Q3]`` in the symbol F.
+
+    Returns
+    -------
+    Feedback
+
+    Examples
+    --------
+    >>> bool(check_4(["F", "F", "0"]))
+    False
+    """
+    if answer is None:
+        return wrong("no answer yet: replace None by a list of three expressions in F, "
+                     "[Q1, Q2, Q3]")
+    if isinstance(answer, (str, bytes)) or not hasattr(answer, "__len__"):
+        return wrong("give a list of three expressions in F, one per coordinate: "
+                     "[Q1, Q2, Q3]")
+    items = list(answer)
+    if len(items) != 3:
+        return wrong("give three generalised forces [Q1, Q2, Q3]: one per coordinate "
+                     "x1, x2, x3 (the other masses feel no force)")
+    try:
+        q = [answers.read_answer(x, f"Q{i}") for i, x in enumerate(items, start=1)]
+    except answers.AnswerError as error:
+        return wrong(str(error))
+    e = _expected_4()
+    if all(_same(a, b) for a, b in zip(q, e)):
+        return right("dW = F (dx2 - dx1): the actuator does work only through the stretch "
+                     "x2 - x1, so Q1 = -Q2 and its two pushes cancel in the total (an internal "
+                     "force moves no centre of mass)")
+    letters = set().union(*(_letters(x) for x in q))
+    if letters - {"F"}:
+        return wrong("the generalised forces here are written in the actuator force F alone")
+    if not answers.is_zero(q[2]):
+        return wrong("mass 3 is not touched by the actuator: a virtual displacement of x3 "
+                     "alone does no work")
+    if _same(q[0], q[1]):
+        return wrong("Q1 and Q2 are equal: that is one force pushing both masses the same way; "
+                     "the actuator pushes its two ends apart, in opposite directions")
+    if _same(q[0], -e[0]) and _same(q[1], -e[1]):
+        return wrong("the signs are swapped: x is positive to the right, and pushing apart "
+                     "moves mass 2 to the right and mass 1 to the left")
+    if _same(q[0] + q[1], sp.Integer(0)):
+        return wrong("the two are opposite, as they should be, but not the right size: each "
+                     "end of the actuator feels the whole force")
+    return wrong("write the virtual work dW of the two pushes in dx1 and dx2; Q_i is the "
+                 "coefficient of dx_i")

@@ -23,13 +23,26 @@ Rules
   (``"kg/m s"``) are ambiguous and refused: write ``kg/(m s)`` or ``(kg/m) s``.
 
 Text that cannot be read raises :class:`UnitError`, a :class:`ValueError` whose ``reason``
-says what is wrong in words fit for a student.
+says what is wrong in words fit for a student, and nothing else, whatever the text: also text
+longer than :data:`MAX_LENGTH` characters, parentheses nested deeper than :data:`MAX_DEPTH`,
+and powers larger than :data:`MAX_POWER` (so no RecursionError, and no huge integer is ever
+built from a long run of digits). The reason quotes at most a short piece of the text.
 """
 
 import re
 from collections import namedtuple
 
-__all__ = ["parse_unit", "Dimensions", "UnitError", "SYMBOLS"]
+from ._feedback import quote
+
+__all__ = ["parse_unit", "Dimensions", "UnitError", "SYMBOLS", "MAX_LENGTH", "MAX_DEPTH",
+           "MAX_POWER"]
+
+#: Longest unit read, in characters ("kilograms metres squared per second cubed" has 41).
+MAX_LENGTH = 120
+#: Deepest nesting of parentheses.
+MAX_DEPTH = 8
+#: Largest |p| of a power written in a unit, and of any resulting power of kg, m or s.
+MAX_POWER = 12
 
 
 class Dimensions(namedtuple("Dimensions", ["kg", "m", "s"])):
@@ -79,6 +92,13 @@ _LEXEME = re.compile(r"(?P<space>\s+)|(?P<word>[A-Za-z]+)|(?P<num>[+-]?\d+)|(?P<
 class UnitError(ValueError):
     """A unit that cannot be read; ``reason`` says why, in words fit for a student.
 
+    Parameters
+    ----------
+    text : str
+        The text (only a short piece of it is kept and shown).
+    reason : str
+        What is wrong.
+
     >>> try:
     ...     parse_unit("furlong")
     ... except UnitError as error:
@@ -87,8 +107,8 @@ class UnitError(ValueError):
     """
 
     def __init__(self, text, reason):
-        super().__init__(f"text {text!r}: {reason}")
-        self.text = text
+        super().__init__(f"text {quote(text)}: {reason}")
+        self.text = text if len(text) <= 2 * MAX_LENGTH else text[:2 * MAX_LENGTH]
         self.reason = reason
 
 
@@ -104,16 +124,16 @@ def _symbols(text, run):
     """The symbols of one run of letters: 'Ns' -> ['N', 's']; refused where ambiguous."""
     ways = _splits(run)
     if not ways:
-        raise UnitError(text, f"cannot read {run!r}; {_HOW}")
+        raise UnitError(text, f"cannot read {quote(run)}; {_HOW}")
     names = ways[0]
     if len(ways) > 1:
-        raise UnitError(text, f"{run!r} is ambiguous: put a space between the units")
+        raise UnitError(text, f"{quote(run)} is ambiguous: put a space between the units")
     if "m" in names[:-1]:
-        raise UnitError(text, f"{run!r} is ambiguous: an m before another unit reads as the "
+        raise UnitError(text, f"{quote(run)} is ambiguous: an m before another unit reads as the "
                               "prefix milli (as in 'ms', a millisecond); put a space or '*' "
                               "between the units, like 'kg m s'")
     if len(names) == 2 and names[0] in ("kg", "rad") and names[1] == "s":
-        raise UnitError(text, f"{run!r} is ambiguous: it reads as a plural; write "
+        raise UnitError(text, f"{quote(run)} is ambiguous: it reads as a plural; write "
                               f"'{names[0]}' alone, or '{names[0]} s' for a product")
     return names
 
@@ -154,12 +174,20 @@ class _Parser:
         self.text = text
         self.toks = _tokens(text)
         self.i = 0
+        self.depth = 0
 
     def fail(self, reason):
         raise UnitError(self.text, reason)
 
     def peek(self):
         return self.toks[self.i] if self.i < len(self.toks) else (None, None, False)
+
+    def number(self, value):
+        """A power as an int, refused past :data:`MAX_POWER` before any long int is built."""
+        digits = value.lstrip("+-")
+        if len(digits) > 2 or int(digits) > MAX_POWER:
+            self.fail(f"a power larger than {MAX_POWER} is not a unit of this course")
+        return int(value)
 
     def power(self):
         """The power written after a factor, 1 if none."""
@@ -169,7 +197,7 @@ class _Parser:
             return value
         if kind == "num" and attached:                      # 's2', 'N-1', '(m/s)2'
             self.i += 1
-            return int(value)
+            return self.number(value)
         if kind != "pow":
             return 1
         self.i += 1
@@ -185,7 +213,7 @@ class _Parser:
             if self.peek()[0] != "close":
                 self.fail("a power in parentheses holds one whole number, like ^(-1)")
             self.i += 1
-        return int(value)
+        return self.number(value)
 
     def factor(self):
         """One symbol, 1 or parenthesised group, with its power; as (kg, m, s) powers."""
@@ -195,19 +223,26 @@ class _Parser:
             base = SYMBOLS[value]
         elif kind == "num":
             if value not in ("1", "+1"):
-                self.fail(f"a number other than 1 ({value}) is not a unit")
+                self.fail(f"a number other than 1 ({quote(value)}) is not a unit")
             base = (0, 0, 0)
         elif kind == "open":
+            self.depth += 1
+            if self.depth > MAX_DEPTH:
+                self.fail(f"parentheses are nested more than {MAX_DEPTH} deep")
             base = self.product(depth=1)
             if self.peek()[0] != "close":
                 self.fail("a '(' is not closed by a ')'")
             self.i += 1
+            self.depth -= 1
         else:                                               # a power with nothing before it
             self.fail(f"a power needs a unit before it; {_HOW}")
         p = self.power()
         if self.peek()[0] == "pow":
             self.fail("a unit takes one power only, like m^2")
-        return tuple(p * b for b in base)
+        dims = tuple(p * b for b in base)
+        if any(abs(d) > MAX_POWER for d in dims):
+            self.fail(f"a power of kg, m or s above {MAX_POWER} is not a unit of this course")
+        return dims
 
     def product(self, depth=0):
         """``factor ([*] factor | / factor)*`` up to a ')' or the end."""
@@ -231,6 +266,9 @@ class _Parser:
             f = self.factor()
             sign = -1 if op == "div" else 1
             dims = [d + sign * e for d, e in zip(dims, f)]
+            if any(abs(d) > MAX_POWER for d in dims):
+                self.fail(f"a power of kg, m or s above {MAX_POWER} is not a unit of this "
+                          "course")
             after_divisor, op, empty = op == "div", None, False
         if empty:
             self.fail("a pair of parentheses holds no unit" if depth
@@ -261,8 +299,10 @@ def parse_unit(text):
     ------
     UnitError
         A :class:`ValueError`: the text is empty, holds a name or character it does not
-        know, has unbalanced parentheses, or is ambiguous. ``reason`` says which.
-    ValueError
+        know, has unbalanced parentheses, is ambiguous, or passes a limit (:data:`MAX_LENGTH`,
+        :data:`MAX_DEPTH`, :data:`MAX_POWER`). ``reason`` says which. Any string raises this
+        and only this.
+    TypeError
         If ``text`` is not a string.
 
     Examples
@@ -313,6 +353,9 @@ def parse_unit(text):
     vibelib.exercises.units.UnitError: text 'kg/m s': it is ambiguous which units the '/' divides by: put the whole divisor in parentheses, like 'kg/(m s^2)' (a pascal)
     """
     if not isinstance(text, str):
-        raise ValueError(f"text must be a string such as 'kg m^2', got {text!r}")
+        raise TypeError(f"text must be a string such as 'kg m^2', got {type(text).__name__}")
+    if len(text) > MAX_LENGTH:
+        raise UnitError(text, f"it is {len(text)} characters long; a unit needs far fewer "
+                              f"(at most {MAX_LENGTH})")
     parser = _Parser(text)
     return Dimensions(*(int(d) for d in parser.product()))

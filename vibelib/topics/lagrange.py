@@ -35,12 +35,16 @@ from ..core import checks
 __all__ = ["t", "Symbols", "Derivation", "symbols", "chain_energies", "equations_of_motion",
            "matrices", "numeric_matrices", "report_potential_energy", "report_dissipation",
            "missing_terms", "derive", "matrix_equation_latex", "LagrangeTerms", "equation_terms",
-           "equation_terms_latex", "dot_latex", "equation_latex", "substitute"]
+           "equation_terms_latex", "dot_latex", "equation_latex", "substitute", "MAX_MASSES"]
 
 #: The time symbol that every coordinate ``x_i(t)`` depends on.
 t = sp.Symbol("t")
 
 _ENDS = ("fixed", "free")
+
+#: Most masses a symbolic derivation accepts. sympy's work grows with n (about 0.7 s for 8
+#: masses, 2 s for 32 here); past this a derivation is no lesson, and a hostile n would hang.
+MAX_MASSES = 40
 
 Symbols = namedtuple("Symbols", "t q m k c")
 Symbols.__doc__ = """The symbols of a chain: time, coordinates x_i(t), masses, springs, dampers."""
@@ -50,10 +54,34 @@ Derivation.__doc__ = """Every stage of the derivation returned by :func:`derive`
 
 
 def _check_n(n):
-    # bool is an int subclass; derive(True) is a slip, not "one mass".
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
-        raise ValueError(f"n (the number of masses) must be an integer >= 1, got {n!r}")
-    return int(n)
+    # bool is an int subclass; derive(True) is a slip, not "one mass" (checks refuses it).
+    return checks.whole_number("n (the number of masses)", n, minimum=1, maximum=MAX_MASSES)
+
+
+def _check_damped(damped):
+    if not isinstance(damped, (bool, np.bool_)):
+        raise TypeError(f"damped must be True or False, got {damped!r}")
+    return bool(damped)
+
+
+def _expr(name, value):
+    """``value`` as a sympy expression, never by parsing text.
+
+    Non-strict ``sympify`` of a string runs it through ``eval``; strict sympify takes only
+    numbers and sympy objects.
+    """
+    if isinstance(value, str):
+        raise TypeError(f"{name} must be a sympy expression or a number, not text; build it "
+                        "from sympy symbols (text is never evaluated)")
+    try:
+        e = sp.sympify(value, strict=True)
+    except (sp.SympifyError, TypeError):
+        raise TypeError(f"{name} must be a sympy expression or a number, got "
+                        f"{type(value).__name__}") from None
+    if not isinstance(e, sp.Expr):
+        raise TypeError(f"{name} must be a sympy expression or a number, got "
+                        f"{type(e).__name__}")
+    return e
 
 
 def _n_elements(n, left, right):
@@ -154,8 +182,7 @@ def chain_energies(n, left="fixed", right="fixed", damped=True):
     >>> chain_energies(1, left="free", right="free")[1]
     0
     """
-    if not isinstance(damped, (bool, np.bool_)):
-        raise ValueError(f"damped must be True or False, got {damped!r}")
+    _check_damped(damped)
     s = symbols(n, left, right)
     v = [xi.diff(s.t) for xi in s.q]
     T = sum((mi * vi**2 / 2 for mi, vi in zip(s.m, v)), sp.Integer(0))
@@ -167,17 +194,37 @@ def chain_energies(n, left="fixed", right="fixed", damped=True):
     return T, V, D, s.q
 
 
+def _matrix(name, A):
+    """``A`` as a mutable sympy Matrix, every entry through :func:`_expr` (never parsed text)."""
+    if isinstance(A, sp.MatrixBase):
+        return sp.Matrix(A)
+    if isinstance(A, (str, bytes)):
+        raise TypeError(f"{name} must be a matrix of sympy expressions or numbers, not text")
+    try:
+        arr = np.array(A, dtype=object)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be a matrix (a list of rows)") from None
+    if arr.ndim != 2:
+        raise ValueError(f"{name} must be a square matrix (a list of rows), got "
+                         f"{arr.ndim} dimension(s)")
+    return sp.Matrix([[_expr(f"{name}[{i}, {j}]", v) for j, v in enumerate(row)]
+                      for i, row in enumerate(arr)])
+
+
 def _check_coordinates(q):
+    if isinstance(q, (str, bytes)):
+        raise TypeError("q must be a list of coordinates x_i(t), not text")
     try:
         q = list(q)
     except TypeError:
-        raise ValueError("q must be a list of coordinates x_i(t)") from None
+        raise TypeError("q must be a list of coordinates x_i(t)") from None
     if not q:
         raise ValueError("q must hold at least one coordinate")
     for qi in q:
         if not (isinstance(qi, sp.core.function.AppliedUndef) and len(qi.args) == 1
                 and qi.args[0].is_Symbol):
-            raise ValueError(f"q must hold functions of time such as x1(t), got {qi!r}")
+            raise TypeError(f"q must hold functions of time such as x1(t), got "
+                            f"{type(qi).__name__}")
     tt = q[0].args[0]
     if any(qi.args[0] != tt for qi in q):
         raise ValueError("q must all be functions of the same time symbol")
@@ -246,7 +293,9 @@ def equations_of_motion(T, V, D, q, forces=None):
     n = len(q)
     if forces is None:
         forces = [0] * n
-    forces = list(forces)
+    if isinstance(forces, (str, bytes)):
+        raise TypeError("forces must be a list of generalised forces, not text")
+    forces = [_expr(f"forces[{i}]", Qi) for i, Qi in enumerate(forces)]
     if len(forces) != n:
         raise ValueError(f"forces must hold one generalised force per coordinate ({n}), "
                          f"got {len(forces)}")
@@ -259,7 +308,7 @@ def equations_of_motion(T, V, D, q, forces=None):
     u, v, a = (tuple(sp.Dummy(f"{s}{i}") for i in range(n)) for s in "uva")
     swap = dict(zip(qdd + qd + q, a + v + u))     # xreplace: whole q'' before its inner q
     back = dict(zip(a + v + u, qdd + qd + q))
-    T, V, D = (sp.sympify(e).xreplace(swap) for e in (T, V, D))
+    T, V, D = (_expr(name, e).xreplace(swap) for name, e in (("T", T), ("V", V), ("D", D)))
     # Each partial derivative only needs the terms of T, V, D that hold its variable: in a chain
     # a coordinate appears in a few terms only. Expanding once and differentiating just those
     # monomials (not the whole sum) saves about a third of the time for eight masses; the
@@ -276,7 +325,7 @@ def equations_of_motion(T, V, D, q, forces=None):
         e = dp - T_(u[i]).diff(u[i]) + V_(u[i]).diff(u[i]) + D_(v[i]).diff(v[i])
         # Grouping by q'', q', q gives the coefficient form of (2.5): (k1 + k2)*x1 - k2*x2 ...
         e = sp.collect(sp.expand(e), a + v + u).xreplace(back)
-        eom.append(e - sp.sympify(Qi))
+        eom.append(e - Qi)
     return eom
 
 
@@ -329,7 +378,9 @@ def matrices(eom, q):
     """
     q, tt = _check_coordinates(q)
     n = len(q)
-    eom = [sp.sympify(e) for e in eom]
+    if isinstance(eom, (str, bytes)):
+        raise TypeError("eom must be a list of sympy expressions, not text")
+    eom = [_expr(f"eom[{i}]", e) for i, e in enumerate(eom)]
     if len(eom) != n:
         raise ValueError(f"eom must hold one equation per coordinate ({n}), got {len(eom)}")
     qd = [qi.diff(tt) for qi in q]
@@ -420,7 +471,7 @@ def numeric_matrices(M, C, K, masses, springs, dampers=None):
     >>> bool(Cn.any())       # no dampers given: C = 0
     False
     """
-    M, C, K = (sp.Matrix(A) for A in (M, C, K))
+    M, C, K = (_matrix(name, A) for name, A in (("M", M), ("C", C), ("K", K)))
     n = M.shape[0]
     for name, A in (("M", M), ("C", C), ("K", K)):
         if A.shape != (n, n):
@@ -511,7 +562,8 @@ def missing_terms(reported, true):
     k7*x6(t)**2/2
     """
     # Expanding first makes the squares cancel term by term; simplify then tidies what is left.
-    return sp.factor_terms(sp.simplify(sp.expand(sp.sympify(true) - sp.sympify(reported))))
+    return sp.factor_terms(sp.simplify(sp.expand(_expr("true", true)
+                                                 - _expr("reported", reported))))
 
 
 @functools.lru_cache(maxsize=64)
@@ -564,9 +616,7 @@ def derive(n, left="fixed", right="fixed", damped=True):
     n = _check_n(n)
     checks.choice("left", left, _ENDS)
     checks.choice("right", right, _ENDS)
-    if not isinstance(damped, (bool, np.bool_)):
-        raise ValueError(f"damped must be True or False, got {damped!r}")
-    return _derive(n, left, right, bool(damped))
+    return _derive(n, left, right, _check_damped(damped))
 
 
 def _accented(qi, accent):
@@ -613,8 +663,8 @@ def matrix_equation_latex(M, C, K, q, rhs=None):
 
     plain = [sp.latex(sp.Symbol(qi.func.__name__)) for qi in q]
     terms = []
-    for A, accent in ((M, "ddot"), (C, "dot"), (K, "")):
-        A = sp.Matrix(A)
+    for name, A, accent in (("M", M, "ddot"), ("C", C, "dot"), ("K", K, "")):
+        A = _matrix(name, A)
         if A.shape != (len(q), len(q)):
             raise ValueError(f"matrices must be {len(q)}x{len(q)} to match q, got {A.shape}")
         if accent == "dot" and A.is_zero_matrix:
@@ -634,9 +684,7 @@ LagrangeTerms.__doc__ = """The pieces of Lagrange's equation (2.1) for one coord
 
 
 def _coordinate_number(i, n):
-    if isinstance(i, bool) or not isinstance(i, (int, np.integer)) or not 1 <= i <= n:
-        raise ValueError(f"i must be a coordinate number from 1 to {n} (x1 is 1), got {i!r}")
-    return int(i)
+    return checks.index("i", i, n, what="coordinate") + 1
 
 
 def equation_terms(T, V, D, q, i):
@@ -686,7 +734,7 @@ def equation_terms(T, V, D, q, i):
     i = _coordinate_number(i, len(q))
     x = q[i - 1]
     xd = x.diff(tt)
-    T, V, D = (sp.sympify(e) for e in (T, V, D))
+    T, V, D = (_expr(name, e) for name, e in (("T", T), ("V", V), ("D", D)))
 
     def tidy(e):
         # One term per parameter, as the report writes k1 x1 - k2 (x2 - x1).
@@ -789,7 +837,10 @@ def dot_latex(expr):
     >>> print(dot_latex(q[0].diff(t, 2) + q[0]))
     x_{1} + \ddot{x}_{1}
     """
-    expr = sp.sympify(expr)
+    if isinstance(expr, sp.MatrixBase):
+        expr = sp.ImmutableMatrix(expr)
+    else:
+        expr = _expr("expr", expr)
     # xreplace works top-down, so x1'' is swapped whole before its inner x1(t) could be.
     return sp.latex(expr.xreplace(_dot_symbols(expr)))
 
@@ -848,7 +899,7 @@ def equation_latex(eom, q, rhs=None):
     u = tuple(sp.Dummy(f"u{j}") for j in range(3 * n))
     swap = dict(zip(qdd + q + qd, u))            # report order: inertia, stiffness, damping
     back = {v: k for k, v in swap.items()}
-    E = sp.expand(sp.sympify(eom)).xreplace(swap)
+    E = sp.expand(_expr("eom", eom)).xreplace(swap)
     parts, rest = [], E
     for j, (qi, var) in enumerate(zip(qdd + q + qd, u)):
         coef = E.diff(var)
@@ -899,7 +950,7 @@ def substitute(A, masses=None, springs=None, dampers=None):
     >>> substitute(d.C, springs=[200, 200, 300])[0, 0]
     c1 + c2
     """
-    A = sp.Matrix(A)
+    A = _matrix("A", A)
     found_all = A.free_symbols
     values = {}
     for letter, name, given, unit in (("m", "masses", masses, "kg"),

@@ -24,12 +24,11 @@ import functools
 import html
 
 import ipywidgets as widgets
-import numpy as np
 import sympy as sp
 
+from ..core import checks
 from ..topics import lagrange as _lagrange
-from ..presentation.plotting import draw_system
-from ..core.systems import chain
+from ..presentation.lagrange import draw_symbolic_chain
 from .base import LiveFigure, int_slider
 
 __all__ = ["MAX_MASSES", "ENDS", "LagrangeExplorer", "lagrange_explorer", "matrices_latex",
@@ -40,10 +39,7 @@ MAX_MASSES = 8
 #: End conditions, as in :func:`vibelib.chain`.
 ENDS = ("fixed", "free")
 
-_LABEL_SIZE = 9.5            # points, every label of every chain
 _NOTE_COLOR = "#444444"          # dark grey: information, unlike the vermillion of an error
-#: Room (drawing units) kept right of the last mass's coordinate label "x_n" at a free end.
-_LABEL_ROOM = 0.9
 
 
 @functools.lru_cache(maxsize=64)
@@ -55,6 +51,7 @@ def matrices_latex(n, left="fixed", right="fixed"):
     n : int
         Number of masses, 1 to :data:`MAX_MASSES`.
     left, right : {"fixed", "free"}
+        End conditions.
 
     Returns
     -------
@@ -77,7 +74,20 @@ def matrices_latex(n, left="fixed", right="fixed"):
 def rigid_body_note(n, left, right):
     """The message shown for a chain with no wall: K is singular, a rigid-body mode exists.
 
-    Returns ``""`` when at least one end is fixed (K is then positive definite).
+    Parameters
+    ----------
+    n : int
+        Number of masses, 1 to :data:`MAX_MASSES`.
+    left, right : {"fixed", "free"}
+        End conditions.
+
+    Returns
+    -------
+    str
+        ``""`` when at least one end is fixed (K is then positive definite).
+
+    Examples
+    --------
 
     >>> rigid_body_note(3, "fixed", "free")
     ''
@@ -101,22 +111,36 @@ def _note_html(note):
     return f'<span style="color:{_NOTE_COLOR}">&#9432; {html.escape(note)}</span>'
 
 
+def _alt(n, left, right):
+    """Alt text of the drawing now shown (the still image stored beside the live explorer)."""
+    ne = n - 1 + (left == "fixed") + (right == "fixed")
+    walls = {("fixed", "fixed"): "between two walls", ("fixed", "free"): "tied to a wall at "
+             "the left only", ("free", "fixed"): "tied to a wall at the right only",
+             ("free", "free"): "with no wall at either end"}[(left, right)]
+    parts = (f"springs k1 to k{ne} drawn above and dampers c1 to c{ne} below" if ne > 1 else
+             "spring k1 above and damper c1 below" if ne == 1 else "no spring or damper")
+    return (f"A chain of {n} mass{'es' if n > 1 else ''} m1{f' to m{n}' if n > 1 else ''} "
+            f"{walls}, drawn with the symbols of its derivation: {parts}, and "
+            f"{'coordinate arrows x1 to x' + str(n) + ' above the masses' if n > 1 else 'a coordinate arrow x1 above the mass'}. With a kernel, the live explorer shows the matrices "
+            "M, C and K that sympy derives for it under the drawing.")
+
+
 def _check(n, left, right):
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or not 1 <= n <= MAX_MASSES:
-        raise ValueError(f"n (the number of masses) must be a whole number from 1 to "
-                         f"{MAX_MASSES}, got {n!r}")
-    for name, value in (("left", left), ("right", right)):
-        if value not in ENDS:
-            raise ValueError(f"{name} must be 'fixed' or 'free', got {value!r}")
-    return int(n), left, right
-
-
-def _symbol_label(letter, i):
-    return rf"${letter}_{{{i}}}$"
+    n = checks.whole_number("n (the number of masses)", n, minimum=1, maximum=MAX_MASSES)
+    return n, checks.choice("left", left, ENDS), checks.choice("right", right, ENDS)
 
 
 class LagrangeExplorer(LiveFigure):
     """The chain drawing, its controls and its derived matrices (see :func:`lagrange_explorer`).
+
+    Parameters
+    ----------
+    n : int
+        Number of masses to start with, 1 to :data:`MAX_MASSES`.
+    left, right : {"fixed", "free"}
+        End conditions to start with.
+    figsize : (float, float)
+        Size of the drawing in inches.
 
     Attributes
     ----------
@@ -139,7 +163,6 @@ class LagrangeExplorer(LiveFigure):
         self.derivation = None
         self.note = ""
         self.info = widgets.HTML(value="", layout=widgets.Layout(min_height="1.6em"))
-        self._outer = None
         self._drawings = {}          # (n, left, right) -> the Axes holding that chain's drawing
         n_slider = int_slider("number of masses n", n, 1, MAX_MASSES)
         # Each new n is a new sympy derivation: derive once on release, not at every tick.
@@ -156,8 +179,10 @@ class LagrangeExplorer(LiveFigure):
         # No layout engine: the drawing fills the figure, and constrained layout would cost
         # more than the drawing itself on every move.
         super().__init__(controls, figsize=figsize, layout=None)
+        self.add_below_figure(self.info, self.matrices_view)
 
     def setup(self):
+        """Lay the one Axes over the whole figure, without axis lines (a drawing, not a plot)."""
         self.ax.set_position([0.01, 0.02, 0.98, 0.96])
         self.ax.set_axis_off()
 
@@ -167,6 +192,15 @@ class LagrangeExplorer(LiveFigure):
         return self._drawings.get(self._key)
 
     def redraw(self, n, left, right):
+        """Derive the chain chosen (cached), show its drawing and its matrices.
+
+        Parameters
+        ----------
+        n : int
+            Number of masses.
+        left, right : {"fixed", "free"}
+            End conditions.
+        """
         self.info.value = ""             # a refused move leaves only its error message
         n, left, right = _check(n, left, right)
         d = _lagrange.derive(n, left, right)
@@ -179,64 +213,17 @@ class LagrangeExplorer(LiveFigure):
         # hides the others, so a chain seen before costs no drawing at all.
         if self._key not in self._drawings:
             ax = self.ax if not self._drawings else self.fig.add_axes(self.ax.get_position())
-            self._draw_chain(ax, n, left, right)
+            draw_symbolic_chain(n, left, right, ax=ax)
             self._drawings[self._key] = ax
         for key, ax in self._drawings.items():
             ax.set_visible(key == self._key)
         self.note = rigid_body_note(n, left, right)
         self.info.value = _note_html(self.note)
-
-    @staticmethod
-    def _draw_chain(ax, n, left, right):
-        ne = n - 1 + (left == "fixed") + (right == "fixed")
-        # Unit values: only the layout is used, the labels are the symbols of the derivation.
-        s = chain(np.ones(n), np.ones(ne), dampers=np.ones(ne) if ne else None,
-                  left=left, right=right)
-        draw_system(s, ax=ax, show_labels=False)
-        boxes = {p.get_gid(): p for p in ax.patches if p.get_gid()}
-        lines = {ln.get_gid(): ln for ln in ax.lines if ln.get_gid()}
-        # One font size for every chain: matplotlib keeps the last 50 parsed math labels, and
-        # the 34 labels of all chains ($m_{1}$ .. $c_{9}$) at one size stay in it, so showing a
-        # chain again costs only the rendering (several sizes would parse them again each time).
-        kw = dict(fontsize=_LABEL_SIZE)
-        for i in range(1, n + 1):
-            b = boxes[f"mass{i}"]
-            ax.text(b.get_x() + b.get_width() / 2, b.get_y() + b.get_height() / 2,
-                    _symbol_label("m", i), ha="center", va="center", zorder=4,
-                    gid=f"mass{i}-label", **kw)
-            datum = lines[f"datum{i}"]
-            xc, y = datum.get_xdata()[0], np.mean(datum.get_ydata())
-            ax.text(xc + 0.6 * b.get_width(), y, _symbol_label("x", i), ha="left",
-                    va="center", gid=f"arrow{i}-label", **kw)
-        # At a free right end nothing lies beyond the last mass, and its label "x_n" would
-        # stick out of the drawing: keep room for it.
-        lo, hi = ax.get_xlim()
-        ax.set_xlim(lo, max(hi, xc + 0.6 * b.get_width() + _LABEL_ROOM))
-        top = max(boxes[f"mass{i}"].get_y() + boxes[f"mass{i}"].get_height()
-                  for i in range(1, n + 1))
-        for j in range(1, ne + 1):
-            x = lines[f"spring{j}"].get_xdata()
-            ax.text(0.5 * (x[0] + x[-1]), top + 0.08, _symbol_label("k", j), ha="center",
-                    va="bottom", gid=f"spring{j}-label", **kw)
-            xd = lines[f"damper{j}"].get_xdata()
-            ax.text(0.5 * (np.nanmin(xd) + np.nanmax(xd)), -0.1, _symbol_label("c", j),
-                    ha="center", va="top", gid=f"damper{j}-label", **kw)
-        lo, hi = ax.get_ylim()
-        ax.set_ylim(min(lo, -0.7), hi)
-
-    @property
-    def widget(self):
-        """Controls, message, figure, the note and the matrices below them."""
-        if self._outer is None:
-            self._outer = widgets.VBox([LiveFigure.widget.fget(self), self.info,
-                                        self.matrices_view],
-                                       layout=widgets.Layout(width="100%"))
-        return self._outer
+        self.alt = _alt(n, left, right)
 
     def close(self):
+        """Close the figure and every widget of the explorer."""
         super().close()
-        if self._outer is not None:
-            self._outer.close()
         self.matrices_view.close()
         self.info.close()
 
@@ -261,7 +248,9 @@ def lagrange_explorer(n=6, left="fixed", right="fixed", figsize=(9.0, 1.9)):
 
     Raises
     ------
+    TypeError
+        If ``n`` is not a whole number or an end is not a string.
     ValueError
-        If ``n`` is not a whole number from 1 to 8 or an end is not "fixed" or "free".
+        If ``n`` is not from 1 to 8 or an end is not "fixed" or "free".
     """
     return LagrangeExplorer(n, left, right, figsize=figsize)

@@ -11,6 +11,7 @@ import scipy.linalg  # noqa: E402
 
 import vibelib as vl  # noqa: E402
 from vibelib import holzer  # noqa: E402
+from vibelib.presentation import holzer as holzer_plots  # noqa: E402
 
 MASSES = [10.0, 20.0, 30.0, 20.0, 40.0, 60.0]                     # kg, report Figure 1
 SPRINGS = [200.0, 200.0, 300.0, 300.0, 300.0, 400.0, 400.0]       # N/m
@@ -136,20 +137,21 @@ def test_omega_max_limits_the_search():
 
 def test_holzer_table_rows_are_the_march():
     s = vl.chain([2.0, 1.0], [50.0, 10.0], right="free")
-    t = holzer.holzer_table(s, 2.0)
+    t = holzer_plots.holzer_table(s, 2.0)
     assert t.columns["m (kg)"] == ["2", "1"]
-    np.testing.assert_allclose(t.columns["x (m)"], [1.0, 5.2])
-    np.testing.assert_allclose(t.columns["omega^2 m x (N)"], [8.0, 20.8])
-    np.testing.assert_allclose(t.columns["T right (N)"], [42.0, 21.2])
-    assert "residual R = 21.2000 N" in t.title
+    # the trial amplitude x1 = 1 is a ratio: x is dimensionless, forces are N per metre of x1
+    np.testing.assert_allclose(t.columns["x / x1 (-)"], [1.0, 5.2])
+    np.testing.assert_allclose(t.columns["omega^2 m x (N/m)"], [8.0, 20.8])
+    np.testing.assert_allclose(t.columns["T right (N/m)"], [42.0, 21.2])
+    assert "residual R = 21.2000 N/m (per metre of x1)" in t.title
     w1 = np.sqrt(scipy.linalg.eigh(K_REPORT, M_REPORT, eigvals_only=True)[0])
-    text = str(holzer.holzer_table(vl.chain(MASSES, SPRINGS), w1))
-    assert "residual R = 0.0000 N" in text and "-0.0000" not in text.splitlines()[0]
+    text = str(holzer_plots.holzer_table(vl.chain(MASSES, SPRINGS), w1))
+    assert "residual R = 0.0000 N/m" in text and "-0.0000" not in text.splitlines()[0]
 
 
 def test_plot_residual_curve_and_zeros():
     s = vl.chain(MASSES, SPRINGS)
-    ax = holzer.plot_residual(s, omega_max=7.5, n_points=301)
+    ax = holzer_plots.plot_residual(s, omega_max=7.5, n_points=301)
     line = next(a for a in ax.lines if a.get_gid() == "residual")
     w = line.get_xdata()
     np.testing.assert_allclose(w, np.linspace(0, 7.5, 301))
@@ -160,32 +162,85 @@ def test_plot_residual_curve_and_zeros():
                                np.sqrt(scipy.linalg.eigh(K_REPORT, M_REPORT, eigvals_only=True)),
                                rtol=1e-10)
     np.testing.assert_allclose(zeros.get_ydata(), 0.0)
-    assert "rad/s" in ax.get_xlabel() and "N" in ax.get_ylabel()
+    assert "rad/s" in ax.get_xlabel() and "N per m of $x_1$" in ax.get_ylabel()
     lo, hi = ax.get_ylim()
     assert lo < 0 < hi and hi >= np.abs(ref[: int(np.searchsorted(w, 7.1167))]).max()
 
 
 def test_bad_input_raises_value_error_naming_the_parameter():
     s = vl.chain(MASSES, SPRINGS)
-    with pytest.raises(ValueError, match="system must be a chain"):
-        holzer.holzer_residual(vl.System(M_REPORT, K_REPORT), 1.0)
     with pytest.raises(ValueError, match="omega must be non-negative"):
         holzer.holzer_residual(s, -1.0)
     with pytest.raises(ValueError, match="omega must be finite"):
         holzer.holzer_residual(s, np.nan)
-    with pytest.raises(ValueError, match="omega must be numeric"):
-        holzer.holzer_residual(s, "fast")
     with pytest.raises(ValueError, match="springs: .*k3 = 0 N/m cuts the chain"):
         holzer.holzer_residual(vl.chain(MASSES, [200, 200, 0, 300, 300, 400, 400]), 1.0)
     with pytest.raises(ValueError, match="held by a wall"):
         holzer.holzer_frequencies(vl.chain([1.0, 2.0], [10.0], left="free", right="free"))
     with pytest.raises(ValueError, match="omega_max must be greater than 0"):
         holzer.holzer_frequencies(s, omega_max=0.0)
-    with pytest.raises(ValueError, match="n_grid must be an integer of at least 2"):
+    with pytest.raises(ValueError, match="n_grid must be at least 2"):
         holzer.holzer_frequencies(s, n_grid=1)
     with pytest.raises(ValueError, match="xtol must be greater than 0"):
         holzer.holzer_frequencies(s, xtol=0.0)
-    with pytest.raises(ValueError, match="digits must be a non-negative integer"):
-        holzer.holzer_table(s, 1.0, digits=-1)
-    with pytest.raises(ValueError, match="n_points must be an integer"):
-        holzer.plot_residual(s, n_points=1)
+    with pytest.raises(ValueError, match="digits must be at least 0"):
+        holzer_plots.holzer_table(s, 1.0, digits=-1)
+    with pytest.raises(ValueError, match="n_points must be at least 2"):
+        holzer_plots.plot_residual(s, n_points=1)
+
+
+def test_wrong_types_raise_type_error_naming_the_parameter():
+    s = vl.chain(MASSES, SPRINGS)
+    with pytest.raises(TypeError, match="system must be a chain"):
+        holzer.holzer_residual(vl.System(M_REPORT, K_REPORT), 1.0)
+    with pytest.raises(TypeError, match="system must be a chain"):
+        holzer.holzer_march("chain", 1.0)
+    with pytest.raises(TypeError, match="omega must be numeric"):
+        holzer.holzer_residual(s, "fast")
+    with pytest.raises(TypeError, match="omega must hold real numbers"):
+        holzer.holzer_residual(s, [True, False])
+    with pytest.raises(TypeError, match="n_grid must be a whole number"):
+        holzer.holzer_frequencies(s, n_grid=20.5)
+    with pytest.raises(TypeError, match="n_grid must be a whole number"):
+        holzer.holzer_frequencies(s, n_grid="100")
+    with pytest.raises(TypeError, match="omega_max must be a real number"):
+        holzer.holzer_frequencies(s, omega_max="8")
+    with pytest.raises(TypeError, match="digits must be a whole number"):
+        holzer_plots.holzer_table(s, 1.0, digits=2.0)
+    with pytest.raises(TypeError, match="omega must be a real number"):
+        holzer_plots.holzer_table(s, [1.0, 2.0])
+
+
+def test_unbounded_work_is_refused_with_a_message():
+    s = vl.chain(MASSES, SPRINGS)
+    with pytest.raises(ValueError, match="n_grid must be at most"):
+        holzer.holzer_frequencies(s, n_grid=10**12)
+    with pytest.raises(ValueError, match="n_points must be at most"):
+        holzer_plots.plot_residual(s, n_points=10**10)
+
+
+def test_topic_module_loads_no_plotting():
+    import subprocess
+    import sys
+    code = ("import sys, vibelib.topics.holzer as h, vibelib as vl; "
+            "h.holzer_frequencies(vl.report_system()); "
+            "print(any(m.split('.')[0] in ('matplotlib', 'ipywidgets', 'IPython') "
+            "for m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True)
+    assert out.stdout.strip() == "False"
+
+
+def test_huge_frequencies_give_a_message_or_the_right_answer():
+    import warnings
+    s = vl.chain(MASSES, SPRINGS)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(ValueError, match="omega is too large for this chain"):
+            holzer.holzer_residual(s, 1e200)
+        with pytest.raises(ValueError, match="omega is too large for this chain"):
+            holzer.holzer_march(s, [1.0, 1e200])
+        # no natural frequency lies above Gershgorin's bound, so a huge omega_max changes nothing
+        np.testing.assert_allclose(holzer.holzer_frequencies(s, omega_max=1e300).round(4),
+                                   REPORT_OMEGA)
+        assert holzer.holzer_residual(s, 1e20) > 0          # large, finite: no overflow yet

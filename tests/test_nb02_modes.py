@@ -13,6 +13,7 @@ import sympy  # noqa: E402
 
 import vibelib as vl  # noqa: E402
 from vibelib.exercises import ex02_modes as ex  # noqa: E402
+from vibelib.presentation import modes as mode_plots  # noqa: E402
 from vibelib.widgets import modes  # noqa: E402
 
 MASSES = np.array([10.0, 20.0, 30.0, 20.0, 40.0, 60.0])                   # kg, Figure 1
@@ -83,7 +84,7 @@ def test_symmetric_K_tilde_and_table_of_frequencies():
 
 def test_mode_panels_show_each_shape_once():
     m = vl.modal_analysis(vl.report_system())
-    fig = modes.plot_mode_panels(m)
+    fig = mode_plots.plot_mode_panels(m)
     w, V, _ = eigh_modes()
     axes = [a for a in fig.axes if a.get_visible()]
     assert len(axes) == 6
@@ -104,7 +105,7 @@ def test_mode_panels_show_each_shape_once():
 def test_participation_heat_map_and_tables():
     m = vl.modal_analysis(vl.report_system())
     _, _, E = eigh_modes()
-    ax = modes.plot_participation(m)
+    ax = mode_plots.plot_participation(m)
     img = next(a for a in ax.images if a.get_gid() == "shares")
     np.testing.assert_allclose(img.get_array(), E, atol=1e-12)
     np.testing.assert_allclose(E.sum(axis=0), 1.0)
@@ -117,11 +118,11 @@ def test_participation_heat_map_and_tables():
     assert [t.get_text() for t in ax.texts][:2] == [f"{E[0, 0]:.2f}", f"{E[0, 1]:.2f}"]
     assert ax.get_ylabel() == "mass number"
 
-    t = modes.participation_table(m)
+    t = mode_plots.participation_table(m)
     for j in range(6):
         np.testing.assert_allclose(t.columns[f"mode {j + 1} (-)"], E[:, j], atol=1e-12)
 
-    c = modes.table1_comparison(m)
+    c = mode_plots.table1_comparison(m)
     assert c.columns["Table 1 mass"] == ["m5", "m6", "m4", "m3", "m2", "m1"]
     assert c.columns["largest share: mass"] == ["m3", "m6", "m6", "m5", "m4", "m1"]
     np.testing.assert_allclose(c.columns["its share (-)"],
@@ -129,9 +130,15 @@ def test_participation_heat_map_and_tables():
     # The lowest mode is not m5's: m3 holds more of its energy; m2 is nearly a node of mode 5.
     assert E[2, 0] > E[4, 0] and E[1, 4] < 0.01
     with pytest.raises(ValueError, match="table1 must hold one mass number"):
-        modes.table1_comparison(m, table1=[1, 2, 3])
-    with pytest.raises(ValueError, match="modal must be the result of vl.modal_analysis"):
-        modes.plot_participation(vl.report_system())
+        mode_plots.table1_comparison(m, table1=[1, 2, 3])
+    with pytest.raises(ValueError, match="table1 must be from 1 to 6"):
+        mode_plots.table1_comparison(m, table1=[1, 2, 3, 4, 5, 7])
+    with pytest.raises(TypeError, match="table1 must be a whole number"):
+        mode_plots.table1_comparison(m, table1=[1, 2, 3, 4, 5, 6.0])
+    with pytest.raises(TypeError, match="modal must be the result of vl.modal_analysis"):
+        mode_plots.plot_participation(vl.report_system())
+    with pytest.raises(TypeError, match="ncols must be a whole number"):
+        mode_plots.plot_mode_panels(m, ncols=2.5)
 
 
 # ----------------------------------------------------------------------- the widget
@@ -272,8 +279,9 @@ def test_frequency_axis_fits_each_move_and_labels_do_not_overlap():
 
 
 def test_label_levels_stagger_close_labels():
-    assert modes._label_levels([1.0, 1.1, 1.2, 1.3, 5.0], span=10.0, gap=0.05) == [0, 1, 2, 0, 0]
-    assert modes._label_levels([1.0, 3.0, 5.0], span=10.0, gap=0.05) == [0, 0, 0]
+    assert mode_plots.label_levels([1.0, 1.1, 1.2, 1.3, 5.0], span=10.0, gap=0.05) == \
+        [0, 1, 2, 0, 0]
+    assert mode_plots.label_levels([1.0, 3.0, 5.0], span=10.0, gap=0.05) == [0, 0, 0]
 
 
 def test_rigid_body_mode_gets_a_neutral_note():
@@ -318,12 +326,40 @@ def test_shape_and_share_legends_are_outside_their_axes():
 def test_explorer_bad_arguments():
     with pytest.raises(ValueError, match="element must be one of"):
         modes.mode_explorer(element="m9")
-    with pytest.raises(ValueError, match="mode must be a whole number from 1 to 6"):
+    with pytest.raises(ValueError, match="mode must be from 1 to 6"):
         modes.mode_explorer(mode=7)
-    with pytest.raises(ValueError, match="value must be a number from 0 to"):
+    with pytest.raises(ValueError, match="value must be at least 0"):
         modes.mode_explorer(value=-5.0)
-    with pytest.raises(ValueError, match="system must be a chain"):
+    with pytest.raises(ValueError, match="value must be at most 150"):
+        modes.mode_explorer(value=1e9)
+    with pytest.raises(ValueError, match="system must have 2 to 60 masses"):
+        modes.mode_explorer(system=vl.chain([1.0] * 61, [1.0] * 62))
+
+
+def test_explorer_wrong_types_raise_type_error():
+    with pytest.raises(TypeError, match="system must be a chain"):
         modes.mode_explorer(system=vl.System(*matrices()))
+    with pytest.raises(TypeError, match="mode must be a whole number"):
+        modes.mode_explorer(mode=2.0)
+    with pytest.raises(TypeError, match="element must be one of"):
+        modes.mode_explorer(element=5)
+    with pytest.raises(TypeError, match="value must be a real number"):
+        modes.mode_explorer(value="40")
+
+
+def test_rigid_body_modes_are_decided_from_the_structure():
+    # A real low mode (a soft spring between stiff ones) is not a rigid-body mode ...
+    stiff = vl.chain([1.0, 1.0, 1.0], [1e12, 1.0, 1e12, 1.0])
+    assert mode_plots.floating_parts(stiff) == [] and mode_plots.rigid_body_note(stiff) == ""
+    # ... and a part cut loose is one, however stiff the rest.
+    cut = vl.chain([1.0, 2.0, 3.0], [1e12, 0.0, 5.0], left="free")
+    assert mode_plots.floating_parts(cut) == [[1, 2]]
+    assert "masses 1-2 are joined to no wall" in mode_plots.rigid_body_note(cut)
+    two = vl.chain([1.0, 2.0, 3.0], [0.0, 0.0], left="free", right="free")
+    assert mode_plots.floating_parts(two) == [[1], [2], [3]]
+    assert mode_plots.rigid_body_note(two).startswith("3 rigid-body modes at 0 rad/s")
+    # a wall spring of 0 N/m holds nothing
+    assert mode_plots.floating_parts(vl.chain([1.0, 1.0], [0.0, 1.0, 0.0])) == [[1, 2]]
 
 
 # --------------------------------------------------------------------------- exercises
@@ -386,22 +422,31 @@ def test_check_3_fixed_free_lowest_frequency():
     assert "every mass on a spring" in ex.check_3(0.5).reason
 
 
-def test_stored_animation_is_labelled_and_small():
+def test_stored_animation_has_24_frames_readable_labels_and_is_small():
     import json
     import pathlib
     nb = json.loads((pathlib.Path(__file__).parents[1] / "notebooks"
                      / "02_natural_frequencies_and_modes.ipynb").read_text())
     cell = next(c for c in nb["cells"] if "animate_mode" in "".join(c["source"]))
     src = "".join(cell["source"])
-    assert "show_labels=True" in src and "dpi=90" in src
+    assert "frames=24" in src and "dpi=90" in src
     html = "".join(cell["outputs"][0]["data"]["text/html"])
     assert 100_000 < len(html) < 400_000
-    # The frames as stored hold the labels: the drawing has m1..m6 written on the boxes.
+    # half a period of 24 frames is stored (13 images), played forwards and backwards
+    assert html.count("data:image/png;base64") == 13
     anim = vl.plotting.animate_mode(vl.report_system(), vl.modal_analysis(vl.report_system()),
-                                    5, frames=4, show_labels=True)
-    assert [t.get_text() for t in anim.drawing.mass_labels] == \
-        [f"m{i} = {m:g} kg" for i, m in enumerate(MASSES, start=1)]
+                                    5, frames=24)
+    assert anim.frame_count == 24
+    # the coordinate labels x1..x6 at 90 dpi are at least 12 px high (11 pt)
+    sizes = [t.get_fontsize() for t in anim.drawing.ax.texts if t.get_text().startswith("x")]
+    assert len(sizes) == 6 and min(sizes) * 90 / 72 >= 12
     assert "<img" in vl.plotting.animation_html(anim, dpi=20).data      # renders, then closes
+
+
+def test_long_answers_are_not_echoed_whole():
+    for check in (ex.check_1, ex.check_2, ex.check_3):
+        fb = check("x" * 1_000_000)
+        assert not fb and len(fb.reason) < 200
 
 
 def test_mode_explorer_restyles_modes_that_share_a_colour():
@@ -418,3 +463,43 @@ def test_mode_explorer_restyles_modes_that_share_a_colour():
             assert line.get_linestyle() == want and line.get_marker() == st["marker"]
     finally:
         w.close()
+
+
+# ------------------------------------------------------ numbers of the hand-worked cells
+
+def test_two_masses_by_hand_against_the_quadratic_formula():
+    # m1 m2 lam^2 - (m1 (k2 + k3) + m2 (k1 + k2)) lam + (k1 k2 + k1 k3 + k2 k3) = 0
+    m1, m2, k1, k2, k3 = 10.0, 20.0, 200.0, 200.0, 300.0
+    a, b, c = m1 * m2, -(m1 * (k2 + k3) + m2 * (k1 + k2)), k1 * k2 + k1 * k3 + k2 * k3
+    lam = np.sort(np.roots([a, b, c]))
+    omega = np.sqrt(lam)
+    assert omega.round(4).tolist() == [4.0611, 6.9648]              # as the notebook prints
+    np.testing.assert_allclose(vl.modal_analysis(vl.chain([m1, m2], [k1, k2, k3])).omega_n,
+                               omega, rtol=1e-13)
+    lam_s, m1_s, m2_s, k1_s, k2_s, k3_s = sympy.symbols("lambda m1 m2 k1 k2 k3")
+    det = sympy.Matrix([[k1_s + k2_s - lam_s * m1_s, -k2_s],
+                        [-k2_s, k2_s + k3_s - lam_s * m2_s]]).det()
+    poly = sympy.Poly(sympy.expand(det), lam_s)
+    assert poly.all_coeffs() == [m1_s * m2_s, -k1_s * m2_s - k2_s * m1_s - k2_s * m2_s
+                                 - k3_s * m1_s, k1_s * k2_s + k1_s * k3_s + k2_s * k3_s]
+
+
+def test_orthogonality_as_the_notebook_shows_it():
+    M, K = matrices()
+    w, V, _ = eigh_modes()
+    np.testing.assert_allclose(V.T @ M @ V, np.eye(6), atol=1e-12)
+    np.testing.assert_allclose(V.T @ K @ V, np.diag(w ** 2), atol=1e-10)
+    assert (w ** 2).round(4).tolist() == [2.1067, 7.071, 18.3677, 25.9854, 41.6552, 50.6474]
+
+
+def test_holzer_residual_by_hand_values_against_the_determinant():
+    M, K = matrices()
+    trial = [0.0, 1.0, 1.4514, 3.0, 6.0]
+    R = [np.linalg.det(K - w * w * M) / np.prod(SPRINGS[1:6]) for w in trial]
+    assert np.round(R, 2).tolist() == [2000.0, 784.63, 0.07, 383.67, 1912.2]
+
+
+def test_explorer_uses_the_public_extension_points_only():
+    from vibelib.widgets.base import LiveFigure
+    assert "_on_change" not in modes.ModeExplorer.__dict__
+    assert modes.ModeExplorer._on_change is LiveFigure._on_change

@@ -34,16 +34,17 @@ def _right(fb):
 def test_check_1_right():
     answer = -200.0 / np.sqrt(20.0 * 40.0)          # -k2 / sqrt(m2 m1), by hand: -7.0711
     assert np.isclose(answer, -7.0711, atol=1e-4)
-    assert np.isclose(ex.expected_1(), answer)
     _right(ex.check_1(answer))
     _right(ex.check_1(-7.0711))                      # four decimals are enough
     _right(ex.check_1(np.float64(answer)))
+    _right(ex.check_1("-7.07"))                      # a numeric string is a number too
+    _right(ex.check_1(" -7.0711 "))
 
 
 @pytest.mark.parametrize("answer, says", [
     (None, "in place of None"),
-    ("-7.07", "in place of None"),
-    (float("nan"), "in place of None"),
+    ("minus seven", "should be a number"),
+    (float("nan"), "finite number"),
     (-200 / np.sqrt(200.0), "original chain"),                # m1 = 10 kg
     (-200 * np.sqrt(20 / 40), "report's product"),            # M^1/2 K M^-1/2
     (-282.8427, "printed value for the original chain"),      # the report's K_tilde[2,1]
@@ -86,9 +87,9 @@ def test_check_2_right():
     answer = 1 / (series + SPRINGS[6])
     assert np.isclose(answer, np.linalg.solve(_K(), np.eye(6)[5])[5])
     assert np.isclose(answer, 0.00225)
-    assert np.isclose(ex.expected_2(), answer)
     _right(ex.check_2(answer))
     _right(ex.check_2(0.00225))
+    _right(ex.check_2("2.25e-3"))
 
 
 @pytest.mark.parametrize("answer, says", [
@@ -111,17 +112,18 @@ def test_check_3_right():
     omega = np.array([1.4514, 2.6591, 4.2858, 5.0976, 6.4541, 7.1167])    # Table 2, rad/s
     zeta = 0.1 / (2 * omega) + 0.5 * omega / 2
     n = int(np.sum(zeta < 1))
-    assert n == 2 == ex.expected_3()
+    assert n == 2
     _right(ex.check_3(n))
     _right(ex.check_3(2.0))
     _right(ex.check_3(np.int64(2)))
+    _right(ex.check_3("2"))
 
 
 @pytest.mark.parametrize("answer, says", [
     (None, "in place of None"),
     (2.5, "whole number"),
-    ("2", "whole number"),
-    (True, "whole number"),
+    ("two", "should be a number"),
+    (True, "should be a number"),
     (-1, "between none and all"),
     (7, "between none and all"),
     (6, "limit of one"),
@@ -134,6 +136,19 @@ def test_check_3_right():
 def test_check_3_wrong(answer, says):
     fb = _wrong(ex.check_3(answer))
     assert says in fb.reason
+
+
+def test_nothing_public_returns_an_expected_value():
+    assert not [n for n in dir(ex) if n.startswith("expected")]
+    assert set(ex.__all__) == {"check_1", "check_2", "check_3", "M1_EXERCISE", "ALPHA_3",
+                               "BETA_3"}
+
+
+def test_long_answers_are_not_echoed():
+    for check in (ex.check_1, ex.check_2, ex.check_3):
+        for answer in ("9" * 10_000 + "x", "x" * 1_000_000):
+            fb = check(answer)
+            assert not fb and len(fb.reason) < 300
 
 
 def test_feedback_renders_without_the_answer():

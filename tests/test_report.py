@@ -22,6 +22,8 @@ import scipy.linalg  # noqa: E402
 import scipy.signal  # noqa: E402
 
 from vibelib import report  # noqa: E402
+from vibelib.core import sdof  # noqa: E402
+from vibelib.presentation import report as report_plots  # noqa: E402
 
 SEED = pathlib.Path(__file__).resolve().parents[2] / "shared" / "seed" / "000_9e6154ff54013710.txt"
 
@@ -287,7 +289,7 @@ def test_table_1_shares_against_independent_energy_fractions():
 def test_table_1_table_against_independent_energy_fractions():
     omega, _, Phi = _modes()
     E = MASSES[:, None] * Phi ** 2
-    tab = report.table_1_table()
+    tab = report_plots.table_1_table()
     cols = tab.columns
     assert list(cols) == ["mode", "omega_n (rad/s)", "Table 1 mass", "its share (-)",
                           "largest share: mass", "largest share (-)", "masses > 10 %"]
@@ -336,15 +338,17 @@ def test_figure_12a_y_and_eq_5_9():
 
 
 # --- the correct closed forms against scipy.signal.lsim ---------------------------------------
+# Notebook 07 shows vibelib.core.sdof's step and pulse responses for the report's one-mode model;
+# its numbers are checked here against scipy.
 def test_step_response_against_scipy_step():
     wn, z, k = 7.1167, 0.7187, 506.474
     t = np.linspace(0, 5, 501)
     sys = scipy.signal.lti([1 / 10.0], [1, 2 * z * wn, wn ** 2])
     _, y = scipy.signal.step(sys, T=t)
-    assert np.allclose(report.step_response(t, wn, z, k=10 * wn ** 2), y, atol=1e-12)
-    assert report.step_response(0.0, wn, z) == 0.0
-    assert np.isclose(report.step_response(1e3, wn, z, k=k, F0=3.0), 3 / k)
-    assert np.all(report.step_response([-1.0, 0.5], wn, z, start=1.0) == 0.0)
+    assert np.allclose(sdof.step_response(t, wn, z, k=10 * wn ** 2), y, atol=1e-12)
+    assert sdof.step_response(0.0, wn, z) == 0.0
+    assert np.isclose(sdof.step_response(1e3, wn, z, k=k, F0=3.0), 3 / k)
+    assert np.all(sdof.step_response([-1.0, 0.5], wn, z, start=1.0) == 0.0)
 
 
 def test_rectangular_pulse_response_against_lsim_of_the_one_mode_tf():
@@ -354,8 +358,8 @@ def test_rectangular_pulse_response_against_lsim_of_the_one_mode_tf():
     u = ((t >= 5 - 1e-9) & (t < 15 - 1e-9)).astype(float)
     _, y, _ = scipy.signal.lsim(scipy.signal.lti([num], list(den)), u, t, interp=False)
     wn = np.sqrt(den[2])
-    x = report.rectangular_pulse_response(t, wn, den[1] / (2 * wn), k=den[2] / num,
-                                          start=5.0, stop=15.0)
+    x = sdof.rectangular_pulse_response(t, wn, den[1] / (2 * wn), k=den[2] / num,
+                                        start=5.0, stop=15.0)
     assert np.abs(x - y).max() < 1e-9 * np.abs(y).max()
 
 
@@ -411,7 +415,7 @@ def test_peak_x1_force_2_for_each_input_against_scipy():
     assert np.isclose(report.peak_x1_force_2("continuous"), peak, rtol=1e-6)
     assert round(peak, 5) == 0.03593
     assert np.abs(y2).max() > np.abs(y1).max()                 # just after 8.1 s
-    with pytest.raises(ValueError, match="force must be 'sampled' or 'continuous'"):
+    with pytest.raises(ValueError, match="force must be one of 'sampled', 'continuous'"):
         report.peak_x1_force_2("half-sine")
 
 
@@ -435,6 +439,16 @@ def test_sdof_response_exp_poly_against_lsim():
     assert np.abs(r_stop[t >= 3.0] - y_free).max() < 1e-6 * np.abs(y).max()
 
 
+@pytest.mark.parametrize("z", [1.0, 2.5])
+def test_sdof_response_exp_poly_critically_and_over_damped(z):
+    wn = 2.0
+    t = np.linspace(0, 6.0, 6001)
+    u = np.exp(-0.5 * t) * (1 + 2 * t) * np.cos(3 * t)
+    _, y, _ = scipy.signal.lsim(scipy.signal.lti([1.0], [1, 2 * z * wn, wn ** 2]), u, t)
+    r, _ = report.sdof_response_exp_poly(t, wn, z, [(1, 2, -0.5 + 3j)])
+    assert np.abs(r - y).max() < 1e-6 * np.abs(y).max()
+
+
 def test_convolution_like_matlab_and_its_first_order_error():
     num, den = report.TF_FORCE_1
     t, conv, exact = report.convolution_like_matlab(0.1)
@@ -452,9 +466,27 @@ def test_convolution_like_matlab_and_its_first_order_error():
     assert 0.1 < e1 / y.max() < 0.2
     with pytest.raises(ValueError, match="dt must divide"):
         report.convolution_like_matlab(0.3)
-    with pytest.raises(ValueError, match="dt must be greater than 0"):
+    with pytest.raises(ValueError, match="dt must be at least 0.005"):
         report.convolution_error(0.0)
+    with pytest.raises(ValueError, match="dt must be at least 0.005"):      # 1e10 samples
+        report.convolution_error(5e-9)
+    with pytest.raises(ValueError, match="force must be one of"):
+        report.convolution_error(0.1, force="step")
 
+
+def test_convolution_error_is_second_order_for_a_continuous_force_starting_at_zero():
+    # The half-sine on 5-15 s has no jump: the rectangle sum is then the trapezoidal rule
+    # (h(0) = 0), second order. Exact reference: scipy's lsim at a 1000 times finer step.
+    num, den = report.TF_FORCE_1
+    t, conv, exact = report.convolution_like_matlab(0.1, force="half_sine")
+    fine = np.linspace(0.0, 50.0, 100001)
+    f = np.where((fine >= 5) & (fine <= 15), np.sin(np.pi * (fine - 5) / 10), 0.0)
+    _, y, _ = scipy.signal.lsim(scipy.signal.lti([num], list(den)), f, fine)
+    assert np.allclose(exact, y[::200], atol=1e-9)
+    e1 = report.convolution_error(0.1, force="half_sine")
+    e2 = report.convolution_error(0.05, force="half_sine")
+    assert 3.6 < e1 / e2 < 4.4
+    assert e1 < 0.3 * report.convolution_error(0.1)        # below the pulse's error
 
 def test_critical_damping_frequencies():
     lo, hi = report.critical_damping_frequencies(0.1, 0.2)
@@ -469,30 +501,58 @@ def test_critical_damping_frequencies():
 
 
 @pytest.mark.parametrize("call, match", [
-    (lambda: report.step_response([0, 1], -1.0, 0.1), "omega_n must be greater than 0"),
-    (lambda: report.step_response([0, 1], 1.0, 1.0), "zeta must be below 1"),
-    (lambda: report.step_response([0, 1], 1.0, -0.1), "zeta must be at least 0"),
-    (lambda: report.step_response([0, np.nan], 1.0, 0.1), "t must be finite"),
-    (lambda: report.step_response([0, 1], 1.0, 0.1, k=0.0), "k must be greater than 0"),
-    (lambda: report.rectangular_pulse_response([0], 1.0, 0.1, start=2.0, stop=1.0),
-     "stop must be after start"),
-    (lambda: report.x1_rectangular_pulse([0.0], mass=7), "mass must be a whole number"),
-    (lambda: report.sdof_response_exp_poly([0.0], 1.0, 0.1, [(1, 0)]), "terms must be"),
+    (lambda: report.x1_rectangular_pulse([0.0], start=2.0, stop=1.0), "stop must be after"),
+    (lambda: report.x1_force_2([0.0, np.nan]), "t must be finite"),
+    (lambda: report.sdof_response_exp_poly([0.0], -1.0, 0.1, [(1, 0, 0)]),
+     "omega_n must be greater than 0"),
+    (lambda: report.sdof_response_exp_poly([0.0], 1.0, -0.1, [(1, 0, 0)]),
+     "zeta must be at least 0"),
+    (lambda: report.x1_rectangular_pulse([0.0], mass=7), "mass must be from 1 to 6"),
     (lambda: report.sdof_response_exp_poly([0.0], 1.0, 0.0, [(1, 0, 1j)]), "resonant"),
     (lambda: report.sdof_response_exp_poly([0.0], 1.0, 0.1, [(1, 0, 0)], stop=-1.0),
      "stop must be greater than 0"),
     (lambda: report.p_differences(np.eye(5)), "P_true must be square and shaped like"),
     (lambda: report.p_differences(np.eye(6), decimals=-1), "decimals must be"),
-    (lambda: report.eq_5_7([0.0], "a"), "t1 must be a real number"),
+    (lambda: report.reorder_as_report([1, 2, 3], order=(1, 2, 4)), "order must be from 1 to 3"),
+    (lambda: report.peak_x1_force_2("exact"), "force must be one of"),
+    (lambda: report.tf_params((0.1, (1.0, 1.0, -2.0))), "tf must have num, a0, a2 > 0"),
 ])
 def test_bad_input_raises_value_error_naming_the_parameter(call, match):
     with pytest.raises(ValueError, match=match):
         call()
 
 
+@pytest.mark.parametrize("call, match", [
+    (lambda: report.eq_5_7([0.0], "a"), "t1 must be a real number"),
+    (lambda: report.x1_force_2("now"), "t must be numeric"),
+    (lambda: report.sdof_response_exp_poly([0.0], "7", 0.1, [(1, 0, 0)]),
+     "omega_n must be a real number"),
+    (lambda: report.sdof_response_exp_poly([0.0], 1.0, 0.1, [(1, 0)]), "terms must be"),
+    (lambda: report.sdof_response_exp_poly([0.0], 1.0, 0.1, 5), "terms must be a sequence"),
+    (lambda: report.x1_rectangular_pulse([0.0], mass=1.0), "mass must be a whole number"),
+    (lambda: report.x1_rectangular_pulse([0.0], mass=True), "mass must be a whole number"),
+    (lambda: report.p_differences(np.eye(6), decimals=2.0), "decimals must be a whole number"),
+    (lambda: report.reorder_as_report([1, 2, 3], order="123"), "order must be a sequence"),
+    (lambda: report.peak_x1_force_2(1), "force must be one of"),
+    (lambda: report.convolution_error("0.1"), "dt must be a real number"),
+    (lambda: report.tf_params(0.1), "tf must be \\(num, \\(a0, a1, a2\\)\\)"),
+    (lambda: report.critical_damping_frequencies("0.1", 0.2), "alpha must be a real number"),
+])
+def test_wrong_types_raise_type_error_naming_the_parameter(call, match):
+    with pytest.raises(TypeError, match=match):
+        call()
+
+
+def test_report_coefficients_are_the_core_ones():
+    from vibelib.core import systems
+    assert not hasattr(report, "ALPHA") and not hasattr(report, "BETA")
+    d = report.damped_system()
+    assert (d.alpha, d.beta) == (systems.REPORT_ALPHA, systems.REPORT_BETA) == (0.1, 0.2)
+
+
 # --- figures and the summary ---------------------------------------------------------------------
 def test_plot_one_mode_comparison_draws_the_true_and_the_one_mode_responses():
-    fig = report.plot_one_mode_comparison()
+    fig = report_plots.plot_one_mode_comparison()
     try:
         a1, a2 = fig.axes[:2]
         for ax in (a1, a2):
@@ -518,29 +578,29 @@ def test_plot_one_mode_comparison_draws_the_true_and_the_one_mode_responses():
 
 
 def test_plot_validations_draws_the_coded_and_the_correct_curves():
-    fig = report.plot_validations()
+    fig = report_plots.plot_validations()
     try:
-        a1, a2 = fig.axes[:2]
+        c1, c2, a1, a2 = fig.axes[:4]
         for ax in (a1, a2):
             assert "(s)" in ax.get_xlabel() and "(m)" in ax.get_ylabel()
-        coded = [ln for ln in a1.get_lines() if "11A" in ln.get_label()][0]
+        coded = [ln for ln in c1.get_lines() if "11A" in ln.get_label()][0]
         t = coded.get_xdata()
         assert np.allclose(coded.get_ydata(), 0.005 * (np.cos(0.71167) - np.cos(7.1167 * t)))
         closed = [ln for ln in a1.get_lines() if ln.get_label() == "chain $x_1$, closed form"][0]
         assert np.allclose(closed.get_ydata(), report.x1_rectangular_pulse(t), atol=1e-15)
-        # the undamped 11A curve is drawn thin and light, behind the others, in its own style
-        others = [ln for ln in a1.get_lines() if ln is not coded]
-        assert coded.get_linewidth() < min(ln.get_linewidth() for ln in others if
-                                           ln.get_linestyle() != "None")
-        assert coded.get_alpha() is not None and coded.get_alpha() <= 0.6
-        assert coded.get_zorder() < min(ln.get_zorder() for ln in others)
-        assert coded.get_linestyle() not in {ln.get_linestyle() for ln in others}
-        # both panels span the same 0-30 s, and the data cover it
-        assert a1.get_xlim() == a2.get_xlim() == (0.0, 30.0)
-        for ln in a1.get_lines() + a2.get_lines():
-            assert ln.get_xdata()[0] == 0.0 and ln.get_xdata()[-1] == 30.0
-        coded2 = [ln for ln in a2.get_lines() if "12A" in ln.get_label()][0]
+        # the coded curves have panels of their own: they no longer swamp the chain's x1
+        for ax in (a1, a2):
+            assert not any("code" in ln.get_label() for ln in ax.get_lines())
+            lo, hi = ax.get_ylim()
+            peak = max(np.abs(ln.get_ydata()).max() for ln in ax.get_lines())
+            assert hi < 1.3 * peak
+        coded2 = [ln for ln in c2.get_lines() if "12A" in ln.get_label()][0]
         assert np.isclose(coded2.get_ydata()[0], 0.2 * (1 + 0.7187 / np.sqrt(1 - 0.7187 ** 2)))
+        # every panel spans the same 0-30 s, and the data cover it
+        for ax in (c1, c2, a1, a2):
+            assert ax.get_xlim() == (0.0, 30.0)
+            for ln in ax.get_lines():
+                assert ln.get_xdata()[0] == 0.0 and ln.get_xdata()[-1] == 30.0
         assert "continuous" in a1.get_title() and "continuous" in a2.get_title()
         markers = [ln for ln in a2.get_lines() if "vl.response" in ln.get_label()][0]
         assert np.allclose(markers.get_ydata(), report.x1_force_2(markers.get_xdata()),
@@ -550,7 +610,7 @@ def test_plot_validations_draws_the_coded_and_the_correct_curves():
 
 
 def test_summary_table_lists_each_mistake_with_both_values():
-    tab = report.summary_table()
+    tab = report_plots.summary_table()
     text = str(tab)
     cols = tab.columns
     assert list(cols) == ["where", "mistake", "report (or its model)", "correct"]
@@ -574,4 +634,44 @@ def test_summary_table_lists_each_mistake_with_both_values():
         assert cell == f"its model: {np.abs(y).max():.5f} m"
     assert "k1 alone" in " ".join(cols["mistake"])
     assert "-14.1421 1/s^2" in rows["printed M^1/2 K M^-1/2"][1]
-    assert "9.95 rad/s" in text and "<table>" in tab._repr_html_()
+    # Rayleigh damping: zeta >= 1 below the lower end as well as above the upper one
+    assert rows["zeta 'limit of 1'"] == ("bounded by 1", "zeta >= 1 outside 0.0503-9.95 rad/s")
+    lo, hi = (1 - np.sqrt(1 - 0.02)) / 0.2, (1 + np.sqrt(1 - 0.02)) / 0.2
+    assert f"{lo:.4f}-{hi:.2f}" == "0.0503-9.95"
+    assert rows["'kinematic' analysis"][1] == "both dynamics (kinetics)"
+    assert rows["'unit impulse'"] == ("f(xi) dxi", "elemental impulse; unit: 1 N s")
+    assert rows["sin for cos in the step response"] == ("sin(wd t - phi)",
+                                                        "cos(wd t - phi), phi = asin zeta")
+    assert "<table>" in tab._repr_html_()
+
+
+def test_force_2_over_prediction_explained_mode_by_mode():
+    # Notebook 07, section 10: the one-mode model 0.1 g_1 against the chain's six modal parts
+    # S_1i^2 g_i, each g_i by scipy's lsim of a unit-mass mode (linear hold, as the chain's).
+    omega, zeta, Phi = _modes()
+    t = np.arange(501) * 0.1
+    f2 = (np.sin(t) * t + 0.1) * (t < 8.1)
+    g = np.array([scipy.signal.lsim(scipy.signal.lti([1.0], [1.0, 2 * z * w, w * w]), f2, t)[1]
+                  for w, z in zip(omega, zeta)])
+    parts = Phi[0][:, None] ** 2 * g
+    A, B, Cout = _state_space()
+    _, chain, _ = scipy.signal.lsim((A, B, Cout, np.zeros((1, 1))), f2, t)
+    assert np.allclose(parts.sum(axis=0), chain, atol=1e-9)
+    model = np.abs(0.1 * g[0]).max()
+    assert round(model, 4) == 0.5667 and round(np.abs(chain).max(), 4) == 0.0348
+    assert round(np.abs(parts[0]).max(), 4) == 0.0117
+    assert round(np.abs(parts[1:].sum(axis=0)).max(), 4) == 0.0244
+    assert round(model / np.abs(parts[0]).max(), 1) == round(0.1 / Phi[0, 0] ** 2, 1) == 48.5
+    assert round(model / np.abs(chain).max(), 1) == 16.3
+
+
+def test_convolution_errors_printed_in_notebook_07():
+    # the half-sine's exact response by scipy at a fine step (independent of vibelib)
+    num, den = report.TF_FORCE_1
+    fine = np.linspace(0.0, 50.0, 100001)
+    f = np.where((fine >= 5) & (fine <= 15), np.sin(np.pi * (fine - 5) / 10), 0.0)
+    _, y, _ = scipy.signal.lsim(scipy.signal.lti([num], list(den)), f, fine)
+    for dt, printed in ((0.1, "8.258e-05"), (0.05, "2.079e-05")):
+        t, conv, _ = report.convolution_like_matlab(dt, force="half_sine")
+        step = int(round(dt / 5e-4))
+        assert f"{np.abs(conv - y[::step]).max():.3e}" == printed

@@ -4,14 +4,14 @@ Each check returns :class:`~vibelib.exercises.Feedback`: right or wrong and why,
 answer. The expected values are computed here from the report's chain, not stored.
 
 >>> check_1(None)
-Not yet: the frequency should be a number in rad/s, got None
+Not yet: no answer yet: put your value of the frequency (a number in rad/s) in place of None
 """
 
 import numpy as np
 
 from ..core.modal import modal_analysis
 from ..core.systems import chain, report_system
-from ._feedback import as_number, close_to, right, wrong
+from ._feedback import close_to, read_number, right, wrong
 
 __all__ = ["RTOL", "NEAR", "check_1", "check_2", "check_3"]
 
@@ -27,11 +27,8 @@ def _report_modal():
 
 
 def _number(answer, what):
-    """The answer as a float, or the Feedback saying it is not a number."""
-    a = as_number(answer)
-    if a is None:
-        return None, wrong(f"{what} should be a number in rad/s, got {answer!r}")
-    return a, None
+    """The answer as a float, or the Feedback saying it is not a number (never echoing it whole)."""
+    return read_number(answer, what, "rad/s")
 
 
 def _compare(a, expected, what, hint_low=None, hint_high=None):
@@ -51,6 +48,15 @@ def check_1(omega):
     From ``(K - omega^2 M) phi = 0``: doubling M halves every omega^2, so every omega is divided
     by sqrt(2); the shapes do not change. Accepted within :data:`RTOL` (0.1 %); a number,
     or a numeric string.
+
+    Parameters
+    ----------
+    omega : float
+        The frequency (rad/s); a numeric string is accepted too.
+
+    Returns
+    -------
+    Feedback
     """
     a, bad = _number(omega, "the frequency")
     if bad is not None:
@@ -93,14 +99,22 @@ def check_2(mode):
     a numeric string (``"6"``). The mode in which m5 holds the smallest
     share of the kinetic energy changes least: to first order (Rayleigh's quotient)
     ``d omega_j / omega_j = -e_5j dm_5 / (2 m_5)``.
+
+    Parameters
+    ----------
+    mode : int
+        The mode number; an integral float or a numeric string is accepted too.
+
+    Returns
+    -------
+    Feedback
     """
     # The wrong-answer reasons use no digits but the student's own: the answer is one digit.
     change = _ex2_changes()
     n = change.size
-    a = as_number(mode)
-    if a is None:
-        return wrong("give the mode number as a whole number (1 is the lowest frequency), "
-                     f"got {mode!r}")
+    a, bad = read_number(mode, "the mode number")
+    if bad is not None:
+        return wrong(bad.reason + " (a whole number, 1 for the lowest frequency)")
     if a != round(a):
         return wrong("a mode number is a whole number: modes are counted 1, 2, ... upwards "
                      "from the lowest frequency")
@@ -119,6 +133,15 @@ def check_3(omega):
 
     The right wall and its spring k7 are removed: ``vl.chain(masses, springs[:6], right="free")``.
     Accepted within :data:`RTOL` (0.1 %).
+
+    Parameters
+    ----------
+    omega : float
+        The frequency (rad/s); a numeric string is accepted too.
+
+    Returns
+    -------
+    Feedback
     """
     s = report_system()
     free = modal_analysis(chain(s.masses, s.springs[:-1], right="free")).omega_n

@@ -4,36 +4,35 @@ Each check returns a :class:`~vibelib.exercises.Feedback`: right or wrong and wh
 never contain the answer (they hold no digits at all), so a notebook can show them freely.
 
 >>> check_1(None)
-Not yet: put your number in place of None: the mass-normalised entry in row two, column one, in one over seconds squared
+Not yet: no answer yet: put your value of the mass-normalised entry in row two, column one (a number in one over seconds squared) in place of None
 """
-
-import numbers
 
 import numpy as np
 
-from ._feedback import right, wrong
+from ..core.damping import rayleigh_zeta
+from ..core.modal import modal_analysis
+from ..core.systems import REPORT_ALPHA, REPORT_MASSES, REPORT_SPRINGS, report_system
+from ..topics.report import K_TILDE
+from ._feedback import read_number, right, wrong
 
-__all__ = ["check_1", "check_2", "check_3", "expected_1", "expected_2", "expected_3",
-           "M1_EXERCISE", "ALPHA_3", "BETA_3"]
+__all__ = ["check_1", "check_2", "check_3", "M1_EXERCISE", "ALPHA_3", "BETA_3"]
 
-_MASSES = (10.0, 20.0, 30.0, 20.0, 40.0, 60.0)
-_SPRINGS = (200.0, 200.0, 300.0, 300.0, 300.0, 400.0, 400.0)
-_K21 = -200.0                    # K[2,1] (1-based) of (2.8), N/m: minus k2
-_PRINTED_K21 = -282.8427         # K_tilde[2,1] as the report prints it (original chain)
+_MASSES = REPORT_MASSES
+_SPRINGS = REPORT_SPRINGS
+_K21 = -REPORT_SPRINGS[1]        # K[2,1] (1-based) of (2.8), N/m: minus k2
+_PRINTED_K21 = K_TILDE[1, 0]     # K_tilde[2,1] as the report prints it (original chain)
 #: Exercise 1's heavier first mass (kg).
 M1_EXERCISE = 40.0
 
 
-def expected_1():
+def _expected_1():
     """K_tilde[2,1] (1-based) with m1 = 40 kg: K[2,1] / sqrt(m2 m1) (1/s^2)."""
     return _K21 / np.sqrt(_MASSES[1] * M1_EXERCISE)
 
 
-def _number(answer):
-    if isinstance(answer, bool) or not isinstance(answer, (numbers.Real, np.floating, np.integer)):
-        return None
-    x = float(answer)
-    return x if np.isfinite(x) else None
+def _number(answer, what, unit):
+    """The answer as a float, or the Feedback saying what to give instead."""
+    return read_number(answer, what, unit)
 
 
 def _near(a, b, rtol=1e-3):
@@ -44,12 +43,21 @@ def check_1(answer):
     """Exercise 1: K_tilde[2,1] (1-based, 1/s^2) of the chain with m1 = 40 kg instead of 10 kg.
 
     The report prints -282.8427 there for the original chain, a matrix that is not symmetric.
+
+    Parameters
+    ----------
+    answer : float
+        The entry (1/s^2); a numeric string is accepted too. Right within 0.1 %.
+
+    Returns
+    -------
+    Feedback
     """
-    x = _number(answer)
-    if x is None:
-        return wrong("put your number in place of None: the mass-normalised entry in row two, "
-                     "column one, in one over seconds squared")
-    e = expected_1()
+    x, bad = _number(answer, "the mass-normalised entry in row two, column one",
+                     "one over seconds squared")
+    if bad is not None:
+        return bad
+    e = _expected_1()
     if _near(x, e):
         return right("M to the power minus one half on both sides divides K's entry by the "
                      "square root of the product of the two masses, so K_tilde stays symmetric")
@@ -77,12 +85,10 @@ def check_1(answer):
     return wrong("the size of your number is too large")
 
 
-def expected_2():
+def _expected_2():
     """Static deflection of mass 6 under 1 N on mass 6 (m/N): (K^-1)[6,6]."""
-    k = np.asarray(_SPRINGS)
-    n = len(_MASSES)
-    K = np.diag(k[:-1] + k[1:]) - np.diag(k[1:-1], 1) - np.diag(k[1:-1], -1)
-    return float(np.linalg.inv(K)[n - 1, n - 1])
+    K = report_system().K
+    return float(np.linalg.solve(K, np.eye(K.shape[0])[-1])[-1])
 
 
 def check_2(answer):
@@ -90,11 +96,20 @@ def check_2(answer):
 
     It is ``sum_i S_6i^2 / omega_i^2`` over all six modes, or equally ``(K^-1)[6,6]``; the
     report's one-mode idea (1/m6 on one mode) gets it wrong.
+
+    Parameters
+    ----------
+    answer : float
+        The deflection (m); a numeric string is accepted too. Right within 0.1 %.
+
+    Returns
+    -------
+    Feedback
     """
-    x = _number(answer)
-    if x is None:
-        return wrong("put your number in place of None: a deflection in metres")
-    e = expected_2()
+    x, bad = _number(answer, "the deflection", "metres")
+    if bad is not None:
+        return bad
+    e = _expected_2()
     if _near(x, e):
         return right("every mode contributes its S squared over omega squared; the sum is the "
                      "flexibility of the whole chain at mass six")
@@ -115,32 +130,36 @@ def check_2(answer):
 
 
 #: Exercise 3's damping: alpha (1/s) unchanged, beta (s) raised.
-ALPHA_3, BETA_3 = 0.1, 0.5
+ALPHA_3, BETA_3 = REPORT_ALPHA, 0.5
 
 
-def expected_3():
+def _expected_3():
     """How many of the report's six modes oscillate with alpha = 0.1 1/s, beta = 0.5 s."""
-    from ..core.damping import rayleigh_zeta
-    omega = np.array([1.451446, 2.659128, 4.285761, 5.097585, 6.454081, 7.116698])
+    omega = modal_analysis(report_system()).omega_n
     return int(np.sum(rayleigh_zeta(omega, ALPHA_3, BETA_3) < 1))
 
 
 def check_3(n_oscillating):
-    """Exercise 3: with beta = 0.5 s (alpha = 0.1 1/s), how many of the six modes still oscillate?"""
-    if n_oscillating is None:
-        return wrong("put a whole number of modes in place of None")
-    if isinstance(n_oscillating, (bool, np.bool_)):
+    """Exercise 3: with beta = 0.5 s (alpha = 0.1 1/s), how many of the six modes still oscillate?
+
+    Parameters
+    ----------
+    n_oscillating : int
+        The count (an integral float or a numeric string is accepted too).
+
+    Returns
+    -------
+    Feedback
+    """
+    a, bad = read_number(n_oscillating, "the number of modes")
+    if bad is not None:
+        return bad
+    if a != round(a):
         return wrong("give a whole number of modes")
-    if not isinstance(n_oscillating, numbers.Integral):
-        if isinstance(n_oscillating, (numbers.Real, np.floating)) and \
-                np.isfinite(n_oscillating) and float(n_oscillating).is_integer():
-            n_oscillating = int(n_oscillating)
-        else:
-            return wrong("give a whole number of modes")
-    n = int(n_oscillating)
+    n = int(round(a))
     if not 0 <= n <= 6:
         return wrong("the chain has six modes: the count must be between none and all of them")
-    e = expected_3()
+    e = _expected_3()
     if n == e:
         return right("zeta = alpha/(two omega) + beta omega/two passes one between the second "
                      "and third modes: the faster modes are over-damped and creep back "

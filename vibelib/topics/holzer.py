@@ -2,8 +2,9 @@
 
 The report chose the matrix method "over the Holzer method because it is more appropriate for
 computational analysis". Holzer's method is the other classical route, and a useful check. Guess
-a frequency omega, give mass 1 the amplitude ``x_1 = 1`` m, and march from the left wall to the
-right, using only the equation of motion of one mass at a time:
+a frequency omega, give mass 1 the trial amplitude ``x_1 = 1`` (dimensionless: every ``x_i`` is
+an amplitude *ratio* ``x_i / x_1``), and march from the left wall to the right, using only the
+equation of motion of one mass at a time:
 
 .. math::
 
@@ -12,9 +13,10 @@ right, using only the equation of motion of one mass at a time:
     x_{i+1} = x_i + T_{i+1} / k_{i+1},
 
 where ``T_i`` is the tension of spring ``k_i`` (the spring on the left of mass i) and
-``omega^2 m_i x_i`` is the inertia force of mass i. At the far end the boundary condition is met
-only at a natural frequency. The *residual* is the harmonic force that would have to act on the
-last mass to keep the motion going:
+``omega^2 m_i x_i`` is the inertia force of mass i, both per metre of ``x_1`` (N/m: multiply by
+the real amplitude of mass 1 in metres to get newtons). At the far end the boundary condition is
+met only at a natural frequency. The *residual* is the harmonic force, per metre of ``x_1``, that
+would have to act on the last mass to keep the motion going:
 
 .. math::
 
@@ -23,31 +25,35 @@ last mass to keep the motion going:
 
 ``R`` is a polynomial of degree n in omega^2 with
 ``R(omega) = det(K - omega^2 M) / (k_2 k_3 ... k_n)`` (the product of the springs between
-masses), so its zeros are exactly the natural frequencies of the matrix method (3.1).
+masses; (N/m)^n over (N/m)^(n-1): N/m, as above), so its zeros are exactly the natural
+frequencies of the matrix method (3.1). The table and the figure of the march are in
+:mod:`vibelib.presentation.holzer`.
 
 Functions
 ---------
 holzer_march(system, omega)        displacements and spring forces of the march
 holzer_residual(system, omega)     R(omega), vectorised over omega
 holzer_frequencies(system, ...)    the zeros of R: sign changes bracketed, refined by brentq
-holzer_table(system, omega)        the classical Holzer table, as a vibelib Table
-plot_residual(system, ...)         R against omega with its zeros marked
 """
 
 import numpy as np
 import scipy.optimize
 
 from ..core import checks
+from ..core.systems import Chain
 
-__all__ = ["holzer_march", "holzer_residual", "holzer_frequencies", "holzer_table",
-           "plot_residual"]
+__all__ = ["holzer_march", "holzer_residual", "holzer_frequencies", "MAX_GRID"]
+
+#: The most grid points :func:`holzer_frequencies` samples (each costs one march and one Sturm
+#: count along the chain): the report's chain needs 121.
+MAX_GRID = 1_000_000
 
 
 def _chain_parts(system):
     """masses, wall springs (left, right; 0 at a free end) and inner springs of a chain."""
-    if not all(hasattr(system, a) for a in ("masses", "springs", "left", "right")):
-        raise ValueError("system must be a chain built by vl.chain(...): Holzer's method marches "
-                         f"from mass to mass along the springs; got {system!r}")
+    if not isinstance(system, Chain):
+        raise TypeError("system must be a chain built by vl.chain(...): Holzer's method marches "
+                        f"from mass to mass along the springs; got {type(system).__name__}")
     m = np.asarray(system.masses, dtype=float)
     k = np.asarray(system.springs, dtype=float)
     lo = 1 if system.left == "fixed" else 0
@@ -61,6 +67,13 @@ def _chain_parts(system):
     return m, k_left, k_right, inner
 
 
+def _frequency_bound(system):
+    """Gershgorin's bound on the highest natural frequency, ``max_i sqrt(sum_j |K_ij| / m_i)``
+    (rad/s), a hair above it so that a frequency on the bound is inside."""
+    m = np.asarray(system.masses, dtype=float)
+    return float(np.sqrt(np.max(np.abs(system.K).sum(axis=1) / m))) * (1 + 1e-9)
+
+
 def _omega_array(omega):
     w = checks.finite_array("omega", omega)
     if np.any(w < 0):
@@ -69,7 +82,11 @@ def _omega_array(omega):
 
 
 def holzer_march(system, omega):
-    """March along a chain at trial frequency ``omega`` with ``x_1 = 1`` m.
+    """March along a chain at trial frequency ``omega`` with the trial amplitude ``x_1 = 1``.
+
+    ``T_1 = k_1 x_1`` (0 at a free left end), ``T_{i+1} = T_i - omega^2 m_i x_i``,
+    ``x_{i+1} = x_i + T_{i+1} / k_{i+1}``: Newton's law for one mass at a time (report,
+    section 3, the method it set aside).
 
     Parameters
     ----------
@@ -81,10 +98,11 @@ def holzer_march(system, omega):
     Returns
     -------
     x : ndarray, shape (n,) + shape(omega)
-        Displacement amplitude of masses 1..n (m, for ``x_1 = 1`` m).
+        Amplitude ratios ``x_i / x_1`` of masses 1..n (dimensionless; ``x[0] = 1``).
     T : ndarray, shape (n + 1,) + shape(omega)
-        ``T[i]`` is the tension of the spring on the left of mass i+1 (N); ``T[n]`` is the force
-        the march carries past the last mass, ``T_{n+1} = T_n - omega^2 m_n x_n``.
+        ``T[i]`` is the tension of the spring on the left of mass i+1, per metre of ``x_1``
+        (N/m); ``T[n]`` is what the march carries past the last mass,
+        ``T_{n+1} = T_n - omega^2 m_n x_n``.
 
     Examples
     --------
@@ -96,16 +114,24 @@ def holzer_march(system, omega):
     ([1.0], [50.0, 32.0])
     """
     m, k_left, _, inner = _chain_parts(system)
-    w2 = _omega_array(omega) ** 2
+    w = _omega_array(omega)
+    with np.errstate(over="ignore"):
+        w2 = w * w                   # inf past 1e154 rad/s: refused after the march
     n = m.size
     x = np.empty((n,) + w2.shape)
     T = np.empty((n + 1,) + w2.shape)
     x[0] = 1.0
     T[0] = k_left * x[0]
-    for i in range(n):
-        T[i + 1] = T[i] - w2 * m[i] * x[i]
-        if i < n - 1:
-            x[i + 1] = x[i] + T[i + 1] / inner[i]
+    with np.errstate(over="ignore", invalid="ignore"):
+        for i in range(n):
+            T[i + 1] = T[i] - w2 * m[i] * x[i]
+            if i < n - 1:
+                x[i + 1] = x[i] + T[i + 1] / inner[i]
+    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(T))):
+        # x and T grow like omega^(2(i-1)) along the chain: checked after the march
+        raise ValueError("omega is too large for this chain: the march overflows (its forces "
+                         "grow like omega^2n); no natural frequency lies above "
+                         f"{_frequency_bound(system):.4g} rad/s")
     return x, T
 
 
@@ -117,21 +143,22 @@ def holzer_residual(system, omega):
         R(\\omega) = T_{n+1} + k_{n+1} x_n \\ (\\text{fixed right end}), \\qquad
         R(\\omega) = T_{n+1} \\ (\\text{free right end}),
 
-    the harmonic force amplitude (N, for ``x_1 = 1`` m) that must act on the last mass to keep
-    the motion going at frequency ``omega``. It is zero exactly at the natural frequencies:
+    the harmonic force amplitude that must act on the last mass to keep the motion going at
+    frequency ``omega``, per metre of ``x_1`` (N/m). It is zero exactly at the natural frequencies:
     ``R(omega) = det(K - omega^2 M) / (k_2 ... k_n)``, the characteristic polynomial of (3.1)
     divided by the product of the springs between masses.
 
     Parameters
     ----------
     system : Chain
+        Built by :func:`vibelib.chain`; every spring between two masses must be positive.
     omega : float or array_like
         Trial frequency (rad/s), non-negative.
 
     Returns
     -------
     float or ndarray
-        Same shape as ``omega`` (N per m of ``x_1``).
+        Same shape as ``omega`` (N per metre of ``x_1``, N/m).
 
     Examples
     --------
@@ -185,10 +212,11 @@ def holzer_frequencies(system, omega_max=None, n_grid=None, xtol=1e-14):
         With at least one fixed end on a positive spring (a free-free chain has a rigid-body
         mode at 0 rad/s, where the march gives no sign change).
     omega_max : float, optional
-        Search up to this frequency (rad/s). Default: a Gershgorin bound on the highest natural
-        frequency, ``max_i sqrt(sum_j |K_ij| / m_i)``, so that all n are found.
+        Search up to this frequency (rad/s). Default, and the most searched: a Gershgorin bound
+        on the highest natural frequency, ``max_i sqrt(sum_j |K_ij| / m_i)``, above which none
+        lies, so that all n are found.
     n_grid : int, optional
-        Grid points (default ``20 n + 1``).
+        Grid points (default ``20 n + 1``), 2 to :data:`MAX_GRID`.
     xtol : float
         Absolute tolerance of brentq (rad/s); the relative tolerance is 4 machine epsilons.
 
@@ -210,16 +238,17 @@ def holzer_frequencies(system, omega_max=None, n_grid=None, xtol=1e-14):
         raise ValueError("system must be held by a wall: holzer_frequencies needs a fixed end "
                          "with a positive spring (a free chain moves as a rigid body at 0 rad/s)")
     n = m.size
+    bound = _frequency_bound(system)
     if omega_max is None:
-        omega_max = float(np.sqrt(np.max(np.abs(system.K).sum(axis=1) / m))) * (1 + 1e-9)
+        omega_max = bound
     omega_max = checks.real_number("omega_max", omega_max, minimum=0.0, strict=True)
+    omega_max = min(omega_max, bound)     # no natural frequency lies above the bound
     if n_grid is None:
-        n_grid = 20 * n + 1
-    if isinstance(n_grid, bool) or int(n_grid) != n_grid or int(n_grid) < 2:
-        raise ValueError(f"n_grid must be an integer of at least 2, got {n_grid!r}")
+        n_grid = min(20 * n + 1, MAX_GRID)
+    n_grid = checks.whole_number("n_grid", n_grid, minimum=2, maximum=MAX_GRID)
     xtol = checks.real_number("xtol", xtol, minimum=0.0, strict=True)
 
-    grid = np.linspace(0.0, omega_max, int(n_grid))
+    grid = np.linspace(0.0, omega_max, n_grid)
     counts = _sturm_count(system, grid)
     f = lambda w: holzer_residual(system, w)  # noqa: E731
     roots = []
@@ -242,90 +271,3 @@ def holzer_frequencies(system, omega_max=None, n_grid=None, xtol=1e-14):
         if n_left > 0:
             stack.append((a, mid, n_left))
     return np.sort(np.array(roots, dtype=float))
-
-
-def holzer_table(system, omega, digits=4):
-    """The classical Holzer table of one trial frequency, as a :class:`vibelib.tables.Table`.
-
-    One row per mass: its mass ``m_i`` (kg), displacement ``x_i`` (m, for ``x_1 = 1`` m),
-    inertia force ``omega^2 m_i x_i`` (N) and the tension ``T_{i+1}`` of the spring on its right
-    (N), as in the march of :func:`holzer_march`. The title gives the residual
-    :func:`holzer_residual`.
-
-    >>> import vibelib as vl
-    >>> print(holzer_table(vl.chain([2.0], [50.0, 50.0]), 3.0, digits=1))
-    Holzer table at omega = 3.0 rad/s: residual R = 82.0 N
-    mass  m (kg)  x (m)  omega^2 m x (N)  T right (N)
-       1       2    1.0             18.0         32.0
-    """
-    from ..presentation.tables import Table
-    w = checks.real_number("omega", omega, minimum=0.0)
-    if isinstance(digits, bool) or not isinstance(digits, (int, np.integer)) or digits < 0:
-        raise ValueError(f"digits must be a non-negative integer, got {digits!r}")
-    x, T = holzer_march(system, w)
-    m = np.asarray(system.masses, dtype=float)
-    R = holzer_residual(system, w)
-    if abs(R) < 0.5 * 10.0 ** -digits:
-        R = 0.0                      # print 0.0000, never -0.0000
-    return Table({"mass": list(range(1, m.size + 1)),
-                  "m (kg)": [f"{v:g}" for v in m],
-                  "x (m)": x,
-                  "omega^2 m x (N)": w * w * m * x,
-                  "T right (N)": T[1:]}, digits=digits,
-                 title=f"Holzer table at omega = {w:.{digits}f} rad/s: "
-                       f"residual R = {R:.{digits}f} N")
-
-
-def plot_residual(system, omega_max=None, ax=None, n_points=801, frequencies=None):
-    """Plot Holzer's residual R(omega) with its zeros, the natural frequencies, marked.
-
-    Parameters
-    ----------
-    system : Chain
-    omega_max : float, optional
-        Right end of the frequency axis (rad/s); default 1.05 times the highest natural
-        frequency.
-    ax : Axes, optional
-        A new figure if omitted.
-    n_points : int
-        Points of the curve.
-    frequencies : array_like, optional
-        The zeros to mark (rad/s); default :func:`holzer_frequencies`.
-
-    Returns
-    -------
-    Axes
-        The curve has gid ``"residual"``, the zeros ``"zeros"``. The y-limits hold the curve up
-        to the highest zero; beyond it the residual grows like ``omega^(2n)`` and leaves the axes.
-    """
-    from ..presentation.plotting import new_figure, style
-    if frequencies is None:
-        frequencies = holzer_frequencies(system)
-    frequencies = checks.finite_array("frequencies", frequencies, ndim=1)
-    if omega_max is None:
-        omega_max = 1.05 * float(frequencies.max()) if frequencies.size else 1.0
-    omega_max = checks.real_number("omega_max", omega_max, minimum=0.0, strict=True)
-    if isinstance(n_points, bool) or int(n_points) != n_points or int(n_points) < 2:
-        raise ValueError(f"n_points must be an integer of at least 2, got {n_points!r}")
-    w = np.linspace(0.0, omega_max, int(n_points))
-    R = holzer_residual(system, w)
-    if ax is None:
-        _, ax = new_figure(figsize=(8, 3.8))
-    st = style(0)
-    ax.axhline(0.0, color="#777777", linewidth=1.0, zorder=1)
-    ax.plot(w, R, color=st["color"], linestyle=st["linestyle"], gid="residual",
-            label="residual R($\\omega$)")
-    zs = style(1)
-    shown = frequencies[frequencies <= omega_max]
-    ax.plot(shown, np.zeros_like(shown), linestyle="none", marker=zs["marker"],
-            markersize=8, markerfacecolor="none", markeredgecolor=zs["color"],
-            markeredgewidth=2, gid="zeros", label="natural frequencies (zeros)")
-    top = shown.max() if shown.size else omega_max
-    inside = np.abs(R[w <= top])
-    lim = 1.15 * float(inside.max()) if inside.size and inside.max() > 0 else 1.0
-    ax.set_ylim(-lim, lim)
-    ax.set_xlim(0.0, omega_max)
-    ax.set_xlabel("trial frequency $\\omega$ (rad/s)")
-    ax.set_ylabel("end force R (N per m of $x_1$)")
-    ax.legend(loc="upper left")
-    return ax

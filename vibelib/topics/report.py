@@ -11,11 +11,15 @@ its side of every comparison:
 * functions that reproduce what the report must really have computed where its numbers are
   wrong (``K_tilde_as_computed``, ``C_tilde_as_computed``, ``p_differences``,
   ``reorder_as_report``);
-* the correct closed forms, written from the textbook formulas and independent of
-  :func:`vibelib.response` (``step_response``, ``rectangular_pulse_response``,
-  ``x1_rectangular_pulse``, ``sdof_response_exp_poly``, ``x1_force_2``) and the report's
+* the correct closed forms for the chain, built on the single-oscillator ones of
+  :mod:`vibelib.core.sdof` and independent of :func:`vibelib.response`
+  (``x1_rectangular_pulse``, ``sdof_response_exp_poly``, ``x1_force_2``) and the report's
   convolution, redone (``convolution_like_matlab``);
-* the notebook's two figures and its summary table.
+* (the notebook's figures, Table 1's comparison and the summary table are drawn from these
+  numbers in :mod:`vibelib.presentation.report`).
+
+The report's damping coefficients are :data:`vibelib.core.systems.REPORT_ALPHA` (0.1 1/s) and
+:data:`~vibelib.core.systems.REPORT_BETA` (0.2 s).
 
 Examples
 --------
@@ -32,23 +36,23 @@ True
 
 import numpy as np
 
-from ..core import checks
+from ..core import checks, sdof
 from ..core.damping import rayleigh
 from ..core.modal import kinetic_energy_fractions, modal_analysis
-from ..core.systems import REPORT_MASSES, System, report_system
+from ..core.systems import REPORT_ALPHA, REPORT_BETA, REPORT_MASSES, System, report_system
 
 __all__ = [
-    "ALPHA", "BETA", "K", "C", "K_TILDE", "C_TILDE", "P", "P_ORDER", "OMEGA_N_UNSORTED",
+    "K", "C", "K_TILDE", "C_TILDE", "P", "P_ORDER", "OMEGA_N_UNSORTED",
     "TABLE_1_OMEGA", "TABLE_1_MASS", "LAMBDA_K", "LAMBDA_C", "OMEGA_N_FROM_LAMBDA_K",
     "TABLE_2", "TABLE_2_UNITS", "GRAPH_1_X_UNIT", "TF_FORCE_1", "TF_FORCE_2", "QUOTES",
     "EQ_5_7", "EQ_5_9", "FIGURE_11A_CODE", "FIGURE_12A_CODE",
     "damped_system", "mass_pattern_matrix", "K_tilde_as_computed", "C_used_for_C_tilde",
     "C_tilde_as_computed", "p_differences", "reorder_as_report", "table_1_shares",
     "one_mode_system_force_2", "eq_5_7", "figure_11a_y", "eq_5_9", "figure_12a_y",
-    "step_response", "rectangular_pulse_response", "x1_rectangular_pulse",
+    "x1_rectangular_pulse",
     "sdof_response_exp_poly", "x1_force_2", "peak_x1_force_2", "convolution_like_matlab",
-    "convolution_error", "critical_damping_frequencies", "table_1_table",
-    "plot_one_mode_comparison", "plot_validations", "summary_table",
+    "convolution_error", "critical_damping_frequencies", "tf_params", "MIN_DT",
+    "CONVOLUTION_FORCES",
 ]
 
 
@@ -57,9 +61,6 @@ def _frozen(a):
     a.setflags(write=False)
     return a
 
-
-#: Proportional damping coefficients of section 4: alpha (1/s), beta (s).
-ALPHA, BETA = 0.1, 0.2
 
 # --- Section 2 -----------------------------------------------------------------------------
 #: Stiffness matrix (2.8), N/m. Correct.
@@ -165,7 +166,7 @@ QUOTES = {
 
 def damped_system():
     """The report's chain with its proportional damping C = 0.1 M + 0.2 K (section 4)."""
-    return rayleigh(report_system(), ALPHA, BETA)
+    return rayleigh(report_system(), REPORT_ALPHA, REPORT_BETA)
 
 
 def _m_half():
@@ -224,7 +225,7 @@ def C_used_for_C_tilde():
     >>> C_used_for_C_tilde().diagonal()
     array([ 83., 105., 125., 126., 150., 166.])
     """
-    return ALPHA * mass_pattern_matrix() + BETA * K
+    return REPORT_ALPHA * mass_pattern_matrix() + REPORT_BETA * K
 
 
 def C_tilde_as_computed():
@@ -270,9 +271,7 @@ def p_differences(P_true, printed=None, decimals=4):
     if P_true.shape != printed.shape or P_true.shape[0] != P_true.shape[1]:
         raise ValueError(f"P_true must be square and shaped like printed {printed.shape}, "
                          f"got {P_true.shape}")
-    if isinstance(decimals, bool) or not isinstance(decimals, (int, np.integer)) \
-            or not 0 <= decimals <= 15:
-        raise ValueError(f"decimals must be a whole number from 0 to 15, got {decimals!r}")
+    decimals = checks.whole_number("decimals", decimals, minimum=0, maximum=15)
     signs = np.sign(np.sum(printed * P_true, axis=0))
     signs[signs == 0] = 1.0
     ref = np.round(P_true * signs, decimals)
@@ -308,7 +307,9 @@ def reorder_as_report(values, order=P_ORDER):
     if values.ndim not in (1, 2):
         raise ValueError(f"values must be 1-D (eigenvalues) or 2-D (eigenvectors as columns), "
                          f"got {values.ndim} dimensions")
-    idx = [int(k) - 1 for k in order]
+    if isinstance(order, (str, bytes)) or not hasattr(order, "__len__"):
+        raise TypeError(f"order must be a sequence of column numbers, got {order!r}")
+    idx = [checks.index("order", k, n, what="column") for k in order]
     if sorted(idx) != list(range(n)):
         raise ValueError(f"order must be a permutation of 1..{n}, got {tuple(order)}")
     return values[..., idx]
@@ -340,29 +341,6 @@ def table_1_shares():
     return out
 
 
-def table_1_table(digits=3):
-    """Table 1 against the kinetic-energy shares, mode by mode, as a :class:`~vibelib.tables.Table`.
-
-    The columns of :func:`vibelib.widgets.modes.table1_comparison` (mode, omega_n in rad/s,
-    Table 1's mass and its share, the mass with the largest share and that share, all shares
-    dimensionless) and one more: how many masses hold more than 10 % of the mode's kinetic
-    energy (:func:`table_1_shares`).
-
-    Parameters
-    ----------
-    digits : int
-        Decimals of the shares.
-
-    >>> print(table_1_table().columns["masses > 10 %"])
-    [5, 4, 4, 5, 4, 2]
-    """
-    from ..widgets.modes import table1_comparison
-    tab = table1_comparison(modal_analysis(report_system()), TABLE_1_MASS, digits=digits)
-    tab.columns["masses > 10 %"] = table_1_shares()["masses_over_10pct"]
-    tab.title = "Table 1 against the kinetic-energy shares"
-    return tab
-
-
 def one_mode_system_force_2():
     """The SDOF system behind Figure 12A's ``tf(0.1, [1 0.5213 2.1067])`` (mode 1's values).
 
@@ -380,7 +358,8 @@ def one_mode_system_force_2():
 
 
 # --------------------------------------------------------------------------------------------
-# The report's formulas as written
+# The report's formulas as written, mistakes included (notebook 07 shows them; the correct
+# forms are below and in vibelib.core.sdof)
 # --------------------------------------------------------------------------------------------
 
 def _t(t):
@@ -392,6 +371,18 @@ def eq_5_7(t, t1):
 
     This is (5.6), the response of an *undamped* SDOF oscillator (k = 200 N/m) to a pulse of
     height 1 N from 0 to t1, valid only for t > t1, evaluated with mode 6's undamped frequency.
+
+    Parameters
+    ----------
+    t : array_like
+        Times (s).
+    t1 : float
+        End of the pulse (s).
+
+    Returns
+    -------
+    ndarray
+        x (m), as the report prints it.
     """
     t = _t(t)
     t1 = checks.real_number("t1", t1)
@@ -406,6 +397,18 @@ def figure_11a_y(t):
     ``7.1167 (t - (t - 0.1))`` is the constant 0.71167, so y is a cosine about a constant offset
     that never decays.
 
+    Parameters
+    ----------
+    t : array_like
+        Times (s).
+
+    Returns
+    -------
+    ndarray
+        y (m), as the report codes it.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> y = figure_11a_y(np.array([0.0, 50.0]))
     >>> y.round(5)
@@ -418,7 +421,19 @@ def figure_11a_y(t):
 def eq_5_9(t):
     """(5.9) as printed, with the bracket where the report puts it (m).
 
-    ``x = 1/200 [1 - e^{-5.1148 t} / sqrt(1 - 0.7187^2)] sin(4.9484 t - 0.802)``.
+    ``x = 1/200 [1 - e^{-5.1148 t} / sqrt(1 - 0.7187^2)] sin(4.9484 t - 0.802)``: the bracket
+    closes too early, and ``sin`` stands where the textbook step response has ``cos`` (the angle
+    0.802 = asin(0.7187) itself is right).
+
+    Parameters
+    ----------
+    t : array_like
+        Times (s).
+
+    Returns
+    -------
+    ndarray
+        x (m), as the report prints it.
     """
     t = _t(t)
     p = EQ_5_9
@@ -431,8 +446,20 @@ def figure_12a_y(t):
 
     ``y = 0.2.*(1-(exp(-5.1148*t)/sqrt(1-0.7187^2).*(sin(4.9484*t-(atan(0.7187/sqrt(1-0.7187^2)))))))``:
     a step response with amplitude 0.2 (not F0/k = 1/200), mode 6's decay and damped frequency
-    (while the transfer function above it uses mode 1), and the phase of the wrong sign, so
-    that it does not start from rest.
+    (while the transfer function above it uses mode 1), and, as in (5.8), ``sin`` where the
+    textbook has ``cos``: with ``phi = atan(zeta / sqrt(1 - zeta^2)) = asin(zeta)`` (the right
+    angle) the step response is ``1 - e^{-zeta omega_n t} cos(omega_d t - phi) / sqrt(1 -
+    zeta^2)``. With sin it does not start from rest.
+
+    Parameters
+    ----------
+    t : array_like
+        Times (s).
+
+    Returns
+    -------
+    ndarray
+        y (m).
 
     >>> float(figure_12a_y(0.0).round(4))        # a response from rest must start at 0
     0.4067
@@ -443,83 +470,9 @@ def figure_12a_y(t):
 
 
 # --------------------------------------------------------------------------------------------
-# Correct closed forms (textbook formulas; independent of vibelib.response)
+# Correct closed forms (textbook formulas, built on the single-oscillator closed forms of
+# vibelib.core.sdof; independent of vibelib.response, which integrates each mode its own way)
 # --------------------------------------------------------------------------------------------
-
-def _sdof_params(omega_n, zeta):
-    omega_n = checks.real_number("omega_n", omega_n, minimum=0.0, strict=True)
-    zeta = checks.real_number("zeta", zeta, minimum=0.0)
-    if zeta >= 1:
-        raise ValueError(f"zeta must be below 1 (an under-damped mode) for this closed form, "
-                         f"got {zeta}")
-    return omega_n, zeta, omega_n * np.sqrt(1 - zeta ** 2)
-
-
-def step_response(t, omega_n, zeta, k=1.0, F0=1.0, start=0.0):
-    """Response of a damped SDOF oscillator to a step ``F0`` applied at ``start`` (m).
-
-    The textbook formula (what (5.8) should read), for ``tau = t - start >= 0``:
-
-    .. math::
-
-        x = \\frac{F_0}{k}\\left[1 - e^{-\\zeta\\omega_n\\tau}\\left(\\cos\\omega_d\\tau
-            + \\frac{\\zeta}{\\sqrt{1-\\zeta^2}}\\sin\\omega_d\\tau\\right)\\right]
-          = \\frac{F_0}{k}\\left[1 - \\frac{e^{-\\zeta\\omega_n\\tau}}{\\sqrt{1-\\zeta^2}}
-            \\sin(\\omega_d\\tau + \\arccos\\zeta)\\right]
-
-    and 0 before ``start``. x and dx/dt are 0 at tau = 0, and x tends to F0/k.
-
-    Parameters
-    ----------
-    t : array_like
-        Times (s).
-    omega_n : float
-        Natural frequency (rad/s), > 0.
-    zeta : float
-        Damping ratio (dimensionless), 0 <= zeta < 1.
-    k : float
-        Stiffness (N/m), > 0; 1 for a mass-normalised mode (then k = omega_n^2 is *not* implied:
-        pass ``k=omega_n**2``).
-    F0 : float
-        Step height (N).
-    start : float
-        Time the step is applied (s).
-
-    Examples
-    --------
-    An undamped oscillator overshoots to twice the static deflection at half a period:
-
-    >>> float(step_response(np.pi / 10, omega_n=10.0, zeta=0.0, k=100.0).round(12))
-    0.02
-    """
-    t = _t(t)
-    omega_n, zeta, wd = _sdof_params(omega_n, zeta)
-    k = checks.real_number("k", k, minimum=0.0, strict=True)
-    F0 = checks.real_number("F0", F0)
-    start = checks.real_number("start", start)
-    tau = np.maximum(t - start, 0.0)
-    x = F0 / k * (1 - np.exp(-zeta * omega_n * tau)
-                  * (np.cos(wd * tau) + zeta / np.sqrt(1 - zeta ** 2) * np.sin(wd * tau)))
-    return np.where(t >= start, x, 0.0)
-
-
-def rectangular_pulse_response(t, omega_n, zeta, k=1.0, F0=1.0, start=0.0, stop=1.0):
-    """Damped SDOF response to ``F0`` on ``start <= t < stop``: two steps (5.4-5.6, corrected).
-
-    ``x(t) = g(t - start) - g(t - stop)`` with g the :func:`step_response`. With zeta = 0 and
-    start = 0 this is the report's (5.6) for t > t1 = stop.
-
-    >>> x = rectangular_pulse_response([20.0], 2.0, 0.0, k=4.0, stop=np.pi)   # a full period
-    >>> float(x[0].round(12))
-    0.0
-    """
-    start = checks.real_number("start", start)
-    stop = checks.real_number("stop", stop)
-    if not stop > start:
-        raise ValueError(f"stop must be after start (got start={start}, stop={stop})")
-    return (step_response(t, omega_n, zeta, k, F0, start)
-            - step_response(t, omega_n, zeta, k, F0, stop))
-
 
 def _modes():
     m = modal_analysis(damped_system())
@@ -537,16 +490,31 @@ def x1_rectangular_pulse(t, F0=1.0, start=5.0, stop=15.0, mass=1):
 
         x_1(t) = \\sum_i S_{1i} S_{mi}\\, x_\\text{pulse}(t; \\omega_i, \\zeta_i, k=\\omega_i^2)
 
-    with :func:`rectangular_pulse_response` for each mode. For a force on mass 1 the weights are
-    ``S_1i^2`` (kg^-1), not the report's 1/m1 = 0.1 on a single mode.
+    with :func:`vibelib.core.sdof.rectangular_pulse_response` for each mode. For a force on
+    mass 1 the weights are ``S_1i^2`` (kg^-1), not the report's 1/m1 = 0.1 on a single mode.
+
+    Parameters
+    ----------
+    t : array_like
+        Times (s).
+    F0 : float
+        Pulse height (N).
+    start, stop : float
+        The pulse's start and end (s).
+    mass : int
+        The mass pushed, 1 to 6.
+
+    Returns
+    -------
+    ndarray
+        ``x_1(t)`` (m).
     """
     t = _t(t)
-    if isinstance(mass, bool) or not isinstance(mass, (int, np.integer)) or not 1 <= mass <= 6:
-        raise ValueError(f"mass must be a whole number from 1 to 6, got {mass!r}")
+    m_index = checks.index("mass", mass, len(REPORT_MASSES))
     w, z, S = _modes()
     x = np.zeros(t.shape)
     for i in range(w.size):
-        x = x + S[0, i] * S[mass - 1, i] * rectangular_pulse_response(
+        x = x + S[0, i] * S[m_index, i] * sdof.rectangular_pulse_response(
             t, w[i], z[i], k=w[i] ** 2, F0=F0, start=start, stop=stop)
     return x
 
@@ -557,24 +525,20 @@ def sdof_response_exp_poly(t, omega_n, zeta, terms, stop=np.inf):
     Solves ``r'' + 2 zeta omega_n r' + omega_n^2 r = f(t)`` by undetermined coefficients: with
     ``p(s) = s^2 + 2 zeta omega_n s + omega_n^2``, the particular solution of ``(a + b t) e^{lam t}``
     is ``(A + B t) e^{lam t}`` with ``B = b / p(lam)`` and ``A = (a - B p'(lam)) / p(lam)``.
-    Adding ``e^{-zeta omega_n t}(C1 cos omega_d t + C2 sin omega_d t)`` meets r(0) = r'(0) = 0.
-    After ``stop`` the force is 0 and the motion is free vibration from the state at ``stop``:
-
-    .. math::
-
-        r = e^{-\\zeta\\omega_n\\tau}\\left[r_0\\cos\\omega_d\\tau
-            + \\frac{v_0 + \\zeta\\omega_n r_0}{\\omega_d}\\sin\\omega_d\\tau\\right],
-        \\quad \\tau = t - t_\\text{stop}
+    Adding the free response (:func:`vibelib.core.sdof.free_response`) from minus the particular
+    solution's initial state meets r(0) = r'(0) = 0. After ``stop`` the force is 0 and the motion
+    is the free response from the state at ``stop``. This is how the report's Force_2,
+    ``t sin t + 0.1`` (Appendix 2), is solved exactly, mode by mode.
 
     Parameters
     ----------
     t : array_like
         Times (s).
     omega_n, zeta : float
-        Natural frequency (rad/s) and damping ratio (0 <= zeta < 1).
+        Natural frequency (rad/s, > 0) and damping ratio (dimensionless, >= 0).
     terms : sequence of (a, b, lam)
         Complex coefficients; ``lam`` must not be a root of p (no resonance with the mode's own
-        decaying oscillation).
+        free motion).
     stop : float
         Time the force ends (s), > 0.
 
@@ -592,20 +556,23 @@ def sdof_response_exp_poly(t, omega_n, zeta, terms, stop=np.inf):
     2.0
     """
     t = _t(t)
-    omega_n, zeta, wd = _sdof_params(omega_n, zeta)
-    stop = checks.real_number("stop", stop, minimum=0.0, strict=True) if np.isfinite(stop) \
+    omega_n = checks.real_number("omega_n", omega_n, minimum=0.0, strict=True)
+    zeta = checks.real_number("zeta", zeta, minimum=0.0)
+    stop = checks.real_number("stop", stop, minimum=0.0, strict=True) if stop != np.inf \
         else np.inf
     sig = zeta * omega_n
 
     def p(s):
         return s * s + 2 * sig * s + omega_n ** 2
 
+    if isinstance(terms, (str, bytes)) or not hasattr(terms, "__iter__"):
+        raise TypeError(f"terms must be a sequence of (a, b, lam) triples, got {terms!r}")
     parts = []
     for term in terms:
         try:
             a, b, lam = (complex(v) for v in term)
         except (TypeError, ValueError):
-            raise ValueError(f"terms must be (a, b, lam) triples of numbers, got {term!r}") \
+            raise TypeError(f"terms must be (a, b, lam) triples of numbers, got {term!r}") \
                 from None
         if abs(p(lam)) < 1e-12 * max(omega_n ** 2, abs(lam) ** 2, 1.0):
             raise ValueError(f"terms: lam = {lam} is a root of the mode's characteristic "
@@ -619,21 +586,16 @@ def sdof_response_exp_poly(t, omega_n, zeta, terms, stop=np.inf):
         vp = sum((B + lam * (A + B * tt)) * np.exp(lam * tt) for A, B, lam in parts)
         r0 = sum(A for A, B, lam in parts)
         v0 = sum(B + lam * A for A, B, lam in parts)
-        C1 = -r0
-        C2 = (-v0 + sig * C1) / wd
-        e = np.exp(-sig * tt)
-        rh = e * (C1 * np.cos(wd * tt) + C2 * np.sin(wd * tt))
-        vh = e * ((-sig * C1 + wd * C2) * np.cos(wd * tt) + (-sig * C2 - wd * C1) * np.sin(wd * tt))
-        return np.real(rp + rh), np.real(vp + vh)
+        # the free part has real coefficients, so it acts on the real parts alone
+        rh, vh = sdof.free_response(tt, omega_n, zeta, x0=-float(np.real(r0)),
+                                    v0=-float(np.real(v0)), velocity=True)
+        return np.real(rp) + rh, np.real(vp) + vh
 
     r, v = forced(np.clip(t, 0.0, stop if np.isfinite(stop) else None))
     if np.isfinite(stop):
         rs, vs = forced(np.array([stop]))
-        tau = np.maximum(t - stop, 0.0)
-        e = np.exp(-sig * tau)
-        rf = e * (rs[0] * np.cos(wd * tau) + (vs[0] + sig * rs[0]) / wd * np.sin(wd * tau))
-        vf = e * (vs[0] * np.cos(wd * tau)
-                  - (omega_n ** 2 * rs[0] + sig * vs[0]) / wd * np.sin(wd * tau))
+        rf, vf = sdof.free_response(np.maximum(t - stop, 0.0), omega_n, zeta, x0=float(rs[0]),
+                                    v0=float(vs[0]), velocity=True)
         after = t >= stop
         r, v = np.where(after, rf, r), np.where(after, vf, v)
     before = t < 0
@@ -650,6 +612,16 @@ def x1_force_2(t):
 
     Force_2 is ``t sin t + 0.1`` N for 0 <= t < 8.1 s (not a half-sine pulse). Each mode is
     :func:`sdof_response_exp_poly` with that force, weighted by ``S_1i^2``.
+
+    Parameters
+    ----------
+    t : array_like
+        Times (s).
+
+    Returns
+    -------
+    ndarray
+        ``x_1(t)`` (m).
     """
     t = _t(t)
     w, z, S = _modes()
@@ -691,6 +663,7 @@ def peak_x1_force_2(force="sampled"):
     >>> round(peak_x1_force_2("sampled"), 5), round(peak_x1_force_2("continuous"), 5)
     (0.03477, 0.03593)
     """
+    checks.choice("force", force, ("sampled", "continuous"))
     if force == "sampled":
         from ..core.excitation import report_force_2, report_time
         from ..core.response import response
@@ -701,64 +674,138 @@ def peak_x1_force_2(force="sampled"):
         i = int(np.argmax(np.abs(x1_force_2(t))))
         near = np.linspace(t[max(i - 1, 0)], t[min(i + 1, t.size - 1)], 2001)   # 1 us steps
         return float(np.abs(x1_force_2(near)).max())
-    raise ValueError(f"force must be 'sampled' or 'continuous', got {force!r}")
+    raise AssertionError("unreachable: force was checked")   # pragma: no cover
 
 
-def _tf_params(tf):
-    """(k, omega_n, zeta) of ``tf(num, [a0 a1 a2])`` = 1 / (m s^2 + c s + k), m = a0 / num."""
+def tf_params(tf):
+    """The single oscillator behind one of the report's transfer functions (section 5).
+
+    ``tf(num, [a0 a1 a2]) = 1 / (m s^2 + c s + k)`` with ``m = a0 / num``: so
+    ``k = a2 / num``, ``omega_n = sqrt(a2 / a0)`` and ``zeta = a1 / (2 a0 omega_n)``.
+
+    Parameters
+    ----------
+    tf : (num, (a0, a1, a2))
+        Numerator and denominator, as :data:`TF_FORCE_1`.
+
+    Returns
+    -------
+    k, omega_n, zeta : float
+        Stiffness (N/m), natural frequency (rad/s), damping ratio (dimensionless).
+
+    Examples
+    --------
+    >>> k, wn, zeta = tf_params(TF_FORCE_1)
+    >>> round(k, 3), round(wn, 4), round(zeta, 4)
+    (506.474, 7.1167, 0.7187)
+    """
+    try:
+        num, (a0, a1, a2) = tf
+    except (TypeError, ValueError):
+        raise TypeError(f"tf must be (num, (a0, a1, a2)), got {tf!r}") from None
+    num, a0, a1, a2 = (checks.real_number(f"tf {name}", v)
+                       for name, v in zip(("num", "a0", "a1", "a2"), (num, a0, a1, a2)))
+    if not (num > 0 and a0 > 0 and a1 >= 0 and a2 > 0):
+        raise ValueError(f"tf must have num, a0, a2 > 0 and a1 >= 0 (a damped oscillator), "
+                         f"got {tf!r}")
     num, (a0, a1, a2) = tf
-    wn = np.sqrt(a2 / a0)
+    wn = float(np.sqrt(a2 / a0))
     return a2 / num, wn, a1 / a0 / (2 * wn)
 
 
-def convolution_like_matlab(dt=0.1, tf=TF_FORCE_1):
+#: The smallest time step :func:`convolution_like_matlab` takes (s): ``np.convolve`` costs the
+#: square of the number of samples (10 001 at this step).
+MIN_DT = 0.005
+#: The forces :func:`convolution_like_matlab` can convolve, both on 5-15 s.
+CONVOLUTION_FORCES = ("pulse", "half_sine")
+
+
+def convolution_like_matlab(dt=0.1, tf=TF_FORCE_1, force="pulse"):
     """Figure 11A's ``sol_2 = conv(f, h)*dt`` redone, with the exact answer beside it.
 
-    ``t = 0:dt:50``; f is 1 N on 5 <= t < 15 s (Force_1 for dt = 0.1); h is the exact impulse
-    response of ``tf(num, [1 a1 a2])`` sampled on t (what MATLAB's ``impulse`` returns),
-    ``h = num e^{-zeta omega t} sin(omega_d t) / omega_d``. The convolution sum is a rectangle
-    rule for (5.3), so its error falls like dt (first order).
+    ``t = 0:dt:50``; h is the exact impulse response of ``tf(num, [1 a1 a2])`` sampled on t
+    (what MATLAB's ``impulse`` returns), ``h = num e^{-zeta omega t} sin(omega_d t) / omega_d``,
+    and the sum ``dt sum_j f(t_j) h(t - t_j)`` is a rectangle rule for (5.3). Because
+    ``h(0) = 0``, the rule equals the trapezoidal rule wherever f is continuous, whose error
+    falls like dt^2; each *jump* of f adds an error that falls only like dt. So:
+
+    ``"pulse"``
+        Force_1, 1 N on 5 <= t < 15 s, two jumps: first order (halving dt halves the error).
+    ``"half_sine"``
+        ``sin(pi (t - 5) / 10)`` N on 5 <= t <= 15 s, continuous, starting at zero: second
+        order (halving dt quarters the error).
 
     Parameters
     ----------
     dt : float
-        Time step (s); 5 s and 15 s must be whole multiples of it (0.1, 0.05, ...).
+        Time step (s), at least :data:`MIN_DT`; 5 s and 15 s must be whole multiples of it
+        (0.1, 0.05, ...).
     tf : (num, (1, a1, a2))
         The transfer function; the default is Figure 11A's.
+    force : {"pulse", "half_sine"}
+        The force convolved.
 
     Returns
     -------
     t, conv, exact : ndarray
-        Times (s), ``conv(f, h)*dt`` cut to ``len(t)`` (m) and the exact pulse response (m).
+        Times (s), ``conv(f, h)*dt`` cut to ``len(t)`` (m) and the exact response (m).
     """
-    dt = checks.real_number("dt", dt, minimum=0.0, strict=True)
+    dt = checks.real_number("dt", dt, minimum=MIN_DT, maximum=5.0)
+    checks.choice("force", force, CONVOLUTION_FORCES)
     for edge in (5.0, 15.0):
-        if abs(edge / dt - round(edge / dt)) > 1e-9 * edge / dt or dt > 5.0:
+        if abs(edge / dt - round(edge / dt)) > 1e-9 * edge / dt:
             raise ValueError(f"dt must divide 5 s and 15 s exactly (e.g. 0.1 or 0.05 s), got {dt}")
-    k_tf, wn, zeta = _tf_params(tf)
+    k_tf, wn, zeta = tf_params(tf)
     n = int(round(50.0 / dt)) + 1
     k = np.arange(n)
     t = k * dt
-    f = ((k >= round(5.0 / dt)) & (k < round(15.0 / dt))).astype(float)
-    _, _, wd = _sdof_params(wn, zeta)
-    h = tf[0] / tf[1][0] * np.exp(-zeta * wn * t) * np.sin(wd * t) / wd
+    on = (k >= round(5.0 / dt)) & (k < round(15.0 / dt))
+    h = sdof.impulse_response(t, wn, zeta, m=tf[1][0] / tf[0])   # m = a0 / num
+    if force == "pulse":
+        f = on.astype(float)
+        exact = sdof.rectangular_pulse_response(t, wn, zeta, k=k_tf, F0=1.0, start=5.0,
+                                                stop=15.0)
+    else:
+        f = np.where(on, np.sin(np.pi * (t - 5.0) / 10.0), 0.0)
+        # sin(pi tau / 10) = Re(-i e^{i pi tau / 10}), a unit-mass mode scaled by num / a0
+        r, _ = sdof_response_exp_poly(t - 5.0, wn, zeta, [(-1j, 0.0, 1j * np.pi / 10.0)],
+                                      stop=10.0)
+        exact = tf[0] / tf[1][0] * r
     conv = np.convolve(f, h)[:n] * dt
-    exact = rectangular_pulse_response(t, wn, zeta, k=k_tf, F0=1.0, start=5.0, stop=15.0)
     return t, conv, exact
 
 
-def convolution_error(dt=0.1, tf=TF_FORCE_1):
+def convolution_error(dt=0.1, tf=TF_FORCE_1, force="pulse"):
     """Largest ``|conv(f, h)*dt - exact|`` over 0..50 s (m); see :func:`convolution_like_matlab`.
 
+    Parameters
+    ----------
+    dt : float
+        Time step (s), at least :data:`MIN_DT`.
+    tf : (num, (1, a1, a2))
+        The transfer function; the default is Figure 11A's.
+    force : {"pulse", "half_sine"}
+        The force convolved.
+
+    Returns
+    -------
+    float
+        The error (m).
+
+    Examples
+    --------
     >>> ratio = convolution_error(0.1) / convolution_error(0.05)
-    >>> bool(1.8 < ratio < 2.2)          # halving dt halves the error: first order
+    >>> bool(1.8 < ratio < 2.2)          # a force with jumps: first order
+    True
+    >>> ratio = convolution_error(0.1, force="half_sine") / convolution_error(0.05, force="half_sine")
+    >>> bool(3.6 < ratio < 4.4)          # continuous and starting at zero: second order
     True
     """
-    _, conv, exact = convolution_like_matlab(dt, tf)
+    _, conv, exact = convolution_like_matlab(dt, tf, force)
     return float(np.abs(conv - exact).max())
 
 
-def critical_damping_frequencies(alpha=ALPHA, beta=BETA):
+def critical_damping_frequencies(alpha=REPORT_ALPHA, beta=REPORT_BETA):
     """The frequencies (rad/s) between which Rayleigh damping leaves a mode under-damped.
 
     ``zeta(omega) = alpha/(2 omega) + beta omega/2`` (from 7.1) has no upper limit: it grows
@@ -793,165 +840,3 @@ def critical_damping_frequencies(alpha=ALPHA, beta=BETA):
     root = np.sqrt(disc)
     # The small root written without cancellation: alpha / (1 + sqrt(1 - alpha beta)).
     return float(alpha / (1 + root)), float((1 + root) / beta)
-
-
-# --------------------------------------------------------------------------------------------
-# The notebook's figures and summary
-# --------------------------------------------------------------------------------------------
-
-def _new_figure(figsize, **kw):
-    from ..presentation import plotting
-    return plotting, *plotting.new_figure(1, 2, figsize=figsize, **kw)
-
-
-def plot_one_mode_comparison(figsize=(11, 5)):
-    """Section 5's one-mode transfer functions against the six-mass system (x1 in m).
-
-    Left: Force_1 (1 N, 5-15 s) through ``tf(0.1, [1 10.2295 50.6474])`` and the chain.
-    Right: Force_2 through ``tf(0.1, [1 0.5213 2.1067])`` and the chain. Both forces are the
-    sampled ones of Appendix 2 (every 0.1 s), held linearly between samples as MATLAB's ``lsim``
-    does, and the same for both curves of a panel; the titles say so.
-
-    Returns
-    -------
-    matplotlib.figure.Figure
-    """
-    from ..core.excitation import report_force_1, report_force_2, report_time
-    from ..core.response import response
-    from ..core.systems import report_one_mode_system
-    plotting, fig, axes = _new_figure(figsize)
-    t = report_time()
-    d = damped_system()
-    panels = ((report_force_1(), report_one_mode_system(),
-               "tf(0.1, [1 10.2295 50.6474]) (mode 6)",
-               "Force_1 sampled every 0.1 s: rectangular pulse"),
-              (report_force_2(), one_mode_system_force_2(),
-               "tf(0.1, [1 0.5213 2.1067]) (mode 1)",
-               "Force_2 sampled every 0.1 s: t sin t + 0.1, t < 8.1 s"))
-    for ax, (f, one, label, title) in zip(axes, panels):
-        x_one = response(one, f, t, method="lsim").x[0]
-        x_true = response(d, f, t, method="modal").x[0]
-        ax.plot(t, x_one, label="report: " + label, **_line(plotting, 1))
-        ax.plot(t, x_true, label="six-mass chain, mass 1", **_line(plotting, 0))
-        ax.set_xlabel(plotting.TIME_LABEL)
-        ax.set_ylabel("displacement of mass 1, $x_1$ (m)")
-        ax.set_title(title)
-        ax.set_xlim(0, 35)
-        _legend_below(ax)
-    return fig
-
-
-def _legend_below(ax):
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncols=1, fontsize="small")
-
-
-def _line(plotting, i, marker=False):
-    st = plotting.style(i)
-    if not marker:
-        st.pop("marker")
-    return st
-
-
-def plot_validations(figsize=(11, 5.5)):
-    """The report's "analytical validations" against the correct closed forms (m).
-
-    Left (5.4-5.7, Figure 11A): the coded y (a thin, light dotted line: it oscillates
-    undamped all the time), the damped SDOF pulse response of the one-mode model, and the
-    chain's x1 as a sum of six modal closed forms, with ``vibelib.response(method="modal")`` as
-    markers. Right (5.8-5.9, Figure 12A): the coded y and the chain's x1 under the continuous
-    Force_2 in closed form, with the modal response as markers. Both panels show 0-30 s.
-
-    Returns
-    -------
-    matplotlib.figure.Figure
-    """
-    from ..core.excitation import rectangular_pulse, report_force_2_continuous
-    from ..core.response import response
-    plotting, fig, (a1, a2) = _new_figure(figsize, sharex=True)
-    d = damped_system()
-    t = np.linspace(0.0, 30.0, 1201)
-    k_tf, wn, zeta = _tf_params(TF_FORCE_1)
-    every = slice(0, None, 40)
-    thin = dict(_line(plotting, 1), linestyle=":", linewidth=1.3)
-    faint = dict(thin, linewidth=0.8, alpha=0.5, zorder=1)
-    a1.plot(t, figure_11a_y(t), label="report, Figure 11A code (undamped, never decays)",
-            **faint)
-    a1.plot(t, rectangular_pulse_response(t, wn, zeta, k=k_tf, start=5.0, stop=15.0),
-            label="one-mode model, damped closed form", **_line(plotting, 2))
-    a1.plot(t, x1_rectangular_pulse(t), label="chain $x_1$, closed form", **_line(plotting, 0))
-    r = response(d, rectangular_pulse(1.0, 5.0, 15.0), t[every], method="modal")
-    a1.plot(t[every], r.x[0], linestyle="none", marker=plotting.style(3)["marker"],
-            color=plotting.style(3)["color"], label="chain $x_1$, vl.response (modal)")
-    a1.set_title("Force_1, continuous (1 N, 5-15 s)")
-    a2.plot(t, figure_12a_y(t), label="report, Figure 12A code", **thin)
-    a2.plot(t, x1_force_2(t), label="chain $x_1$, closed form", **_line(plotting, 0))
-    r2 = response(d, report_force_2_continuous(), t[every], method="modal")
-    a2.plot(t[every], r2.x[0], linestyle="none", marker=plotting.style(3)["marker"],
-            color=plotting.style(3)["color"], label="chain $x_1$, vl.response (modal)")
-    a2.set_title("Force_2, continuous (t sin t + 0.1, t < 8.1 s)")
-    for ax in (a1, a2):
-        ax.set_xlim(0, 30)
-        ax.set_xlabel(plotting.TIME_LABEL)
-        ax.set_ylabel("displacement of mass 1, $x_1$ (m)")
-        _legend_below(ax)
-    return fig
-
-
-def summary_table():
-    """One row per mistake: where, what, the report's value and the correct one (with units).
-
-    Every "correct" entry is computed here, so the table cannot drift from the numbers. The
-    third column holds what the report printed or coded; the two peak displacements, which the
-    report never printed, are marked "its model:" (its one-mode transfer functions, simulated
-    here under the same sampled force as the chain). Each peak row names its input.
-    """
-    from ..core.excitation import report_force_1, report_force_2, report_time
-    from ..core.response import response
-    from ..core.systems import report_one_mode_system
-    from ..presentation.tables import Table
-    d = damped_system()
-    m = modal_analysis(d)
-    t = report_time()
-    x_true_1 = response(d, report_force_1(), t).x[0]
-    x_one_1 = response(report_one_mode_system(), report_force_1(), t, method="lsim").x[0]
-    x_one_2 = response(one_mode_system_force_2(), report_force_2(), t, method="lsim").x[0]
-    sh = table_1_shares()
-    (row, col, p_printed, p_true), = p_differences(m.P)
-    lo, hi = critical_damping_frequencies()
-    rows = [
-        ("(2.3)", "V misses the wall spring k7", "6 terms", "+ k7 x6^2/2"),
-        ("(2.5)", "damping terms use x, not x'", "(c1+c2) x1", "(c1+c2) x1'"),
-        ("Table 1", "one mass per frequency", "1.4514 rad/s: m5",
-         f"m5 holds {sh['table_share'][0]:.0%}; {sh['masses_over_10pct'][0]} masses >10%"),
-        ("(4.1)", "C[4,4]", f"{C[3, 3]:.0f} N s/m", f"{d.C[3, 3]:.0f} N s/m"),
-        ("K_tilde", "printed M^1/2 K M^-1/2", f"[2,1] = {K_TILDE[1, 0]:.4f}",
-         f"[2,1] = {m.K_tilde[1, 0]:.4f} 1/s^2"),
-        ("C_tilde", "from 0.1 Y + 0.2 K", f"[4,4] = {C_TILDE[3, 3]:.0f}",
-         f"[4,4] = {m.C_tilde[3, 3]:.4f} 1/s"),
-        ("P", f"entry [{row},{col}]", f"{p_printed:.4f}", f"{p_true:.4f}"),
-        ("Fig. 10", "hard-coded mode order", "P_ORDER 5,6,4,3,2,1", "sort by omega"),
-        ("Table 2", "units of zeta", "Ns/m", "dimensionless"),
-        ("Table 2", "units of 2 zeta omega_n", "Ns/m", "1/s"),
-        ("Table 2", "omega_d1", f"{TABLE_2['omega_d'][0]:.4f} rad/s",
-         f"{m.omega_d[0]:.4f} rad/s"),
-        ("sect. 4", "zeta 'limit of 1'", "bounded by 1",
-         f"unbounded; zeta > 1 above {hi:.2f} rad/s"),
-        ("5.1", "peak x1, Force_1 sampled", f"its model: {x_one_1.max():.5f} m",
-         f"{x_true_1.max():.5f} m"),
-        ("5.1", "conv(f,h)*dt error", "'accurate'",
-         f"{convolution_error(0.1):.1e} m at dt=0.1 s"),
-        ("(5.7)", "undamped, k = k1 alone, t1", "constant cos arg", "damped 2-step form"),
-        ("5.2", "Force_2 called half-sine", "half-sine", "t sin t + 0.1, t<8.1 s"),
-        ("5.2", "peak |x1|, Force_2 sampled", f"its model: {np.abs(x_one_2).max():.5f} m",
-         f"{peak_x1_force_2('sampled'):.5f} m; continuous f: "
-         f"{peak_x1_force_2('continuous'):.5f} m"),
-        ("12A", "dt used, only DT defined", "conv(f,h)*dt", "conv(f,h)*DT"),
-        ("(5.9)", "static level F0/k", "0.2 m (code)",
-         f"{np.linalg.solve(d.K, np.eye(6)[0])[0]:.4f} m (chain x1)"),
-        ("(5.8)", "phase of the step response", "sin(wd t - asin zeta)", "sin(wd t + acos zeta)"),
-        ("(5.9)", "y(0) (from rest: 0)", f"{float(figure_12a_y(0.0)):.4f} m", "0 m"),
-    ]
-    return Table({"where": [r[0] for r in rows], "mistake": [r[1] for r in rows],
-                  "report (or its model)": [r[2] for r in rows],
-                  "correct": [r[3] for r in rows]},
-                 title="The report's mistakes (details above)")

@@ -176,8 +176,9 @@ def test_plot_friction_decay_draws_the_exact_curve():
     matplotlib.use("Agg", force=True)
     import matplotlib.pyplot as plt
     t = np.linspace(0.0, 6.0, 601)
-    fig = fr.plot_friction_decay(M1, K1, 0.05, 0.2, t)
-    ax = fig.axes[0]
+    from vibelib.presentation import friction as friction_plots
+    ax = friction_plots.plot_friction_decay(M1, K1, 0.05, 0.2, t)
+    fig = ax.figure
     lines = {ln.get_label(): ln for ln in ax.get_lines()}
     x = lines["Coulomb friction"].get_ydata()
     D = 0.0122625
@@ -197,8 +198,9 @@ def test_friction_response_is_a_response_and_plot_chain_response_marks_the_rest(
     r = fr.friction_response(s, 0.01, t, x0=[0.2, 0, 0, 0, 0, 0])
     assert isinstance(r, Response) and r.method == "friction" and r.system is s
     np.testing.assert_array_equal(r.of(6), r.x[5])
-    fig = fr.plot_chain_response(r)
-    ax = fig.axes[0]
+    from vibelib.presentation import friction as friction_plots
+    ax = friction_plots.plot_chain_response(r)
+    fig = ax.figure
     for i in range(6):
         line = [ln for ln in ax.get_lines() if ln.get_gid() == f"x{i + 1}"][0]
         np.testing.assert_array_equal(line.get_ydata(), r.x[i])
@@ -207,8 +209,8 @@ def test_friction_response_is_a_response_and_plot_chain_response_marks_the_rest(
         assert star.get_xdata()[0] == r.rest_time(i + 1)
         assert star.get_ydata()[0] == pytest.approx(r.x[i, -1], abs=1e-12)
     assert ax.get_xlabel() == "time t (s)" and "(m)" in ax.get_ylabel()
-    with pytest.raises(ValueError, match="r must be a FrictionResponse"):
-        fr.plot_chain_response(vl.response(s, None, t, x0=np.ones(6)))
+    with pytest.raises(TypeError, match="r must be a FrictionResponse"):
+        friction_plots.plot_chain_response(vl.response(s, None, t, x0=np.ones(6)))
     plt.close(fig)
 
 
@@ -230,7 +232,7 @@ def test_bad_system_and_sdof_input():
     M = [[2.0, 0.5], [0.5, 1.0]]
     with pytest.raises(ValueError, match="diagonal mass matrix"):
         fr.friction_response(vl.System(M, np.eye(2)), 0.1, [0.0, 1.0])
-    with pytest.raises(ValueError, match="system must be a vibelib System"):
+    with pytest.raises(TypeError, match="system must be a vibelib System"):
         fr.friction_response("chain", 0.1, [0.0, 1.0])
     with pytest.raises(ValueError, match="k must be greater than 0"):
         fr.decay_per_cycle(1.0, 0.0, 0.1)
@@ -240,3 +242,71 @@ def test_bad_system_and_sdof_input():
         fr.coulomb_oscillator(1.0, 1.0, 0.1, 1.0, [-1.0, 0.0])
     with pytest.raises(ValueError, match="amplitude must be greater than 0"):
         fr.equivalent_viscous_zeta(1.0, 1.0, 0.1, 0.0)
+
+
+def test_turning_points_closed_form_matches_the_half_cycle_march():
+    # Independent reference: march x -> 2 sgn(x) d - x while |x| > ds, in plain Python.
+    for mu, mu_s, x0 in [(0.05, 0.05, 0.2), (0.1, 0.1, 0.35), (0.02, 0.06, -0.27),
+                         (0.1, 0.1, 0.0245), (0.0, 0.05, 0.01), (0.07, 0.3, 0.31)]:
+        d, ds = mu * M1 * G / K1, mu_s * M1 * G / K1
+        x, pts = x0, [x0]
+        while abs(x) > ds and len(pts) < 1000:
+            x = 2 * np.sign(x) * d - x
+            pts.append(x)
+        np.testing.assert_allclose(fr.turning_points(M1, K1, mu, x0, mu_static=mu_s), pts,
+                                   atol=1e-14)
+
+
+def test_long_or_huge_requests_are_bounded():
+    import time
+    # A closed form per time: t to 1e12 s with almost no friction costs no more than 6 s.
+    start = time.perf_counter()
+    x, v, t_rest = fr.coulomb_oscillator(M1, K1, 1e-300, 0.2, np.linspace(0.0, 1e12, 1201))
+    assert time.perf_counter() - start < 1.0
+    assert np.isinf(t_rest) and np.all(np.abs(x) <= 0.2 + 1e-12)
+    # Exact at late times too: the turning point of mu = 1e-8 after j = 10^6 half cycles.
+    d = 1e-8 * M1 * G / K1
+    j = 10 ** 6
+    x, _, _ = fr.coulomb_oscillator(M1, K1, 1e-8, 0.2, [(j + 1e-9) * HALF])
+    assert x[0] == pytest.approx(0.2 - 2 * j * d, rel=1e-6)
+    with pytest.raises(ValueError, match="max_half_cycles must be at most"):
+        fr.turning_points(M1, K1, 0.0, 0.2, max_half_cycles=10 ** 9)
+    # The step-by-step integration refuses a span of a billion periods instead of running.
+    with pytest.raises(ValueError, match="periods of the fastest mode"):
+        fr.friction_response(one_mass(), 0.05, [0.0, 1e9], x0=[0.2])
+    with pytest.raises(TypeError, match="system must be a vibelib System"):
+        fr.friction_response(None, 0.05, [0.0, 1.0])
+
+
+def test_decay_comparison_numbers():
+    # Against the closed forms by hand: zeta_eq = 2 mu m g / (pi k X), band mu_s m g / k,
+    # viscous free vibration from rest.
+    t = np.linspace(0.0, 6.0, 601)
+    d = fr.decay_comparison(M1, K1, 0.05, 0.2, t, mu_static=0.08)
+    z = 2 * 0.05 * M1 * G / (np.pi * K1 * 0.2)
+    assert d.zeta_eq == pytest.approx(z, rel=1e-12)
+    assert d.band == pytest.approx(0.08 * M1 * G / K1, rel=1e-12)
+    wd = OMEGA * np.sqrt(1 - z * z)
+    xv = 0.2 * np.exp(-z * OMEGA * t) * (np.cos(wd * t) + z / np.sqrt(1 - z * z) * np.sin(wd * t))
+    np.testing.assert_allclose(d.x_viscous, xv, atol=1e-12)
+    np.testing.assert_allclose(d.viscous_envelope, 0.2 * np.exp(-z * OMEGA * t), rtol=1e-12)
+    assert d.loss_per_cycle == pytest.approx(4 * 0.05 * M1 * G / K1, rel=1e-12)
+    np.testing.assert_allclose(d.envelope, 0.2 - d.loss_per_cycle * (d.t_envelope / (2 * HALF)),
+                               atol=1e-12)
+    assert d.t_envelope[-1] <= d.t_rest
+
+
+def test_extreme_units_give_the_number_or_an_error_never_inf():
+    # 4 mu m g / k = 4 * 1e308 * 1e-308 * 9.81 / 1e308: in range, although 4 mu overflows.
+    assert fr.decay_per_cycle(1e-308, 1e308, 1e308) == pytest.approx(4 * 9.81e-308, rel=1e-12)
+    assert fr.stick_band(1e-300, 1e-300, 0.5) == pytest.approx(0.5 * 9.81, rel=1e-12)
+    for f in (lambda: fr.stick_band(1e308, 1e-308, 1.0),
+              lambda: fr.equivalent_viscous_zeta(1e308, 1e-308, 1e308, 1e-308)):
+        with pytest.raises(ValueError, match="overflows"):
+            f()
+
+
+def test_a_long_chain_is_refused_before_allocating():
+    long = vl.chain(np.ones(10 ** 6), np.ones(10 ** 6 + 1))
+    with pytest.raises(ValueError, match="dense"):
+        fr.friction_response(long, 0.1, [0.0, 1.0])

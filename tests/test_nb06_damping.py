@@ -182,7 +182,7 @@ def test_coulomb_widget_message_for_static_below_kinetic_then_recovers():
 
 
 def test_widget_builders_reject_bad_input():
-    with pytest.raises(ValueError, match="system must be a vibelib System"):
+    with pytest.raises(TypeError, match="system must be a vibelib System"):
         dm.rayleigh_targets("report")
     with pytest.raises(ValueError, match="at least two modes"):
         dm.rayleigh_targets(vl.System([[1.0]], [[1.0]]))
@@ -240,7 +240,7 @@ def test_exercise_2_rest_position_with_friction():
     x_rest = -(0.35 - 7 * 2 * 0.024525)
     assert x_rest == pytest.approx(-0.00665)
     assert ex.check_2(x_rest) and ex.check_2(-0.00665) and ex.check_2(-0.0067)
-    for bad, hint in [(None, "one number"), (-x_rest, "wrong side"),
+    for bad, hint in [(None, "no answer"), ("a", "should be a number"), (-x_rest, "wrong side"),
                       (0.0557, "turning point"), (0.1, "cannot hold"),
                       (0.0, "inside the band"), (0.0057, "inside the band")]:
         fb = ex.check_2(bad)
@@ -326,3 +326,301 @@ def test_notebook_wall_energy_numbers():
     np.testing.assert_allclose([20 * (200 / 2200) ** 2, 20 * (400 / 2400) ** 2],
                                [0.1653, 0.5556], atol=5e-5)
     assert supports.effective_end_damping(200.0, 2000.0, 20.0) == pytest.approx(0.16529, abs=1e-5)
+
+
+# ------------------------------------------------------------------------------ 7.1 continued
+# References: scipy.linalg.eigh of the typed-in matrices, the single-oscillator closed form,
+# and the modal sums of the receptance (viscous and hysteretic), none of them vibelib.
+def _modes():
+    w2, V = scipy.linalg.eigh(K6, M6)
+    return np.sqrt(w2), V
+
+
+def _half_power_zeta(w, mag):
+    """zeta = (w2 - w1) / (2 w_peak), the crossings of peak / sqrt(2) found by np.interp."""
+    k = int(np.argmax(mag))
+    level = mag[k] / np.sqrt(2)
+    left = np.flatnonzero(mag[:k] < level)[-1]
+    right = k + np.flatnonzero(mag[k:] < level)[0]
+    w1 = np.interp(level, mag[left:left + 2], w[left:left + 2])
+    w2 = np.interp(level, mag[right - 1:right + 1][::-1], w[right - 1:right + 1][::-1])
+    return (w2 - w1) / (2 * w[k])
+
+
+def test_notebook_modal_damping_matrix():
+    om, V = _modes()
+    C = M6 @ V @ np.diag(2 * 0.05 * om) @ V.T @ M6
+    # The printed matrix (its corners and a few inner entries).
+    np.testing.assert_allclose([C[0, 0], C[0, 1], C[0, 5], C[2, 2], C[4, 5], C[5, 5]],
+                               [6.1751, -1.9076, -0.0283, 11.8184, -5.6817, 20.7371], atol=5e-5)
+    s = vl.report_system()
+    S = vl.modal_analysis(s).shapes
+    C_nb = s.M @ S @ np.diag(2 * 0.05 * vl.modal_analysis(s).omega_n) @ S.T @ s.M
+    np.testing.assert_allclose(C_nb, C, atol=1e-12)
+    # Every mode gets zeta = 0.05: from the state-space eigenvalues, -Re(lambda)/|lambda|.
+    lam = scipy.linalg.eigvals(np.block([[np.zeros((6, 6)), np.eye(6)],
+                                         [-np.linalg.solve(M6, K6), -np.linalg.solve(M6, C)]]))
+    np.testing.assert_allclose(-lam.real / np.abs(lam), 0.05, atol=1e-10)
+    assert abs(vl.modal_analysis(vl.System(M6, K6, C)).zeta - 0.05).max() < 5e-13
+
+
+def test_notebook_decay_record_numbers():
+    om, V = _modes()
+    w, z = om[0], 0.05
+    phi = V[:, 0] * np.sign(V[np.argmax(np.abs(V[:, 0])), 0])
+    x10 = 0.01 * phi[0] / phi.max()
+    t = np.linspace(0.0, 30.0, 6001)
+    wd = w * np.sqrt(1 - z * z)
+    x1 = x10 * np.exp(-z * w * t) * (np.cos(wd * t) + z / np.sqrt(1 - z * z) * np.sin(wd * t))
+    peaks = np.flatnonzero((x1[1:-1] > x1[:-2]) & (x1[1:-1] >= x1[2:])) + 1
+    N = peaks.size - 1
+    delta = np.log(x1[peaks[0]] / x1[peaks[-1]]) / N
+    assert N == 5 and int(30.0 // (2 * np.pi / wd)) == 6
+    assert round(delta, 4) == 0.3146
+    assert round(2 * np.pi * z / np.sqrt(1 - z * z), 4) == 0.3146        # the exact decrement
+    assert round(delta / np.sqrt(4 * np.pi ** 2 + delta ** 2), 4) == 0.05
+    # vibelib's response of the modal-damped chain gives the same record.
+    s = vl.report_system()
+    S = vl.modal_analysis(s).shapes
+    C = M6 @ V @ np.diag(2 * z * om) @ V.T @ M6
+    r = vl.response(vl.System(M6, K6, C), None, t, x0=0.01 * S[:, 0] / S[:, 0].max())
+    np.testing.assert_allclose(r.x[0], x1, atol=1e-12)
+
+
+def test_notebook_half_power_and_hysteretic_numbers():
+    om, V = _modes()
+    w = np.linspace(0.5, 8.0, 3751)
+    near = w < 2.0
+    wn = w[near]
+
+    def modal_sum(j, l, denominators):
+        return sum(V[j, r] * V[l, r] / denominators[r] for r in range(6))
+
+    viscous = [om[r] ** 2 - wn ** 2 + 2j * 0.05 * om[r] * wn for r in range(6)]
+    z33 = _half_power_zeta(wn, np.abs(modal_sum(2, 2, viscous)))
+    z11 = _half_power_zeta(wn, np.abs(modal_sum(0, 0, viscous)))
+    assert (round(z33, 4), round(z11, 4)) == (0.0505, 0.063)
+    hyst = [om[r] ** 2 * (1 + 0.1j) - wn ** 2 for r in range(6)]
+    assert round(_half_power_zeta(wn, np.abs(modal_sum(2, 2, hyst))), 4) == 0.0504
+    # At omega_1 the complex stiffness is the viscous damper c = eta k / omega_1, to rounding.
+    w1 = om[0]
+    h = modal_sum(2, 2, [om[r] ** 2 * (1 + 0.1j) - w1 ** 2 for r in range(6)])
+    b = np.zeros(6)
+    b[2] = 1.0
+    hv = np.linalg.solve(K6 - w1 ** 2 * M6 + 1j * w1 * (0.1 / w1) * K6, b)[2]
+    assert abs(h - hv) < 1e-15
+    # The notebook's own solve and vibelib's receptance against the modal sum.
+    s = vl.report_system()
+    C = M6 @ V @ np.diag(2 * 0.05 * om) @ V.T @ M6
+    H = vl.frequency.receptance(vl.System(M6, K6, C), w, mass=3)
+    np.testing.assert_allclose(H[2, near], modal_sum(2, 2, viscous), atol=1e-15)
+    assert s.n == 6
+
+
+def test_exercise_3_ignores_the_size_of_the_dampers():
+    springs = np.array([200.0, 200, 300, 300, 300, 400, 400])
+    # Equal dampers are not proportional, however small (the commutator underflowed to 0 at
+    # 1e-320) or large; dampers in proportion to the springs are, at any size.
+    for scale in (1e-320, 1e-300, 1.0, 1e300, 1e308):
+        assert not ex.check_3([scale] * 7)
+    for scale in (1e-300, 1e-10, 1e250):
+        assert ex.check_3(list(scale * springs))
+
+
+def test_exercise_4_matched_end_dashpot():
+    m, k = ex.EX4["m"], ex.EX4["k"]
+    Z = np.sqrt(k * m)                      # 15 N s/m: the reference is the wave impedance
+    assert ex.check_4(Z) and ex.check_4("15") and ex.check_4(15.1) and ex.check_4(np.float32(Z))
+    for bad, hint in [(None, "no answer"), (np.sqrt(k / m), "sqrt(k/m)"),
+                      (2 * Z, "critical damping"), (k * m, "unit"), (k / m, "unit"),
+                      (3.0, "too soft"), (60.0, "too stiff"), (-15.0, "cannot be negative"),
+                      ("fifteen", "number"), (True, "number")]:
+        fb = ex.check_4(bad)
+        assert not fb and hint in fb.reason, (bad, fb.reason)
+        assert "15" not in fb.reason
+    # Any SI form of N s/m, typed with the number.
+    for text in ("15 N s/m", "15 kg/s", "1.5e1 N*s/m", "15 newton seconds per metre"):
+        assert ex.check_4(text), text
+    for text, hint in [("15 N/m", "not a unit of the dashpot"), ("15 Nx", "could not read"),
+                       ("x" * 10 ** 6, "should be a number")]:
+        fb = ex.check_4(text)
+        assert not fb and hint in fb.reason and len(fb.reason) < 400
+    # The reflection the student can test it with is zero there.
+    from vibelib import supports
+    assert supports.reflection_coefficient(Z, k, m) == 0.0
+
+
+def test_exercise_5_zeta_from_the_decay_record():
+    t, x = ex.decay_record()
+    assert t.size == 3001 and t[0] == 0.0 and t[-1] == pytest.approx(30.0)
+    # The student's way: peaks N periods apart.
+    peaks = np.flatnonzero((x[1:-1] > x[:-2]) & (x[1:-1] >= x[2:])) + 1
+    N = peaks.size - 1
+    delta = np.log(x[peaks[0]] / x[peaks[-1]]) / N
+    zeta = delta / np.sqrt(4 * np.pi ** 2 + delta ** 2)
+    assert ex.check_5(zeta) and ex.check_5(str(round(zeta, 4)))
+    # Two adjacent peaks, and the small-damping form delta / (2 pi), are good enough too.
+    d1 = np.log(x[peaks[0]] / x[peaks[1]])
+    assert ex.check_5(d1 / np.sqrt(4 * np.pi ** 2 + d1 ** 2)) and ex.check_5(delta / (2 * np.pi))
+    # Independent reference: fit log|x| at the peaks with a straight line (slope -zeta w_n)
+    # and the period from the peak times.
+    slope = np.polyfit(t[peaks], np.log(x[peaks]), 1)[0]
+    wd = 2 * np.pi / np.mean(np.diff(t[peaks]))
+    zeta_fit = -slope / np.hypot(wd, slope)
+    assert zeta_fit == pytest.approx(zeta, rel=0.01)
+    for bad, hint in [(delta, "logarithmic decrement"), (delta / 2, "half a period"),
+                      (2 * zeta, "twice"), (zeta / 2, "half of it"),
+                      (-slope, "decay rate"), (-0.03, "positive"), (0.5, "ratio of two peaks"),
+                      (None, "no answer")]:
+        fb = ex.check_5(bad)
+        assert not fb and hint in fb.reason, (bad, fb.reason)
+        assert f"{zeta:.3f}" not in fb.reason and "0.032" not in fb.reason
+
+
+def test_exercise_answers_are_printed_nowhere_in_the_notebook():
+    import json
+    import pathlib
+    nb = json.loads((pathlib.Path(__file__).parents[1] / "notebooks" /
+                     "06_damping_models.ipynb").read_text())
+    text = json.dumps([c.get("outputs", []) for c in nb["cells"]])
+    a, b = two_mode_hand(OMEGA[1], OMEGA[3], 0.04, 0.04)
+    for answer in (f"{a:.4f}", f"{b:.5f}", "-0.0066", "0.0067", "0.032"):
+        assert answer not in text, answer
+    # Exercise 4's 15 N s/m appears nowhere as a dashpot.
+    assert "15 N s/m" not in text and "15.0" not in text
+    # Exercise public names never return an expected value.
+    import vibelib.exercises.ex06_damping as module
+    for name in module.__all__:
+        assert not name.startswith(("expected", "answer", "solution"))
+
+
+def test_widgets_alt_text_says_what_they_show():
+    r = dm.rayleigh_targets()
+    assert "zeta = 0.05 at mode 1" in r.alt and "alpha = 0.1206 1/s" in r.alt
+    r.close()
+    w = dm.coulomb_decay()
+    assert "stops at 3.97 s" in w.alt and "0.0038 m" in w.alt and "0.0491 m per cycle" in w.alt
+    w.close()
+    assert dm.coulomb_decay(alt="my words").alt == "my words"
+
+
+def test_why_half_power_misleads_at_mass_1():
+    # The text: mass 1 moves less than half as much as mass 3 in mode 1; at omega_1 the other
+    # modes' terms |phi_jr^2 / (w_r^2 - w_1^2 + 2 i zeta w_r w_1)| add up to about a third of
+    # mode 1's in H11 and 4 % in H33; 0.063 / 0.05 is 26 % too wide, 0.0505 is 1 % above.
+    om, V = _modes()
+    phi1 = np.abs(V[:, 0])
+    assert phi1[0] / phi1.max() < 0.5 and np.argmax(phi1) == 2
+    shares = []
+    for j in (0, 2):
+        terms = np.abs(V[j] ** 2 / (om ** 2 - om[0] ** 2 + 2j * 0.05 * om * om[0]))
+        shares.append(terms[1:].sum() / terms[0])
+    assert 0.3 < shares[0] < 0.37 and round(shares[1], 2) == 0.04
+    assert round(0.063 / 0.05 - 1, 2) == 0.26 and round(0.0505 / 0.05 - 1, 2) == 0.01
+
+
+def test_rayleigh_widget_refuses_a_huge_system():
+    big = vl.chain(np.ones(dm.MAX_MODES + 1), np.ones(dm.MAX_MODES + 2))
+    with pytest.raises(ValueError, match="at most 500 degrees of freedom"):
+        dm.rayleigh_targets(big)
+    with pytest.raises(ValueError, match="mode_a"):
+        dm.rayleigh_targets(mode_a=7)
+    with pytest.raises(TypeError, match="zeta_a"):
+        dm.rayleigh_targets(zeta_a="0.05")
+
+
+# ------------------------------------------------------------------------------ the other printed numbers
+def test_notebook_six_masses_on_a_floor_numbers():
+    # Rest times (s), positions (mm) and holding ratios the notebook prints; references: the
+    # same simulation at 100x tighter tolerances on another time grid (convergence), the
+    # static-friction condition |K x| <= mu m g at rest, and the energy by hand:
+    # E0 = k11 x1^2 / 2 = 400 * 0.2^2 / 2 = 8 J, E_end = x^T K x / 2 at the rest positions.
+    s = vl.report_system()
+    from vibelib import friction
+    t6 = np.linspace(0.0, 15.0, 1501)
+    r6 = friction.friction_response(s, mu=0.01, t=t6, x0=[0.2, 0, 0, 0, 0, 0])
+    fine = friction.friction_response(s, mu=0.01, t=np.linspace(0.0, 15.0, 3001),
+                                      x0=[0.2, 0, 0, 0, 0, 0], rtol=1e-12, atol=1e-15)
+    rest = np.array([r6.rest_time(i) for i in range(1, 7)])
+    np.testing.assert_allclose(rest, [fine.rest_time(i) for i in range(1, 7)], atol=1e-7)
+    np.testing.assert_allclose(rest, [9.5008, 8.7401, 7.4187, 7.1727, 6.0678, 3.2746],
+                               atol=5e-5)
+    x_end = fine.x[:, -1]
+    np.testing.assert_allclose(np.round(1e3 * x_end, 2) + 0.0,
+                               [1.78, 1.07, 0.0, -0.38, 2.98, 3.78], atol=1e-12)
+    holding = np.abs(K6 @ x_end) / (0.01 * np.diag(M6) * G)
+    np.testing.assert_allclose(holding, [0.5065, 0.0922, 0.0713, 0.5707, 0.1748, 0.3117],
+                               atol=5e-5)
+    assert holding.max() <= 1.0
+    lost = 0.5 * 400 * 0.2 ** 2 - 0.5 * x_end @ K6 @ x_end
+    assert round(lost, 4) == 7.9948
+    slid = scipy.integrate.trapezoid(np.abs(r6.v), r6.t, axis=1)
+    assert round(float(np.sum(0.01 * np.diag(M6) * G * slid)), 4) == 7.9946
+
+
+def test_notebook_heavy_walls_frequencies():
+    # 5 kg walls on 2000 N/m behind the end springs: the 8 x 8 eigenproblem typed in.
+    M = np.diag([10.0, 20, 30, 20, 40, 60, 5, 5])
+    K = np.zeros((8, 8))
+    K[:6, :6] = K6
+    for e, w, k_end in ((0, 6, 200.0), (5, 7, 400.0)):
+        K[e, w] = K[w, e] = -k_end
+        K[w, w] = k_end + 2000.0
+    om = np.sqrt(scipy.linalg.eigh(K, M, eigvals_only=True))
+    np.testing.assert_allclose(om, [1.3857, 2.5641, 4.2171, 5.0515, 6.4266, 7.0429, 21.0236,
+                                    21.9349], atol=5e-5)
+
+
+def test_notebook_matched_dashpot_decay_time():
+    # 20 masses of 1 kg, springs 100 N/m, the right end spring replaced by a 10 N s/m dashpot;
+    # energy by the matrix exponential of the state-space form (not vibelib), 1 % reached at
+    # 3.575 s (the notebook's grid gives 3.575 to the printed digits).
+    n = 20
+    K = 200.0 * np.eye(n) - 100.0 * (np.eye(n, k=1) + np.eye(n, k=-1))
+    K[-1, -1] = 100.0                     # no end spring on the right
+    C = np.zeros((n, n))
+    C[-1, -1] = 10.0
+    A = np.block([[np.zeros((n, n)), np.eye(n)], [-K, -C]])
+    x0 = 0.01 * np.sin(np.pi * np.arange(1, n + 1) / (2 * n))
+    z0 = np.r_[x0, np.zeros(n)]
+
+    def energy(t):
+        z = scipy.linalg.expm(A * t) @ z0
+        return 0.5 * z[n:] @ z[n:] + 0.5 * z[:n] @ K @ z[:n]
+
+    E0 = energy(0.0)
+    lo, hi = 3.4, 3.8
+    assert energy(lo) > 0.01 * E0 > energy(hi)
+    for _ in range(40):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if energy(mid) > 0.01 * E0 else (lo, mid)
+    assert abs(lo - 3.575) < 0.01         # the notebook interpolates on a 0.075 s grid
+    from vibelib import supports
+    T = supports.dashpot_decay_times(vl.chain(np.ones(n), np.full(n + 1, 100.0)), [10.0], x0,
+                                     t_max=60.0, nt=801)
+    assert round(float(T[0]), 3) == 3.575
+
+
+def test_notebook_discrete_dampers_numbers():
+    # The commutator C M^-1 K - K M^-1 C by hand (max 325 N^2 s/(kg m^2)), the state-space
+    # eigenvalues, and the diagonal-of-S^T C S damping ratios.
+    c = [20.0, 5, 5, 5, 5, 5, 20]
+    C = np.zeros((6, 6))
+    for i in range(6):
+        C[i, i] = c[i] + c[i + 1]
+    for i in range(5):
+        C[i, i + 1] = C[i + 1, i] = -c[i + 1]
+    Mi = np.linalg.inv(M6)
+    assert np.abs(C @ Mi @ K6 - K6 @ Mi @ C).max() == pytest.approx(325.0, abs=1e-9)
+    lam = scipy.linalg.eigvals(np.block([[np.zeros((6, 6)), np.eye(6)], [-Mi @ K6, -Mi @ C]]))
+    lam = np.sort_complex(lam[lam.imag > 0])
+    lam = lam[np.argsort(np.abs(lam))]
+    np.testing.assert_allclose(lam, [-0.0486 + 1.4519j, -0.1309 + 2.6597j, -0.2416 + 4.2955j,
+                                     -0.3556 + 5.1136j, -0.4445 + 6.5172j, -1.0288 + 6.8731j],
+                               atol=6e-5)
+    np.testing.assert_allclose(np.abs(lam), [1.4527, 2.6629, 4.3022, 5.1260, 6.5323, 6.9497],
+                               atol=5e-5)
+    om, V = scipy.linalg.eigh(K6, M6)
+    om = np.sqrt(om)
+    np.testing.assert_allclose(np.diag(V.T @ C @ V) / (2 * om),
+                               [0.0335, 0.0493, 0.0573, 0.0700, 0.0758, 0.1375], atol=5e-5)

@@ -316,9 +316,9 @@ def test_figures_label_their_axes():
     import matplotlib
     matplotlib.use("Agg", force=True)
     import matplotlib.pyplot as plt
+    from vibelib.presentation import supports as supports_plots
     s = vl.report_system()
-    fig = sp.plot_wall_frequencies(s, np.geomspace(1.0, 1e5, 7))
-    ax = fig.axes[0]
+    ax = supports_plots.plot_wall_frequencies(s, np.geomspace(1.0, 1e5, 7))
     assert "(N/m)" in ax.get_xlabel() and "(rad/s)" in ax.get_ylabel()
     labels = [ln.get_label() for ln in ax.get_lines()]
     assert any("k_w = 0" in lb and "left edge" in lb for lb in labels)
@@ -330,17 +330,16 @@ def test_figures_label_their_axes():
                                 for k in np.geomspace(1.0, 1e5, 7)], rtol=1e-9)
     w = sp.compliant_walls(s, 2000.0, 20.0, m_wall=5.0)
     r = vl.response(w, None, np.linspace(0, 5, 101), x0=[0.01, 0, 0, 0, 0, 0, 0, 0])
-    fig2 = sp.plot_wall_energy(w, r)
+    fig2 = supports_plots.plot_wall_energy(w, r)
     axes = fig2.axes
     assert axes[0].get_ylabel() == "energy (mJ)" and "(mW)" in axes[1].get_ylabel()
     np.testing.assert_allclose(axes[1].get_lines()[0].get_ydata(), 1e3 * 20.0 * r.v[6] ** 2)
-    fig3 = sp.plot_decay_times([1.0, 10.0], [5.0, 1.0], matched=10.0)
-    ax3 = fig3.axes[0]
+    ax3 = supports_plots.plot_decay_times([1.0, 10.0], [5.0, 1.0], matched=10.0)
     assert "(N s/m)" in ax3.get_xlabel() and "(s)" in ax3.get_ylabel()
     d = vl.chain(s.masses, s.springs, dampers=[20, 5, 5, 5, 5, 5, 20])
     t = np.linspace(0, 50, 201)
     exact, approx = sp.proportional_responses(d, vl.rectangular_pulse(1.0, 5.0, 15.0), t)
-    fig4 = sp.plot_proportional_comparison(exact, approx)
+    fig4 = supports_plots.plot_proportional_comparison(exact, approx)
     top, bottom = fig4.axes[:2]
     np.testing.assert_allclose(top.get_lines()[0].get_ydata(), 1e3 * exact.of(1))
     np.testing.assert_allclose(bottom.get_lines()[0].get_ydata(),
@@ -366,15 +365,24 @@ def test_figures_label_their_axes():
     ((np.inf, 2.0), "k_wall must be finite for a wall with a mass or a dashpot"),
     ((1000.0, 2.0), "m_wall must be given for a wall with a dashpot"),
     ((0.0, 2.0), "m_wall must be given for a wall with a dashpot"),
-    (("stiff",), "k_wall must be a number"),
 ])
 def test_bad_wall_input_names_the_parameter(args, match):
     with pytest.raises(ValueError, match=match):
         sp.compliant_walls(vl.report_system(), *args)
 
 
+@pytest.mark.parametrize("args, match", [
+    (("stiff",), "k_wall must be a number"),
+    ((True,), "k_wall must be a number"),
+    ((1.0, "2"), "c_wall must be a number"),
+])
+def test_wrong_wall_types_are_type_errors(args, match):
+    with pytest.raises(TypeError, match=match):
+        sp.compliant_walls(vl.report_system(), *args)
+
+
 def test_bad_input_elsewhere():
-    with pytest.raises(ValueError, match="chain must be a chain"):
+    with pytest.raises(TypeError, match="chain must be a chain"):
         sp.compliant_walls(vl.System(M6, K_FIXED), 1.0)
     with pytest.raises(ValueError, match="has no walls"):
         sp.compliant_walls(vl.chain([1.0, 2.0], [3.0], left="free", right="free"), 1.0)
@@ -384,13 +392,14 @@ def test_bad_input_elsewhere():
         sp.energy_decay_time(vl.report_system(), np.ones(6), fraction=1.5)
     with pytest.raises(ValueError, match="compliant_walls"):
         sp.wall_power(vl.report_system(), vl.response(vl.report_system(), None, [0.0, 1.0]))
-    with pytest.raises(ValueError, match="r must be a response of this system"):
+    with pytest.raises(TypeError, match="r must be a response"):
         sp.mechanical_energy(vl.report_system(), object())
+    from vibelib.presentation import supports as supports_plots
     r = vl.response(vl.report_system(), vl.step(1.0), [0.0, 1.0])
-    with pytest.raises(ValueError, match="show must be the number"):
-        sp.plot_proportional_comparison(r, r, show=7)
-    with pytest.raises(ValueError, match="exact must be a response"):
-        sp.plot_proportional_comparison(vl.report_system(), r)
+    with pytest.raises(ValueError, match="show must be"):
+        supports_plots.plot_proportional_comparison(r, r, show=7)
+    with pytest.raises(TypeError, match="exact must be a response"):
+        supports_plots.plot_proportional_comparison(vl.report_system(), r)
     with pytest.raises(ValueError, match="m_wall must be given when the chain has an end damper"):
         sp.compliant_walls(vl.report_system(dampers=[1.0] * 7), 100.0)
     with pytest.raises(ValueError, match="chain must have a fixed right end"):
@@ -399,3 +408,49 @@ def test_bad_input_elsewhere():
         sp.relaxed_walls(sp.compliant_walls(vl.report_system(), 1.0, 0.0, 1.0), [0.0])
     with pytest.raises(ValueError, match="side must be one of"):
         sp.dashpot_decay_times(vl.report_system(), [1.0], np.ones(6), side="top")
+
+
+def test_very_stiff_walls_do_not_overflow():
+    # k_end k_w / (k_end + k_w) overflowed to inf / inf = NaN at k_w = 1e308.
+    s = vl.report_system()
+    for k in (1e200, 1e308):
+        w = sp.compliant_walls(s, k)
+        assert np.all(np.isfinite(w.K))
+        np.testing.assert_allclose(vl.modal_analysis(w).omega_n, omegas(K_FIXED, M6), rtol=1e-9)
+
+
+def test_work_is_bounded():
+    s = vl.report_system()
+    with pytest.raises(ValueError, match="nt must be at most"):
+        sp.energy_decay_time(s, np.ones(6), nt=10 ** 9)
+    u = vl.chain(np.ones(20), np.full(21, 100.0))
+    with pytest.raises(ValueError, match="samples"):
+        sp.dashpot_decay_times(u, np.ones(1000), np.ones(20), nt=10 ** 5)
+    with pytest.raises(ValueError, match="at most 10000"):
+        sp.wall_frequencies(s, np.ones(10 ** 5))
+    with pytest.raises(TypeError, match="system must be a vibelib System"):
+        sp.energy_decay_time("chain", np.ones(6))
+    with pytest.raises(TypeError, match="system must be a vibelib System"):
+        sp.proportional_approximation(None)
+
+
+def test_energy_axis_starts_at_zero():
+    import matplotlib
+    matplotlib.use("Agg", force=True)
+    import matplotlib.pyplot as plt
+    from vibelib.presentation import supports as supports_plots
+    w = sp.compliant_walls(vl.report_system(), 2000.0, 20.0, m_wall=5.0)
+    r = vl.response(w, None, np.linspace(0, 30, 301), x0=[0.01, 0, 0, 0, 0, 0, 0, 0])
+    fig = supports_plots.plot_wall_energy(w, r)
+    E = sp.mechanical_energy(w, r)
+    lo, hi = fig.axes[0].get_ylim()
+    # A few per cent lost must look like a few per cent of the axis.
+    assert lo == 0.0 and hi >= 1e3 * E.max()
+    assert (1e3 * (E[0] - E[-1])) / (hi - lo) < 1.5 * (E[0] - E[-1]) / E[0]
+    plt.close(fig)
+
+
+def test_a_long_chain_with_wall_masses_is_refused_before_allocating():
+    long = vl.chain(np.ones(10 ** 6), np.ones(10 ** 6 + 1))
+    with pytest.raises(ValueError, match="dense"):
+        sp.compliant_walls(long, 100.0, 1.0, m_wall=1.0)

@@ -8,32 +8,56 @@ showing the expected answer.
 2. :func:`check_2`: where a 10 kg mass on a 400 N/m spring, with mu = mu_s = 0.1, released from
    rest at x0 = 0.35 m, comes to rest (m).
 
-The data are chosen so that the widgets of notebook 06 do not show the answers (the Coulomb
-widget's release point stops at 0.3 m; its default Rayleigh targets are 0.05).
 3. :func:`check_3`: seven dampers c1..c7 for the report's chain (Figure 1) that make its damping
    proportional.
+4. :func:`check_4`: the end dashpot (N s/m) that absorbs long waves arriving at the end of a
+   uniform chain of 3 kg masses and 75 N/m springs (section 7.3).
+5. :func:`check_5`: the damping ratio of the oscillator whose free decay :func:`decay_record`
+   gives (a measured record: read zeta off it).
+
+The data are chosen so that the widgets and cells of notebook 06 do not show the answers (the
+Coulomb widget's release point stops at 0.3 m; its default Rayleigh targets are 0.05; the
+notebook's uniform chain is 1 kg on 100 N/m).
 """
+
+import re
 
 import numpy as np
 
-from ..topics import friction
+from ..core import sdof
 from ..core.modal import is_proportional, modal_analysis
 from ..core.systems import chain, report_system
-from ._feedback import as_number, close_to, right, wrong
+from ..topics import friction
+from . import units
+from ._feedback import as_number, close_to, quote, read_number, right, wrong
 
-__all__ = ["check_1", "check_2", "check_3", "EX1_ZETA", "EX1_MODES", "EX2"]
+__all__ = ["check_1", "check_2", "check_3", "check_4", "check_5", "decay_record", "EX1_ZETA",
+           "EX1_MODES", "EX2", "EX4"]
 
 #: Exercise 1: the target damping ratio and the two modes (1-based).
 EX1_ZETA = 0.04
 EX1_MODES = (2, 4)
 #: Exercise 2: mass (kg), stiffness (N/m), mu = mu_s, release point (m), g (m/s^2).
 EX2 = dict(m=10.0, k=400.0, mu=0.1, x0=0.35, g=9.81)
+#: Exercise 4: the uniform chain's masses (kg) and springs (N/m).
+EX4 = dict(m=3.0, k=75.0)
+# Exercise 5: the oscillator behind the record (not exported: the record is the data).
+_EX5_OMEGA_N, _EX5_ZETA, _EX5_X0 = 3.7, 0.032, 0.02        # rad/s, -, m
 
 
 def check_1(answer):
     """Exercise 1: ``answer = (alpha, beta)`` in 1/s and s.
 
     The two modes must satisfy ``alpha / (2 omega_i) + beta omega_i / 2 = zeta`` (section 7.1).
+
+    Parameters
+    ----------
+    answer : (float, float)
+        alpha (1/s) and beta (s).
+
+    Returns
+    -------
+    Feedback
     """
     if answer is None or isinstance(answer, str) or np.ndim(answer) != 1 or len(answer) != 2:
         return wrong("give your answer as a pair (alpha, beta): alpha in 1/s, beta in s")
@@ -79,10 +103,20 @@ def check_1(answer):
 
 
 def check_2(answer):
-    """Exercise 2: the rest position of the mass (m), with its sign (section 7.2)."""
-    x = as_number(answer)
-    if x is None:
-        return wrong("give the rest position as one number in metres (with its sign)")
+    """Exercise 2: the rest position of the mass (m), with its sign (section 7.2).
+
+    Parameters
+    ----------
+    answer : float
+        Where the mass comes to rest (m).
+
+    Returns
+    -------
+    Feedback
+    """
+    x, feedback = read_number(answer, "the rest position", "m, with its sign")
+    if feedback is not None:
+        return feedback
     p = EX2
     pts = friction.turning_points(p["m"], p["k"], p["mu"], p["x0"], g=p["g"])
     x_rest = pts[-1]
@@ -105,7 +139,17 @@ def check_2(answer):
 
 
 def check_3(dampers):
-    """Exercise 3: dampers c1..c7 (N s/m) that make the report's chain proportionally damped."""
+    """Exercise 3: dampers c1..c7 (N s/m) that make the report's chain proportionally damped.
+
+    Parameters
+    ----------
+    dampers : sequence of 7 float
+        c1..c7 (N s/m), beside the springs k1..k7 of Figure 1.
+
+    Returns
+    -------
+    Feedback
+    """
     try:
         c = np.asarray(dampers, dtype=float)
     except (TypeError, ValueError):
@@ -117,9 +161,146 @@ def check_3(dampers):
     if not np.any(c > 0):
         return wrong("with every damper zero there is no damping at all: make them positive")
     s = report_system()
-    if is_proportional(chain(s.masses, s.springs, dampers=c)):
+    # Whether C commutes with K M^-1 does not depend on C's size; compare the dampers' pattern
+    # at size 1, so that tiny values (1e-320, where the commutator underflows to 0) or huge ones
+    # get the same verdict as the same pattern in everyday units.
+    if is_proportional(chain(s.masses, s.springs, dampers=c / c.max())):
         return right("C M^-1 K = K M^-1 C: the undamped modes diagonalise C, the modes stay "
                      "real and the modal equations decouple")
     return wrong("C M^-1 K differs from K M^-1 C, so these dampers couple the modes. Which "
                  "matrices may C be built from (section 7.1), and which of them can dampers "
                  "placed beside the springs make?")
+
+
+def check_4(answer):
+    """Exercise 4: the end dashpot (N s/m) that absorbs long waves (section 7.3).
+
+    The chain is uniform, masses ``EX4["m"]`` (kg) joined by springs ``EX4["k"]`` (N/m); its end
+    spring is replaced by a dashpot to the ground (:func:`vibelib.supports.end_dashpot`). Within
+    1 % is right.
+
+    Parameters
+    ----------
+    answer : float or str
+        The dashpot, a number in N s/m, or a text with its unit (``"15 kg/s"``: any SI form
+        of N s/m).
+
+    Returns
+    -------
+    Feedback
+    """
+    c, feedback = _with_unit(answer, "the dashpot", "N s/m", (1, 0, -1))
+    if feedback is not None:
+        return feedback
+    m, k = EX4["m"], EX4["k"]
+    Z = np.sqrt(k * m)
+    if c < 0:
+        return wrong("a dashpot cannot be negative: it takes energy out (c >= 0)")
+    if abs(c - Z) <= 0.01 * Z:
+        return right("the end mass then feels what the rest of an endless chain would do to it: "
+                     "a force proportional to its velocity, so long waves leave without "
+                     "reflection (R = 0)")
+    slips = [(np.sqrt(k / m), "that is sqrt(k/m), a frequency (1/s); a dashpot is a force per "
+                              "velocity, N s/m = kg/s: which product of k (kg/s^2) and m (kg) "
+                              "has that unit?"),
+             (2 * Z, "that is the critical damping 2 sqrt(k m) of one mass on one spring; the "
+                     "wave does not see one oscillator but the chain behind the end mass"),
+             (k * m, "check the unit: k m is in kg^2/s^2, a dashpot in kg/s"),
+             (k / m, "check the unit: k/m is in 1/s^2, a dashpot in kg/s")]
+    for value, hint in slips:
+        if abs(c - value) <= 0.01 * value:
+            return wrong(hint)
+    if c < Z:
+        return wrong("too soft: the end behaves more like a free end and reflects the wave "
+                     "with the same sign. Compare the force k (1 - e^{-iq}) x the missing "
+                     "springs would exert with c x' for long waves")
+    return wrong("too stiff: the end behaves more like a wall and reflects the wave with the "
+                 "opposite sign. Compare the force k (1 - e^{-iq}) x the missing springs would "
+                 "exert with c x' for long waves")
+
+
+# A number, then (optionally) its unit: "15", "15 N s/m", "1.5e1 kg/s".
+_VALUE_UNIT = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$",
+                         re.DOTALL)
+
+
+def _with_unit(answer, what, unit, dims):
+    """A number, or a text "number unit" whose unit has the SI dimensions ``dims`` (kg, m, s).
+
+    Returns ``(value, None)``, or ``(None, Feedback)`` saying what is wrong with it.
+    """
+    if isinstance(answer, str) and len(answer) <= units.MAX_LENGTH + 30:
+        match = _VALUE_UNIT.match(answer)
+        if match and match.group(2):
+            try:
+                got = units.parse_unit(match.group(2))
+            except units.UnitError as err:
+                return None, wrong(f"I could not read the unit ({err.reason}); give {what} "
+                                   f"in {unit}")
+            except (ValueError, ArithmeticError, RecursionError):
+                return None, wrong(f"I could not read that unit; give {what} in {unit}")
+            if tuple(got) != tuple(dims):
+                return None, wrong(f"{quote(match.group(2))} is not a unit of {what}, which "
+                                   f"is in {unit}")
+            answer = match.group(1)
+    return read_number(answer, what, unit)
+
+
+def decay_record():
+    """Exercise 5's data: a measured free decay of one oscillator (displacement, m).
+
+    The record starts at a peak and is sampled every 0.01 s for 30 s.
+
+    Returns
+    -------
+    t : ndarray
+        Times (s).
+    x : ndarray
+        Displacement (m).
+    """
+    t = np.round(np.arange(3001) * 0.01, 10)
+    # Released from rest: the record starts at its first maximum. Rounded to 0.1 um, as a
+    # sensor would give it.
+    x = sdof.free_response(t, _EX5_OMEGA_N, _EX5_ZETA, x0=_EX5_X0)
+    return t, np.round(x, 7) + 0.0
+
+
+def check_5(answer):
+    """Exercise 5: the damping ratio zeta (dimensionless) of :func:`decay_record`.
+
+    Within 3 % is right (the peaks of a sampled record are read to about that).
+
+    Parameters
+    ----------
+    answer : float
+        zeta (dimensionless).
+
+    Returns
+    -------
+    Feedback
+    """
+    z, feedback = read_number(answer, "zeta", "")
+    if feedback is not None:
+        return feedback
+    zeta, w = _EX5_ZETA, _EX5_OMEGA_N
+    delta = 2 * np.pi * zeta / np.sqrt(1 - zeta ** 2)          # log decrement, one period
+    if abs(z - zeta) <= 0.03 * zeta:
+        return right("ln(x_k / x_(k+N)) / N is the logarithmic decrement delta, and "
+                     "zeta = delta / sqrt(4 pi^2 + delta^2): the peaks fall by the same "
+                     "fraction every period, the mark of viscous damping")
+    slips = [(delta, "that is the logarithmic decrement delta = ln(x_k / x_(k+1)) itself; "
+                     "zeta follows from delta = 2 pi zeta / sqrt(1 - zeta^2)"),
+             (delta / 2, "that looks like the decrement over half a period (a peak and the "
+                         "trough after it); compare peaks one full period apart"),
+             (zeta / 2, "half of it: compare peaks one full period apart, not two"),
+             (2 * zeta, "twice it: compare peaks one period apart, and check the factor 2 pi "
+                        "in delta = 2 pi zeta / sqrt(1 - zeta^2)"),
+             (zeta * w, "that is a decay rate zeta omega_n (1/s), not zeta: divide by omega_n "
+                        "(from the period between peaks)")]
+    for value, hint in slips:
+        if abs(z - value) <= 0.03 * value:
+            return wrong(hint)
+    if z <= 0:
+        return wrong("the peaks fall, so zeta is positive")
+    return wrong("take the ratio of two peaks N periods apart, delta = ln(x_k / "
+                 "x_(k+N)) / N, then zeta from delta = 2 pi zeta / sqrt(1 - zeta^2)")

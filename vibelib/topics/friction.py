@@ -17,26 +17,30 @@ For a single mass on a spring the textbook result is exact: every half cycle is 
 oscillation about the offset centre ``+-mu m g / k``, so the amplitude falls *linearly*, by
 ``4 mu m g / k`` per cycle (viscous damping takes off a fixed *fraction* per cycle instead), and
 the mass stops for good at the first turning point inside the band ``|x| <= mu_s m g / k``.
-:func:`coulomb_oscillator` gives that piecewise closed form; the widget of notebook 06 draws it.
+:func:`coulomb_oscillator` gives that piecewise closed form and :func:`decay_comparison` the
+numbers of notebook 06's decay figure, which :mod:`vibelib.presentation.friction` draws.
 """
 
 import dataclasses
 
 import numpy as np
 
-from ..core import checks
+from ..core import checks, sdof
 from ..core.response import Response, initial_vector, load_vectors
-from ..core.systems import System
+from ..core.systems import dense_allowed
 
 __all__ = ["FrictionResponse", "friction_response", "coulomb_oscillator", "decay_per_cycle",
-           "stick_band", "equivalent_viscous_zeta", "turning_points", "plot_friction_decay",
-           "plot_chain_response"]
+           "stick_band", "equivalent_viscous_zeta", "turning_points", "DecayComparison",
+           "decay_comparison", "G", "MAX_HALF_CYCLES", "MAX_PERIODS"]
 
 #: Standard gravity (m/s^2).
 G = 9.81
 
 # The largest number of stick/slip/turn events one simulation may have before it gives up.
 _MAX_EVENTS = 20000
+#: The longest simulation :func:`friction_response` takes on, in periods of the fastest
+#: undamped mode (a step-by-step integration costs some tens of steps per period).
+MAX_PERIODS = 20000
 
 
 @dataclasses.dataclass
@@ -86,7 +90,17 @@ class FrictionResponse(Response):
         return out
 
     def rest_time(self, mass):
-        """When ``mass`` (1-based) stops for good (s), or None if it still moves at ``t[-1]``."""
+        """When a mass stops for good (s), or None if it still moves at ``t[-1]``.
+
+        Parameters
+        ----------
+        mass : int
+            The mass, numbered from 1.
+
+        Returns
+        -------
+        float or None
+        """
         intervals = self.stick[checks.index("mass", mass, self.system.n)]
         if intervals and intervals[-1][1] >= self.t[-1]:
             return intervals[-1][0]
@@ -143,11 +157,17 @@ def friction_response(system, mu, t, x0=None, v0=None, force=None, mass=1, mu_st
     g : float
         Gravity (m/s^2), > 0.
     rtol, atol : float
-        Tolerances of solve_ivp (DOP853).
+        Tolerances of solve_ivp (DOP853): rtol in (0, 0.1], atol > 0.
 
     Returns
     -------
     FrictionResponse
+
+    Raises
+    ------
+    ValueError
+        Also when ``t`` spans more than :data:`MAX_PERIODS` periods of the fastest mode (the
+        work grows with them).
 
     Examples
     --------
@@ -163,8 +183,9 @@ def friction_response(system, mu, t, x0=None, v0=None, force=None, mass=1, mu_st
     >>> r.events
     [(0.4967..., 1, 'turn')]
     """
-    if not isinstance(system, System):
-        raise ValueError("system must be a vibelib System (vl.chain or vl.System)")
+    checks.system("system", system)
+    # Each step works on dense M, K and C (and K, C side by side).
+    dense_allowed("friction_response's M, K and C", system.n, copies=5)
     M = system.M
     n = system.n
     if np.any(M[~np.eye(n, dtype=bool)] != 0):
@@ -180,8 +201,17 @@ def friction_response(system, mu, t, x0=None, v0=None, force=None, mass=1, mu_st
                          "kinetic friction")
     g = checks.real_number("g", g, minimum=0.0, strict=True)
     t = checks.time_vector(t)
+    rtol = checks.real_number("rtol", rtol, minimum=0.0, strict=True, maximum=0.1)
+    atol = checks.real_number("atol", atol, minimum=0.0, strict=True)
     x0 = initial_vector("x0", x0, n)
     v0 = initial_vector("v0", v0, n)
+    # Bound the work before doing it: the integrator follows every oscillation.
+    omega_max = float(np.sqrt(max(np.linalg.eigvalsh(system.K / np.sqrt(np.outer(m, m))).max(),
+                                  0.0)))
+    periods = (t[-1] - t[0]) * omega_max / (2 * np.pi)
+    if periods > MAX_PERIODS:
+        raise ValueError(f"t spans {periods:.3g} periods of the fastest mode; friction_response "
+                         f"integrates step by step and takes at most {MAX_PERIODS} (shorten t)")
     loads = load_vectors(system, force, mass)
     for _, f in loads:
         if f.impulses:
@@ -344,17 +374,76 @@ def _simulate(system, m, mu, mu_s, g, t, x0, v0, loads, rtol, atol):
 # One mass on one spring: the textbook closed form
 # --------------------------------------------------------------------------------------------
 
+# The most turning points one list may hold (an array of 8 MB); past it the request is refused.
+MAX_HALF_CYCLES = 10 ** 6
+
+
+def _oscillator(m, k, mu, g, mu_name="mu"):
+    """m, k, mu, g of one mass on a spring, checked (kg, N/m, -, m/s^2)."""
+    m = checks.real_number("m", m, minimum=0.0, strict=True)
+    k = checks.real_number("k", k, minimum=0.0, strict=True)
+    mu = checks.real_number(mu_name, mu, minimum=0.0)
+    g = checks.real_number("g", g, minimum=0.0, strict=True)
+    return m, k, mu, g
+
+
+def _ratio(what, num, den):
+    """``prod(num) / prod(den)`` of positive or zero floats, without a spurious overflow.
+
+    The plain product can overflow (or underflow) on the way although the result is in range
+    (``4 mu m g / k`` with ``mu = k = 1e308``); then it is taken through logarithms. A result
+    that is itself out of range is a ValueError, never an inf.
+    """
+    with np.errstate(over="ignore", under="ignore", invalid="ignore", divide="ignore"):
+        value = float(np.prod(num) / np.prod(den))
+        if 0 in num:
+            return 0.0
+        if value == 0 or not np.isfinite(value):
+            value = float(np.exp(np.sum(np.log(num)) - np.sum(np.log(den))))
+    if not np.isfinite(value):
+        raise ValueError(f"{what} overflows for these values (past 1e308): rescale the units "
+                         "of m, k and g")
+    return value
+
+
+def _static(mu, mu_static):
+    """The static coefficient: mu when not given, else checked to be at least mu."""
+    if mu_static is None:
+        return mu
+    mu_s = checks.real_number("mu_static", mu_static, minimum=0.0)
+    if mu_s < mu:
+        raise ValueError("mu_static must be at least mu: static friction is never weaker than "
+                         "kinetic friction")
+    return mu_s
+
+
 def decay_per_cycle(m, k, mu, g=G):
     """Amplitude lost per full cycle by a mass on a spring with Coulomb friction (m).
 
     ``4 mu m g / k`` (each half cycle is a harmonic half-oscillation about the centre
     ``+-mu m g / k``, so the turning points step in by twice that). Section 7.2.
 
+    Parameters
+    ----------
+    m, k : float
+        Mass (kg) and stiffness (N/m), positive.
+    mu : float
+        Kinetic friction coefficient (dimensionless, >= 0).
+    g : float
+        Gravity (m/s^2), positive.
+
+    Returns
+    -------
+    float
+        The loss per cycle (m).
+
+    Examples
+    --------
     >>> round(decay_per_cycle(10.0, 400.0, 0.05), 6)
     0.04905
     """
-    m, k, mu, g = _sdof_params(m, k, mu, g)
-    return 4 * mu * m * g / k
+    m, k, mu, g = _oscillator(m, k, mu, g)
+    return _ratio("the loss per cycle", [4.0, mu, m, g], [k])
 
 
 def stick_band(m, k, mu_static, g=G):
@@ -363,27 +452,51 @@ def stick_band(m, k, mu_static, g=G):
     A mass at rest at x stays there when the spring force ``k |x|`` is at most static friction
     ``mu_s m g``. Section 7.2.
 
+    Parameters
+    ----------
+    m, k : float
+        Mass (kg) and stiffness (N/m), positive.
+    mu_static : float
+        Static friction coefficient (dimensionless, >= 0).
+    g : float
+        Gravity (m/s^2), positive.
+
+    Returns
+    -------
+    float
+        The half-width (m).
+
+    Examples
+    --------
     >>> round(stick_band(10.0, 400.0, 0.05), 6)
     0.012263
     """
-    m, k, mu_static, g = _sdof_params(m, k, mu_static, g, mu_name="mu_static")
-    return mu_static * m * g / k
+    m, k, mu_static, g = _oscillator(m, k, mu_static, g, mu_name="mu_static")
+    return _ratio("the stick band", [mu_static, m, g], [k])
 
 
-def _sdof_params(m, k, mu, g, mu_name="mu"):
-    m = checks.real_number("m", m, minimum=0.0, strict=True)
-    k = checks.real_number("k", k, minimum=0.0, strict=True)
-    mu = checks.real_number(mu_name, mu, minimum=0.0)
-    g = checks.real_number("g", g, minimum=0.0, strict=True)
-    return m, k, mu, g
+def _half_cycles(x0, d, ds):
+    """How many half cycles the mass moves (a float; inf when it never stops).
+
+    Turning point j is ``x_j = (-1)^j sgn(x0) (|x0| - 2 j d)`` (each half cycle steps in by
+    2d about the centre on its side); the mass stops at the first j with ``|x_j| <= ds``. Since
+    ``ds >= d`` the signed amplitude ``|x0| - 2 j d`` cannot jump over the band, so that is the
+    first j with ``|x0| - 2 j d <= ds``.
+    """
+    X = abs(x0)
+    if X <= ds:
+        return 0.0
+    if d == 0:
+        return np.inf
+    return float(np.ceil((X - ds) / (2 * d)))
 
 
 def turning_points(m, k, mu, x0, mu_static=None, g=G, max_half_cycles=10000):
     """Turning points of a mass released from rest at ``x0`` on a spring with friction.
 
     Half cycle j runs from ``x_j`` to ``x_{j+1} = 2 c_j - x_j`` about the centre
-    ``c_j = sgn(x_j) mu m g / k``, until ``|x_j| <= mu_s m g / k`` (static friction then holds the
-    mass). Section 7.2.
+    ``c_j = sgn(x_j) mu m g / k``, so ``x_j = (-1)^j sgn(x0) (|x0| - 2 j mu m g / k)``, until
+    ``|x_j| <= mu_s m g / k`` (static friction then holds the mass). Section 7.2.
 
     Parameters
     ----------
@@ -398,7 +511,8 @@ def turning_points(m, k, mu, x0, mu_static=None, g=G, max_half_cycles=10000):
     g : float
         Gravity (m/s^2).
     max_half_cycles : int
-        Stop the list after this many half cycles (the mass may still be moving).
+        Stop the list after this many half cycles (the mass may still be moving); at most
+        :data:`MAX_HALF_CYCLES`.
 
     Returns
     -------
@@ -412,22 +526,15 @@ def turning_points(m, k, mu, x0, mu_static=None, g=G, max_half_cycles=10000):
     >>> turning_points(10.0, 400.0, 0.1, 0.1).round(5).tolist()
     [0.1, -0.05095, 0.0019]
     """
-    m, k, mu, g = _sdof_params(m, k, mu, g)
-    mu_s = mu if mu_static is None else checks.real_number("mu_static", mu_static)
-    if mu_s < mu:
-        raise ValueError("mu_static must be at least mu: static friction is never weaker than "
-                         "kinetic friction")
+    m, k, mu, g = _oscillator(m, k, mu, g)
+    mu_s = _static(mu, mu_static)
     x0 = checks.real_number("x0", x0)
-    if isinstance(max_half_cycles, bool) or not isinstance(max_half_cycles, (int, np.integer)) \
-            or max_half_cycles < 0:
-        raise ValueError(f"max_half_cycles must be a whole number >= 0, got {max_half_cycles!r}")
-    d, ds = mu * m * g / k, mu_s * m * g / k
-    pts = [x0]
-    x = x0
-    while abs(x) > ds and len(pts) <= max_half_cycles:
-        x = 2 * np.sign(x) * d - x
-        pts.append(x)
-    return np.array(pts)
+    max_half_cycles = checks.whole_number("max_half_cycles", max_half_cycles, minimum=0,
+                                          maximum=MAX_HALF_CYCLES)
+    d, ds = _ratio("mu m g / k", [mu, m, g], [k]), _ratio("mu_s m g / k", [mu_s, m, g], [k])
+    n = int(min(_half_cycles(x0, d, ds), max_half_cycles))
+    j = np.arange(n + 1)
+    return np.where(j % 2 == 0, 1.0, -1.0) * np.sign(x0) * (abs(x0) - 2 * j * d)
 
 
 def coulomb_oscillator(m, k, mu, x0, t, mu_static=None, g=G):
@@ -436,7 +543,8 @@ def coulomb_oscillator(m, k, mu, x0, t, mu_static=None, g=G):
     Between turning points (see :func:`turning_points`) the motion is
     ``x = c_j + (x_j - c_j) cos(omega (t - t_j))`` with ``omega = sqrt(k/m)`` and
     ``t_j = j pi / omega``; after the last one the mass is at rest. The amplitude falls linearly,
-    by :func:`decay_per_cycle` each period (section 7.2).
+    by :func:`decay_per_cycle` each period (section 7.2). The work is one closed form per time,
+    however long ``t`` runs.
 
     Parameters
     ----------
@@ -459,30 +567,31 @@ def coulomb_oscillator(m, k, mu, x0, t, mu_static=None, g=G):
     >>> round(t_rest, 4), x.round(5).tolist()
     (0.9935, [0.1, 0.0019])
     """
+    m, k, mu, g = _oscillator(m, k, mu, g)
+    mu_s = _static(mu, mu_static)
+    x0 = checks.real_number("x0", x0)
     t = checks.finite_array("t", t)
     if np.any(t < 0):
         raise ValueError("t must be >= 0 (time from the release, s)")
-    m_, k_, _, _ = _sdof_params(m, k, mu, g)
-    omega = np.sqrt(k_ / m_)
+    omega = np.sqrt(k / m)
     half = np.pi / omega
-    # Only the half cycles that t reaches are needed (with no friction there is no end).
-    needed = int(np.ceil(t.max(initial=0.0) / half)) + 1
-    pts = turning_points(m, k, mu, x0, mu_static, g, max_half_cycles=needed)
-    d = float(mu) * float(m) * float(g) / float(k)
-    n_half = pts.size - 1
-    j = np.minimum(np.floor(t / half).astype(int), n_half)
+    d, ds = _ratio("mu m g / k", [mu, m, g], [k]), _ratio("mu_s m g / k", [mu_s, m, g], [k])
+    n_half = _half_cycles(x0, d, ds)
+    j = np.minimum(np.floor(t / half), n_half)          # the half cycle each time is in
     moving = j < n_half
-    jj = np.minimum(j, max(n_half - 1, 0))
-    xj = pts[jj]
-    c = np.sign(xj) * d
+    jj = np.where(moving, j, 0.0)
+    sign = np.where(np.fmod(jj, 2.0) == 0, 1.0, -1.0) * np.sign(x0)
+    xj = sign * (abs(x0) - 2 * jj * d)                  # where this half cycle started
+    c = sign * d                                        # its centre
     tau = t - jj * half
-    x = np.where(moving, c + (xj - c) * np.cos(omega * tau), pts[-1])
+    x_rest = (np.sign(x0) * (-1.0) ** (n_half % 2) * (abs(x0) - 2 * n_half * d)
+              if np.isfinite(n_half) else 0.0)
+    x = np.where(moving, c + (xj - c) * np.cos(omega * tau), x_rest)
     v = np.where(moving, -(xj - c) * omega * np.sin(omega * tau), 0.0)
-    mu_s = float(mu) if mu_static is None else float(mu_static)
-    # Cut short by max_half_cycles with the last turning point outside the stick band: the mass
-    # is still moving at the end of t.
-    still_moving = pts.size > needed and abs(pts[-1]) > mu_s * float(g) / omega ** 2
-    return x, v, (np.inf if still_moving else float(n_half * half))
+    t_rest = n_half * half
+    if t.size and t_rest > t.max():
+        t_rest = np.inf
+    return x, v, float(t_rest)
 
 
 def equivalent_viscous_zeta(m, k, mu, amplitude, g=G):
@@ -492,136 +601,111 @@ def equivalent_viscous_zeta(m, k, mu, amplitude, g=G):
     equal at ``c_eq = 4 mu m g / (pi omega X)``, so ``zeta_eq = 2 mu m g / (pi k X)``
     (dimensionless). It holds for one amplitude only: friction's share grows as X falls.
 
+    Parameters
+    ----------
+    m, k : float
+        Mass (kg) and stiffness (N/m), positive.
+    mu : float
+        Kinetic friction coefficient (dimensionless, >= 0).
+    amplitude : float
+        The amplitude X (m), positive.
+    g : float
+        Gravity (m/s^2), positive.
+
+    Returns
+    -------
+    float
+        zeta_eq (dimensionless).
+
+    Examples
+    --------
     >>> round(equivalent_viscous_zeta(10.0, 400.0, 0.05, 0.2), 5)
     0.03903
     """
-    m, k, mu, g = _sdof_params(m, k, mu, g)
+    m, k, mu, g = _oscillator(m, k, mu, g)
     amplitude = checks.real_number("amplitude", amplitude, minimum=0.0, strict=True)
-    return 2 * mu * m * g / (np.pi * k * amplitude)
+    return _ratio("zeta_eq", [2.0, mu, m, g], [np.pi, k, amplitude])
 
 
-# --------------------------------------------------------------------------------------------
-# Figure
-# --------------------------------------------------------------------------------------------
+@dataclasses.dataclass
+class DecayComparison:
+    """Friction's linear decay beside the viscous damping that loses the same first cycle.
 
-def plot_friction_decay(m, k, mu, x0, t, mu_static=None, g=G, ax=None):
-    """Friction's linear decay against viscous damping's exponential one, for one mass.
+    Built by :func:`decay_comparison`; drawn by :mod:`vibelib.presentation.friction`.
 
-    Draws x(t) with friction (exact, :func:`coulomb_oscillator`), its straight envelope
-    ``+-(x0 - 4 mu m g / k * t / T)``, the response with the equivalent viscous damping
-    (:func:`equivalent_viscous_zeta` at amplitude x0) and its envelope ``+-x0 exp(-zeta omega t)``,
-    and the band ``|x| <= mu_s m g / k`` where the mass can stop.
+    Attributes
+    ----------
+    t : ndarray
+        Times (s).
+    x : ndarray
+        Displacement with Coulomb friction (m), exact (:func:`coulomb_oscillator`).
+    t_envelope, envelope : ndarray
+        The straight envelope ``|x0| - 4 mu m g / k * t / T`` (m) until the mass stops (s, m).
+    x_viscous : ndarray
+        Displacement with the equivalent viscous damping ``zeta_eq`` (m).
+    viscous_envelope : ndarray
+        Its envelope ``|x0| exp(-zeta_eq omega t)`` (m).
+    zeta_eq : float
+        :func:`equivalent_viscous_zeta` at the amplitude x0 (0 without friction).
+    band : float
+        Half-width of the stick band ``mu_s m g / k`` (m).
+    t_rest : float
+        When the mass stops for good (s): 0 if it never moves, inf if not within ``t``.
+    x_rest : float
+        Where it is at the last time (m).
+    loss_per_cycle : float
+        ``4 mu m g / k`` (m).
+    """
+    t: np.ndarray
+    x: np.ndarray
+    t_envelope: np.ndarray
+    envelope: np.ndarray
+    x_viscous: np.ndarray
+    viscous_envelope: np.ndarray
+    zeta_eq: float
+    band: float
+    t_rest: float
+    x_rest: float
+    loss_per_cycle: float
+
+
+def decay_comparison(m, k, mu, x0, t, mu_static=None, g=G):
+    """The numbers of the friction-decay figure of notebook 06 (section 7.2).
+
+    The exact friction response (:func:`coulomb_oscillator`), its straight envelope, the free
+    vibration with the equivalent viscous damping ratio ``zeta_eq = 2 mu m g / (pi k |x0|)``
+    (:func:`equivalent_viscous_zeta`) and its exponential envelope, and the stick band.
+
+    Parameters
+    ----------
+    m, k, mu, x0, mu_static, g
+        As for :func:`coulomb_oscillator`.
+    t : array_like
+        Times (s), strictly increasing; the release is at ``t[0]``.
 
     Returns
     -------
-    Figure
-        Made under ``plt.ioff()``; show it with :func:`vibelib.plotting.show`.
+    DecayComparison
+
+    Examples
+    --------
+    >>> d = decay_comparison(10.0, 400.0, 0.05, 0.2, [0.0, 2.0, 6.0])
+    >>> round(d.t_rest, 4), round(d.x_rest, 4), round(d.zeta_eq, 4)
+    (3.9738, 0.0038, 0.039)
     """
-    from ..presentation import plotting
     t = checks.time_vector(t)
-    fig, ax = _new(ax, figsize=(8, 4))
-    artists = _decay_artists(ax)
-    _decay_update(artists, m, k, mu, x0, t, mu_static, g)
-    ax.set_xlim(t[0], t[-1])
-    if x0 != 0:
-        ax.set_ylim(-1.1 * abs(x0), 1.1 * abs(x0))
-    ax.set_xlabel(plotting.TIME_LABEL)
-    ax.set_ylabel(plotting.DISPLACEMENT_LABEL)
-    plotting.legend_outside(ax)
-    return fig
-
-
-def _new(ax, **kw):
-    """A new figure made under plt.ioff() (shown only by plotting.show), or ax's."""
-    from ..presentation import plotting
-    if ax is not None:
-        return ax.figure, ax
-    import matplotlib.pyplot as plt
-    with plt.ioff():
-        return plotting.new_figure(**kw)
-
-
-def plot_chain_response(r, ax=None, figsize=(9, 4)):
-    """Displacements of all masses of a :class:`FrictionResponse`, with where each stops for good.
-
-    One line per mass (the suite's styles), and a marker at each mass's rest time and position
-    (:meth:`FrictionResponse.rest_time`).
-
-    Returns
-    -------
-    Figure
-        Made under ``plt.ioff()``; show it with :func:`vibelib.plotting.show`.
-    """
-    from ..presentation import plotting
-    if not isinstance(r, FrictionResponse):
-        raise ValueError("r must be a FrictionResponse (from friction_response)")
-    fig, ax = _new(ax, figsize=figsize)
-    lines = plotting.plot_time_response(ax, r.t, r.x)
-    label = "stops for good"
-    for i, line in enumerate(lines):
-        t_rest = r.rest_time(i + 1)
-        if t_rest is not None:
-            ax.plot([t_rest], [r.x[i, -1]], linestyle="none", marker="*",
-                    ms=13, color=line.get_color(), mec="black", mew=0.8, label=label,
-                    gid=f"rest{i + 1}")
-            label = None
-    ax.set_xlim(r.t[0], r.t[-1])
-    plotting.legend_outside(ax)
-    return fig
-
-
-def _decay_artists(ax):
-    """The lines of the friction-decay figure (shared with the widget)."""
-    from ..presentation.plotting import style
-
-    def line(i, label, lw=2.0, **kw):
-        st = style(i)
-        return ax.plot([], [], color=st["color"], linestyle=st["linestyle"], lw=lw,
-                       label=label, **kw)[0]
-    a = dict(
-        friction=line(0, "Coulomb friction"),
-        friction_env=line(2, "linear envelope", lw=1.3),
-        viscous=line(1, "equivalent viscous"),
-        viscous_env=line(3, "exponential envelope", lw=1.3),
-        band=line(6, "stick band |x| <= mu_s m g / k", lw=1.0),
-    )
-    return a
-
-
-def _decay_update(a, m, k, mu, x0, t, mu_static=None, g=G):
-    """Fill the decay figure's lines; returns (t_rest, rest position)."""
-    x, _, t_rest = coulomb_oscillator(m, k, mu, x0, t - t[0], mu_static, g)
-    omega = np.sqrt(k / m)
-    period = 2 * np.pi / omega
-    X = abs(x0)
-    d4 = decay_per_cycle(m, k, mu, g)
     tt = t - t[0]
+    x, _, t_rest = coulomb_oscillator(m, k, mu, x0, tt, mu_static, g)
+    m, k, mu, g = _oscillator(m, k, mu, g)
+    mu_s = _static(mu, mu_static)
+    omega = np.sqrt(k / m)
+    X = abs(float(x0))
+    loss = decay_per_cycle(m, k, mu, g)
     env_t = tt[tt <= t_rest] if t_rest > 0 else tt[:1]
-    env = X - d4 * env_t / period
-    a["friction"].set_data(t, x)
-    a["friction_env"].set_data(np.concatenate([t[0] + env_t, [np.nan], t[0] + env_t]),
-                               np.concatenate([env, [np.nan], -env]))
-    if mu > 0 and X > 0:
-        zeta = equivalent_viscous_zeta(m, k, mu, X, g)
-    else:
-        zeta = 0.0
-    xv = _viscous_free(omega, zeta, x0, tt)
-    a["viscous"].set_data(t, xv)
-    ev = X * np.exp(-zeta * omega * tt)
-    a["viscous_env"].set_data(np.concatenate([t, [np.nan], t]),
-                              np.concatenate([ev, [np.nan], -ev]))
-    band = stick_band(m, k, mu if mu_static is None else mu_static, g)
-    a["band"].set_data([t[0], t[-1], np.nan, t[0], t[-1]], [band, band, np.nan, -band, -band])
-    return t_rest, x[-1]
-
-
-def _viscous_free(omega, zeta, x0, t):
-    """Free vibration from rest at x0 of r'' + 2 zeta omega r' + omega^2 r = 0 (any zeta)."""
-    s = np.sqrt(complex(zeta * zeta - 1.0)) * omega
-    if abs(s) < 1e-9 * omega:                       # critical damping
-        return x0 * (1 + omega * t) * np.exp(-omega * t)
-    s1, s2 = -zeta * omega + s, -zeta * omega - s
-    # x = A e^{s1 t} + B e^{s2 t}, A + B = x0, s1 A + s2 B = 0
-    A = -s2 * x0 / (s1 - s2)
-    B = s1 * x0 / (s1 - s2)
-    return (A * np.exp(s1 * t) + B * np.exp(s2 * t)).real
+    zeta = equivalent_viscous_zeta(m, k, mu, X, g) if mu > 0 and X > 0 else 0.0
+    return DecayComparison(
+        t=t, x=x, t_envelope=t[0] + env_t, envelope=X - loss * env_t * omega / (2 * np.pi),
+        x_viscous=sdof.free_response(tt, omega, zeta, x0=float(x0)),
+        viscous_envelope=X * np.exp(-zeta * omega * tt), zeta_eq=float(zeta),
+        band=stick_band(m, k, mu_s, g), t_rest=t_rest, x_rest=float(x[-1]),
+        loss_per_cycle=loss)

@@ -41,17 +41,20 @@ import numpy as np
 from ..core import checks
 from ..core.modal import modal_analysis
 from ..core.response import response
-from ..core.systems import Chain, System
+from ..core.systems import Chain, System, dense_allowed
 from ..core.systems import chain as _make_chain
 
 __all__ = ["CompliantSystem", "compliant_walls", "relaxed_walls", "effective_end_damping",
            "end_dashpot", "matched_dashpot", "reflection_coefficient",
            "wall_frequencies", "mechanical_energy", "damping_power", "wall_power",
            "energy_decay_time", "dashpot_decay_times", "proportional_approximation",
-           "proportional_responses", "plot_wall_frequencies", "plot_wall_energy",
-           "plot_decay_times", "plot_proportional_comparison"]
+           "proportional_responses", "MAX_SAMPLES"]
 
 _SIDES = ("left", "right")
+
+#: The most samples (masses x times, summed over the runs) one call of
+#: :func:`energy_decay_time` or :func:`dashpot_decay_times` computes (about 400 MB of floats).
+MAX_SAMPLES = 5 * 10 ** 7
 
 
 class CompliantSystem(System):
@@ -92,8 +95,10 @@ def _by_side(name, value, allow_none=False, allow_inf=False, positive=False):
                 raise ValueError(f"{name} must be a number for the {side} wall, got None")
             out[side] = None
             continue
-        if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)):
-            raise ValueError(f"{name} must be a number (or a (left, right) pair), got {v!r}")
+        if isinstance(v, (bool, np.bool_)) or not isinstance(v, (int, float, np.integer,
+                                                                  np.floating)):
+            raise TypeError(f"{name} must be a number (or a (left, right) pair), got "
+                            f"{type(v).__name__}")
         v = float(v)
         if np.isnan(v) or (np.isinf(v) and not (allow_inf and v > 0)):
             raise ValueError(f"{name} must be finite{' or +inf (rigid)' if allow_inf else ''}, "
@@ -107,11 +112,16 @@ def _by_side(name, value, allow_none=False, allow_inf=False, positive=False):
 
 
 def _series(k_end, k_wall):
-    """Two springs in series (N/m); a rigid wall (inf) leaves k_end."""
-    if np.isinf(k_wall):
+    """Two springs in series (N/m); a rigid wall (inf) leaves k_end.
+
+    Written ``k_end / (1 + k_end / k_wall)``: the textbook ``k_end k_wall / (k_end + k_wall)``
+    overflows to inf / inf for a very stiff wall.
+    """
+    if k_end == 0 or np.isinf(k_wall):
         return k_end
-    total = k_end + k_wall
-    return 0.0 if total == 0 else k_end * k_wall / total
+    if k_wall == 0:
+        return 0.0
+    return k_end / (1.0 + k_end / k_wall)
 
 
 def compliant_walls(chain, k_wall, c_wall=0.0, m_wall=None):
@@ -160,8 +170,8 @@ def compliant_walls(chain, k_wall, c_wall=0.0, m_wall=None):
     8
     """
     if not isinstance(chain, Chain):
-        raise ValueError("chain must be a chain built by vibelib.chain(...) (it needs its "
-                         f"springs and end conditions), got {type(chain).__name__}")
+        raise TypeError("chain must be a chain built by vibelib.chain(...) (it needs its "
+                        f"springs and end conditions), got {type(chain).__name__}")
     fixed = [side for side in _SIDES if getattr(chain, side) == "fixed"]
     if not fixed:
         raise ValueError("chain has no walls: both its ends are free (left='free', "
@@ -201,6 +211,7 @@ def compliant_walls(chain, k_wall, c_wall=0.0, m_wall=None):
     else:
         walls = [side for side in fixed if mw[side] is not None]
         N = n + len(walls)
+        dense_allowed("the system with wall masses (M, K, C)", N, copies=3)
         M = np.zeros((N, N))
         M[:n, :n] = chain.M
         K = np.zeros((N, N))
@@ -256,6 +267,7 @@ def relaxed_walls(system, x_chain):
     >>> relaxed_walls(w, [0.01, 0, 0, 0, 0, 0.02])[6:].round(6)
     array([0.001, 0.004])
     """
+    checks.system("system", system)
     if not hasattr(system, "wall_dofs"):
         raise ValueError("system must come from compliant_walls(...)")
     n_chain = getattr(system, "n_chain", system.n)
@@ -279,13 +291,28 @@ def effective_end_damping(k_end, k_wall, c_wall):
     ``c_wall y'^2 = c_eff x_end'^2`` with ``c_eff = c_wall (k_end / (k_end + k_wall))^2``
     (section 7.3): a stiff wall spring keeps the dashpot from moving.
 
+    Parameters
+    ----------
+    k_end : float
+        The chain's end spring (N/m), positive.
+    k_wall : float
+        The wall spring (N/m), >= 0.
+    c_wall : float
+        The wall dashpot (N s/m), >= 0.
+
+    Returns
+    -------
+    float
+        c_eff (N s/m).
+
     >>> round(effective_end_damping(400.0, 2000.0, 20.0), 4)
     0.5556
     """
     k_end = checks.real_number("k_end", k_end, minimum=0.0, strict=True)
     k_wall = checks.real_number("k_wall", k_wall, minimum=0.0)
     c_wall = checks.real_number("c_wall", c_wall, minimum=0.0)
-    return c_wall * (k_end / (k_end + k_wall)) ** 2
+    share = 1.0 / (1.0 + k_wall / k_end)         # k_end / (k_end + k_wall), without overflow
+    return c_wall * share ** 2
 
 
 def end_dashpot(chain, c, side="right"):
@@ -314,8 +341,8 @@ def end_dashpot(chain, c, side="right"):
     (np.float64(100.0), np.float64(10.0))
     """
     if not isinstance(chain, Chain):
-        raise ValueError("chain must be a chain built by vibelib.chain(...), got "
-                         f"{type(chain).__name__}")
+        raise TypeError("chain must be a chain built by vibelib.chain(...), got "
+                        f"{type(chain).__name__}")
     checks.choice("side", side, _SIDES)
     if getattr(chain, side) != "fixed":
         raise ValueError(f"chain must have a fixed {side} end (an end spring to replace)")
@@ -340,12 +367,24 @@ def matched_dashpot(k, m):
     ``omega = q sqrt(k/m)``) is ``sqrt(k m) x'``: a dashpot of that size on the end mass, with no
     end spring, does what the missing rest of the chain would do, so nothing is reflected.
 
+    Parameters
+    ----------
+    k : float
+        The chain's springs (N/m), positive.
+    m : float
+        Its masses (kg), positive.
+
+    Returns
+    -------
+    float
+        ``sqrt(k m)`` (N s/m).
+
     >>> matched_dashpot(100.0, 1.0)
     10.0
     """
     k = checks.real_number("k", k, minimum=0.0, strict=True)
     m = checks.real_number("m", m, minimum=0.0, strict=True)
-    return float(np.sqrt(k * m))
+    return float(np.sqrt(k) * np.sqrt(m))        # sqrt(k m) overflows past 1e308
 
 
 def reflection_coefficient(c, k, m):
@@ -355,16 +394,44 @@ def reflection_coefficient(c, k, m):
     end), 0 when matched, -1 for an infinitely stiff dashpot (a wall). The reflected share of the
     energy is ``R^2``.
 
+    Parameters
+    ----------
+    c : float
+        The end dashpot (N s/m), >= 0.
+    k, m : float
+        The chain's springs (N/m) and masses (kg), positive.
+
+    Returns
+    -------
+    float
+        R (dimensionless).
+
     >>> reflection_coefficient(10.0, 100.0, 1.0), reflection_coefficient(0.0, 100.0, 1.0)
     (0.0, 1.0)
     """
     c = checks.real_number("c", c, minimum=0.0)
     Z = matched_dashpot(k, m)
-    return float((Z - c) / (Z + c))
+    # The ratio of the smaller to the larger never overflows.
+    if c <= Z:
+        r = c / Z
+        return float((1.0 - r) / (1.0 + r))
+    r = Z / c
+    return float((r - 1.0) / (r + 1.0))
 
 
 def wall_frequencies(chain, k_walls, m_wall=None):
     """Undamped natural frequencies (rad/s) for each wall stiffness in ``k_walls``.
+
+    Both walls get the same stiffness (section 7.3, :func:`compliant_walls` without dashpots).
+
+    Parameters
+    ----------
+    chain : Chain
+        With at least one fixed end.
+    k_walls : array_like
+        Wall stiffnesses (N/m), >= 0; at most 10 000 of them.
+    m_wall : float, optional
+        Wall mass (kg); None for massless walls.
 
     Returns
     -------
@@ -378,6 +445,8 @@ def wall_frequencies(chain, k_walls, m_wall=None):
     k_walls = checks.finite_array("k_walls", k_walls, ndim=1)
     if np.any(k_walls < 0):
         raise ValueError("k_walls must be non-negative (N/m)")
+    if k_walls.size > 10000:                 # one eigenproblem each
+        raise ValueError(f"k_walls may hold at most 10000 stiffnesses, got {k_walls.size}")
     return np.array([modal_analysis(compliant_walls(chain, float(k), 0.0, m_wall)).omega_n
                      for k in k_walls])
 
@@ -387,16 +456,28 @@ def wall_frequencies(chain, k_walls, m_wall=None):
 # --------------------------------------------------------------------------------------------
 
 def _check_response(system, r):
-    if not isinstance(system, System):
-        raise ValueError("system must be a vibelib System")
-    x, v = np.asarray(getattr(r, "x", None)), np.asarray(getattr(r, "v", None))
+    checks.system("system", system)
+    if not (hasattr(r, "x") and hasattr(r, "v")):
+        raise TypeError(f"r must be a response (from vibelib.response), got {type(r).__name__}")
+    x, v = np.asarray(r.x), np.asarray(r.v)
     if x.ndim != 2 or x.shape[0] != system.n or v.shape != x.shape:
         raise ValueError(f"r must be a response of this system (x and v of shape ({system.n}, nt))")
     return x, v
 
 
 def mechanical_energy(system, r):
-    """Kinetic plus potential energy ``v^T M v / 2 + x^T K x / 2`` (J) at every time of r."""
+    """Kinetic plus potential energy ``v^T M v / 2 + x^T K x / 2`` (J) at every time of r.
+
+    Parameters
+    ----------
+    system : System
+    r : Response
+        A response of ``system`` (x in m, v in m/s).
+
+    Returns
+    -------
+    ndarray, shape (nt,)
+    """
     x, v = _check_response(system, r)
     return 0.5 * np.einsum("it,ij,jt->t", v, system.M, v) + \
         0.5 * np.einsum("it,ij,jt->t", x, system.K, x)
@@ -406,6 +487,16 @@ def damping_power(system, r):
     """Power taken out by all the dampers, ``v^T C v`` (W), at every time of r.
 
     With no load, ``dE/dt = -v^T C v``: the energy falls at exactly this rate.
+
+    Parameters
+    ----------
+    system : System
+    r : Response
+        A response of ``system``.
+
+    Returns
+    -------
+    ndarray, shape (nt,)
     """
     x, v = _check_response(system, r)
     return np.einsum("it,ij,jt->t", v, system.C, v)
@@ -417,6 +508,16 @@ def wall_power(system, r):
     ``system`` must come from :func:`compliant_walls` (v is the velocity of the wall mass) or
     :func:`end_dashpot` (v is the velocity of the end mass). Walls without a dashpot are left
     out.
+
+    Parameters
+    ----------
+    system : Chain or CompliantSystem
+    r : Response
+        A response of ``system``.
+
+    Returns
+    -------
+    dict
     """
     if not hasattr(system, "wall_dashpots"):
         raise ValueError("system must come from compliant_walls(...) or end_dashpot(...) (it "
@@ -439,14 +540,20 @@ def energy_decay_time(system, x0, v0=None, fraction=0.01, t_max=100.0, nt=4001):
         Longest time looked at (s); ``inf`` is returned when the energy is still above
         ``fraction`` of its start value then.
     nt : int
-        Samples on ``[0, t_max]``; the result is interpolated between them (in log energy).
+        Samples on ``[0, t_max]``, >= 2; the result is interpolated between them (in log
+        energy). ``nt`` times the number of masses is at most :data:`MAX_SAMPLES`.
+
+    Returns
+    -------
+    float
+        The time (s), or ``inf``.
     """
     fraction = checks.real_number("fraction", fraction, minimum=0.0, strict=True)
     if not fraction < 1:
         raise ValueError(f"fraction must be below 1, got {fraction}")
     t_max = checks.real_number("t_max", t_max, minimum=0.0, strict=True)
-    if isinstance(nt, bool) or not isinstance(nt, (int, np.integer)) or nt < 2:
-        raise ValueError(f"nt must be a whole number >= 2, got {nt!r}")
+    checks.system("system", system)
+    nt = checks.whole_number("nt", nt, minimum=2, maximum=max(MAX_SAMPLES // system.n, 2))
     t = np.linspace(0.0, t_max, int(nt))
     r = response(system, None, t, x0=x0, v0=v0)
     E = mechanical_energy(system, r)
@@ -469,11 +576,34 @@ def dashpot_decay_times(chain, c_values, x0, side="right", fraction=0.01, t_max=
     The end spring on ``side`` is replaced by a dashpot c (:func:`end_dashpot`: the end mass
     hangs on the dashpot alone); the other end stays as it is. See :func:`energy_decay_time`
     and :func:`matched_dashpot`.
+
+    Parameters
+    ----------
+    chain : Chain
+        With a fixed end on ``side``.
+    c_values : array_like
+        End dashpots (N s/m), >= 0.
+    x0 : array_like
+        Initial displacements (m), from rest.
+    side : {"left", "right"}
+    fraction, t_max, nt
+        As for :func:`energy_decay_time`; ``len(c_values) * nt`` times the number of masses is
+        at most :data:`MAX_SAMPLES`.
+
+    Returns
+    -------
+    ndarray
+        One decay time (s) per dashpot (``inf`` where not reached by ``t_max``).
     """
     checks.choice("side", side, _SIDES)
     c_values = checks.finite_array("c_values", c_values, ndim=1)
     if np.any(c_values < 0):
         raise ValueError("c_values must be non-negative (N s/m)")
+    if isinstance(chain, System):
+        nt_ok = checks.whole_number("nt", nt, minimum=2)
+        if c_values.size * nt_ok * chain.n > MAX_SAMPLES:
+            raise ValueError(f"{c_values.size} dashpots x nt = {nt_ok} samples x {chain.n} "
+                             f"masses is more than {MAX_SAMPLES} samples: use fewer")
     return np.array([energy_decay_time(end_dashpot(chain, float(c), side), x0,
                                        fraction=fraction, t_max=t_max, nt=nt)
                      for c in c_values])
@@ -491,177 +621,43 @@ def proportional_approximation(system):
     is not proportional. Each mode keeps ``zeta_i = (S^T C S)_ii / (2 omega_i)``; the coupling
     between modes through the damping is dropped.
 
+    Parameters
+    ----------
+    system : System
+
+    Returns
+    -------
+    System
+
     >>> import vibelib as vl
     >>> s = vl.chain(vl.report_system().masses, vl.report_system().springs, dampers=[5.0] * 7)
     >>> vl.is_proportional(s), vl.is_proportional(proportional_approximation(s))
     (False, True)
     """
-    if not isinstance(system, System):
-        raise ValueError("system must be a vibelib System")
+    checks.system("system", system)
     S = modal_analysis(System(system.M, system.K)).shapes
     d = np.einsum("ij,ik,kj->j", S, system.C, S)
     MS = system.M @ S
     return System(system.M, system.K, (MS * d) @ MS.T)
 
 
-# --------------------------------------------------------------------------------------------
-# Figures
-# --------------------------------------------------------------------------------------------
-
-def _new(ax, **kw):
-    """A new figure (made under plt.ioff(), so it is shown only by plotting.show) or ax's."""
-    from ..presentation import plotting
-    if ax is not None:
-        return ax.figure, ax
-    import matplotlib.pyplot as plt
-    with plt.ioff():
-        return plotting.new_figure(**kw)
-
-
-def plot_wall_frequencies(chain, k_walls, ax=None):
-    """Natural frequencies against wall stiffness (log axis), with both limits marked.
-
-    Massless, undamped walls (springs in series with the end springs). Fixed-wall frequencies
-    (``k_wall -> inf``, the report's Table 2) are marked at the right edge, free-end ones
-    (``k_wall = 0``, with the rigid-body mode at 0 rad/s) at the left edge, where they are drawn
-    although the axis there is at the smallest ``k_walls``.
-
-    Returns
-    -------
-    Figure
-        Made under ``plt.ioff()``; show it with :func:`vibelib.plotting.show`.
-    """
-    from ..presentation import plotting
-    k_walls = checks.finite_array("k_walls", k_walls, ndim=1)
-    if np.any(k_walls <= 0):
-        raise ValueError("k_walls must be positive (N/m) on the log axis; k_wall = 0 is marked "
-                         "at the left edge")
-    k_walls = np.sort(k_walls)
-    W = wall_frequencies(chain, k_walls)
-    w_free = wall_frequencies(chain, [0.0])[0]
-    w_fixed = modal_analysis(System(chain.M, chain.K)).omega_n
-    fig, ax = _new(ax, figsize=(8, 4.5))
-    for i in range(W.shape[1]):
-        st = plotting.style(i)
-        ax.semilogx(k_walls, W[:, i], color=st["color"], linestyle=st["linestyle"],
-                    label=f"mode {i + 1}")
-    ax.plot(np.full(w_free.size, k_walls[0]), w_free, linestyle="none", marker="o",
-            color="black", mfc="white", ms=7, label="k_w = 0, free ends\n(drawn at the left edge)",
-            clip_on=False)
-    ax.plot(np.full(w_fixed.size, k_walls[-1]), w_fixed, linestyle="none", marker="s",
-            color="black", ms=6, label="k_w = inf, rigid walls\n(drawn at the right edge)",
-            clip_on=False)
-    ax.set_xlim(k_walls[0], k_walls[-1])
-    ax.set_xlabel("wall stiffness k_w (N/m)")
-    ax.set_ylabel("natural frequency $\\omega_n$ (rad/s)")
-    plotting.legend_outside(ax)
-    return fig
-
-
-def plot_wall_energy(system, r, axes=None):
-    """Energy in the system (J) and power into each wall dashpot (W) against time.
-
-    Returns
-    -------
-    Figure
-        Made under ``plt.ioff()``; show it with :func:`vibelib.plotting.show`.
-    """
-    from ..presentation import plotting
-    E = mechanical_energy(system, r)
-    P = wall_power(system, r)
-    if axes is None:
-        fig, axes = _new(None, nrows=2, ncols=1, figsize=(8, 5.5), sharex=True)
-    else:
-        fig = axes[0].figure
-    st = plotting.style(0)
-    axes[0].plot(r.t, 1e3 * E, color=st["color"], linestyle=st["linestyle"],
-                 label="energy E(t)")
-    axes[0].set_ylabel("energy (mJ)")
-    for i, (side, p) in enumerate(P.items()):
-        st = plotting.style(i + 1)
-        axes[1].plot(r.t, 1e3 * p, color=st["color"], linestyle=st["linestyle"],
-                     label=f"{side} wall dashpot")
-    axes[1].set_ylabel("power dissipated (mW)")
-    axes[1].set_xlabel(plotting.TIME_LABEL)
-    axes[1].set_xlim(r.t[0], r.t[-1])
-    for ax in axes:
-        plotting.legend_outside(ax)
-    return fig
-
-
-def plot_decay_times(c_values, times, matched=None, ax=None):
-    """Energy decay time against end dashpot (log axis), the matched value marked.
-
-    Returns
-    -------
-    Figure
-        Made under ``plt.ioff()``; show it with :func:`vibelib.plotting.show`.
-    """
-    from ..presentation import plotting
-    c_values = checks.finite_array("c_values", c_values, ndim=1)
-    times = np.asarray(times, dtype=float)
-    fig, ax = _new(ax, figsize=(8, 4))
-    st = plotting.style(0)
-    ax.semilogx(c_values, times, color=st["color"], linestyle=st["linestyle"],
-                marker=st["marker"], ms=4, label="time to lose 99 % of the energy")
-    if matched is not None:
-        st = plotting.style(1)
-        ax.axvline(matched, color=st["color"], linestyle=st["linestyle"],
-                   label=f"matched c = sqrt(k m) = {matched:g} N s/m")
-    ax.set_xlabel("end dashpot c_w (N s/m)")
-    ax.set_ylabel("decay time (s)")
-    plotting.legend_outside(ax)
-    return fig
-
-
 def proportional_responses(system, force, t, mass=1):
     """Responses with the full damping and with :func:`proportional_approximation`.
 
-    ``force`` acts on ``mass`` (1-based), as for :func:`vibelib.response`. Returns
-    ``(exact, approximate)``.
+    Parameters
+    ----------
+    system : System
+    force : Force or list of Force
+        The load (N), as for :func:`vibelib.response`.
+    t : array_like
+        Times (s).
+    mass : int, list of int or "all"
+        Mass(es) loaded, numbered from 1.
+
+    Returns
+    -------
+    exact, approximate : Response
     """
     exact = response(system, force, t, mass=mass)
     approx = response(proportional_approximation(system), force, t, mass=mass)
     return exact, approx
-
-
-def plot_proportional_comparison(exact, approx, show=1):
-    """Mass ``show`` with the full damping and its proportional approximation, and the difference.
-
-    ``exact`` and ``approx`` are the two responses of :func:`proportional_responses`. The top
-    panel draws both displacements (mm), the bottom one their difference (mm) on its own scale,
-    so that the coupling the approximation drops can be seen.
-
-    Returns
-    -------
-    Figure
-        Made under ``plt.ioff()``; show it with :func:`vibelib.plotting.show`.
-    """
-    from ..presentation import plotting
-    for name, r in (("exact", exact), ("approx", approx)):
-        if not hasattr(r, "x") or not hasattr(r, "t") or np.ndim(r.x) != 2:
-            raise ValueError(f"{name} must be a response (from proportional_responses)")
-    if np.shape(exact.x) != np.shape(approx.x):
-        raise ValueError("exact and approx must be responses of the same system on the same t")
-    n = np.shape(exact.x)[0]
-    if isinstance(show, bool) or not isinstance(show, (int, np.integer)) or not 1 <= show <= n:
-        raise ValueError(f"show must be the number (1-based) of the mass to plot, got {show!r}")
-    fig, axes = _new(None, nrows=2, ncols=1, figsize=(8, 5.5), sharex=True,
-                     height_ratios=[2, 1])
-    xe, xa = exact.x[show - 1], approx.x[show - 1]
-    for i, (x, label) in enumerate(((xe, f"x{show}, discrete dampers (complex modes)"),
-                                    (xa, f"x{show}, diagonal of S^T C S only"))):
-        st = plotting.style(i)
-        axes[0].plot(exact.t, 1e3 * x, color=st["color"], linestyle=st["linestyle"],
-                     label=label)
-    axes[0].set_ylabel("displacement (mm)")
-    st = plotting.style(2)
-    axes[1].plot(exact.t, 1e3 * (xe - xa), color=st["color"], linestyle="-", lw=1.5,
-                 label="difference\n(exact - approximation)")
-    axes[1].axhline(0.0, color="0.6", lw=0.8)
-    axes[1].set_ylabel("difference (mm)")
-    axes[1].set_xlabel(plotting.TIME_LABEL)
-    axes[1].set_xlim(exact.t[0], exact.t[-1])
-    for ax in axes:
-        plotting.legend_outside(ax)
-    return fig

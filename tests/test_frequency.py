@@ -13,6 +13,7 @@ import scipy.signal
 
 import vibelib as vl
 from vibelib import frequency as fr
+from vibelib.presentation import frequency as frp
 
 MASSES = [10.0, 20.0, 30.0, 20.0, 40.0, 60.0]                       # kg, report Figure 1
 SPRINGS = [200.0, 200.0, 300.0, 300.0, 300.0, 400.0, 400.0]         # N/m
@@ -308,7 +309,7 @@ def test_refined_peaks_are_the_true_maxima():
                                              options={"xatol": 1e-10})
         ref = -res.fun
         assert fr.peak_displacement(s, w, of=of, refine=True) == pytest.approx(ref, rel=1e-7)
-        col = fr.peak_table(s, omegas=(w,), loads=(1,)).columns[f"on mass 1, omega = {w:g} rad/s (mm)"]
+        col = frp.peak_table(s, omegas=(w,), loads=(1,)).columns[f"on mass 1, omega = {w:g} rad/s (mm)"]
         assert col[of - 1] == pytest.approx(1e3 * ref, rel=1e-7)
         # 10 ms samples alone are low at 50 rad/s (by up to (omega dt)^2 / 8 = 0.3 %).
         sampled = fr.peak_displacement(s, w, of=of)
@@ -335,7 +336,7 @@ def test_steady_state_is_the_long_time_limit():
                                     atol=1e-14, method="DOP853")
     x = fr.steady_state(s, w, t, mass=1)
     np.testing.assert_allclose(x, sol.y[:6], rtol=0, atol=1e-9)
-    tab = fr.steady_state_table(s, w, mass=1)
+    tab = frp.steady_state_table(s, w, mass=1)
     H = modal_sum(M, K, C, np.array([w]))[:, 0, 0]
     np.testing.assert_allclose(tab.columns["amplitude |X| (mm)"], 1e3 * np.abs(H), rtol=1e-10)
     lag = np.mod(-np.degrees(np.angle(H)), 360)
@@ -345,7 +346,7 @@ def test_steady_state_is_the_long_time_limit():
 
 def test_peak_table_columns_against_lsim():
     M, K, C = report_matrices()
-    tab = fr.peak_table(vl.System(M, K, C), omegas=(5.0,), loads=("all",), t_max=10.0, dt=0.0005,
+    tab = frp.peak_table(vl.System(M, K, C), omegas=(5.0,), loads=("all",), t_max=10.0, dt=0.0005,
                         refine=False)
     t = np.arange(20001) * 0.0005
     ref = 1e3 * np.abs(lsim_reference(M, K, C, np.ones(6), 5.0, t)).max(axis=1)
@@ -361,31 +362,48 @@ def test_load_vector():
 
 # ------------------------------------------------------------------------------ bad input
 
-@pytest.mark.parametrize("call, match", [
-    (lambda s: fr.receptance(s, -1.0), "omega must be non-negative"),
-    (lambda s: fr.receptance(s, [[1.0]]), "omega must be a number or a 1-D"),
-    (lambda s: fr.receptance(s, np.nan), "omega must be finite"),
-    (lambda s: fr.receptance(s, 1.0, mass=0), "mass must be from 1 to 6"),
-    (lambda s: fr.receptance(s, 1.0, mass="two"), "mass must be a mass number"),
-    (lambda s: fr.receptance(s, 1.0, mass=1.5), "mass must be a whole number"),
-    (lambda s: fr.receptance(s, 1.0, mass=[]), "mass must name at least one"),
-    (lambda s: fr.receptance("chain", 1.0), "system must be a vibelib System"),
-    (lambda s: fr.bode(s, 1.0, of=7), "of must be from 1 to 6"),
-    (lambda s: fr.antiresonances(s, mass=True), "mass must be a whole number"),
-    (lambda s: fr.decaying_sine_response(s, 1.0, [-1.0, 0.0]), "t must be non-negative"),
-    (lambda s: fr.decaying_sine_response(s, 1.0, [[0.0, 1.0]]), "t must be a 1-D"),
-    (lambda s: fr.decaying_sine_response(s, 1.0, [0.0], decay=-1), "decay must be at least"),
-    (lambda s: fr.decaying_sine_response(s, 1.0, [0.0], of=[]), "of must name at least one"),
-    (lambda s: fr.peak_displacement(s, 1.0, dt=2.0, t_max=1.0), "dt must not exceed t_max"),
-    (lambda s: fr.peak_displacement(s, 1.0, of=[1, 2]), "of must be one mass number"),
-    (lambda s: fr.peak_displacement(s, 1.0, refine="yes"), "refine must be True or False"),
-    (lambda s: fr.peak_table(s, refine=1), "refine must be True or False"),
-    (lambda s: fr.peak_table(s, dt=0.0), "dt must be greater than 0"),
-    (lambda s: fr.steady_state(s, [1.0, 2.0], [0.0]), "omega must be one frequency"),
-    (lambda s: fr.steady_state_table(s, [1.0, 2.0]), "omega must be one frequency"),
+@pytest.mark.parametrize("call, error, match", [
+    (lambda s: fr.receptance(s, -1.0), ValueError, "omega must be non-negative"),
+    (lambda s: fr.receptance(s, [[1.0]]), ValueError, "omega must be a number or a 1-D"),
+    (lambda s: fr.receptance(s, np.nan), ValueError, "omega must be finite"),
+    (lambda s: fr.receptance(s, "1.0"), TypeError, "omega must be numeric"),
+    (lambda s: fr.receptance(s, 1.0 + 2j), TypeError, "omega must hold real numbers"),
+    (lambda s: fr.receptance(s, 1.0, mass=0), ValueError, "mass must be from 1 to 6"),
+    (lambda s: fr.receptance(s, 1.0, mass="two"), ValueError, "mass must be a mass number"),
+    (lambda s: fr.receptance(s, 1.0, mass=1.5), TypeError, "mass must be a whole number"),
+    (lambda s: fr.receptance(s, 1.0, mass=[]), ValueError, "mass must name at least one"),
+    (lambda s: fr.receptance("chain", 1.0), TypeError, "system must be a vibelib System"),
+    (lambda s: fr.bode(s, 1.0, of=7), ValueError, "of must be from 1 to 6"),
+    (lambda s: fr.antiresonances(s, mass=True), TypeError, "mass must be a whole number"),
+    (lambda s: fr.decaying_sine_response(s, 1.0, [-1.0, 0.0]), ValueError,
+     "t must be non-negative"),
+    (lambda s: fr.decaying_sine_response(s, 1.0, [[0.0, 1.0]]), ValueError, "t must be a 1-D"),
+    (lambda s: fr.decaying_sine_response(s, 1.0, [0.0], decay=-1), ValueError,
+     "decay must be at least"),
+    (lambda s: fr.decaying_sine_response(s, 1.0, [0.0], of=[]), ValueError,
+     "of must name at least one"),
+    (lambda s: fr.peak_displacement(s, 1.0, dt=2.0, t_max=1.0), ValueError,
+     "dt must not exceed t_max"),
+    (lambda s: fr.peak_displacement(s, 1.0, of=[1, 2]), TypeError, "of must be one mass number"),
+    (lambda s: fr.peak_displacement(s, 1.0, refine="yes"), TypeError,
+     "refine must be True or False"),
+    (lambda s: fr.peak_displacements(s, refine=1), TypeError, "refine must be True or False"),
+    (lambda s: fr.peak_displacements(s, dt=0.0), ValueError, "dt must be greater than 0"),
+    (lambda s: fr.peak_displacements(s, loads="all"), TypeError, "loads must be a non-empty"),
+    (lambda s: frp.peak_table(s, refine=1), TypeError, "refine must be True or False"),
+    (lambda s: fr.steady_state(s, [1.0, 2.0], [0.0]), ValueError, "omega must be one frequency"),
+    (lambda s: frp.steady_state_table(s, [1.0, 2.0]), ValueError, "omega must be one frequency"),
+    (lambda s: fr.sdof_magnification(-1.0, 0.1), ValueError, "r must be non-negative"),
+    (lambda s: fr.sdof_magnification(1.0, 0.0), ValueError, "resonance of an undamped"),
+    (lambda s: fr.half_power_points([1.0, 2.0, 3.0], [1.0, 2.0, 1.9]), ValueError,
+     "widen the frequency range"),
+    (lambda s: fr.half_power_points([1.0, 2.0, 3.0], [1.0, 2.0]), ValueError,
+     "one value per frequency"),
+    (lambda s: fr.half_power_points([3.0, 2.0, 1.0], [1.0, 2.0, 1.0]), ValueError,
+     "strictly increasing"),
 ])
-def test_bad_input_names_the_parameter(call, match):
-    with pytest.raises(ValueError, match=match):
+def test_bad_input_names_the_parameter(call, error, match):
+    with pytest.raises(error, match=match):
         call(report())
 
 
@@ -397,7 +415,7 @@ def test_bad_input_sdof_and_modal_form():
         fr.sdof_decaying_sine_response(1.0, -0.1, 1.0, 1.0, t)
     with pytest.raises(ValueError, match="w must be at least 0"):
         fr.sdof_decaying_sine_response(1.0, 0.1, 1.0, -1.0, t)
-    with pytest.raises(ValueError, match="amplitude must be a real number"):
+    with pytest.raises(TypeError, match="amplitude must be a real number"):
         fr.sdof_decaying_sine_response(1.0, 0.1, 1.0, 1.0, t, amplitude="1")
     with pytest.raises(ValueError, match="shapes must be"):
         fr.modal_decaying_sine_response([1.0, 2.0], [0.1, 0.1], np.eye(3), np.ones(3), 1.0, t)
@@ -407,9 +425,203 @@ def test_bad_input_sdof_and_modal_form():
         fr.sdof_peak_frequency(1.0, -0.5)
 
 
+def test_unbounded_work_is_refused_with_a_message(monkeypatch):
+    """Issue 10 item 6: peak_displacement(t_max=1e9) tried to allocate 745 GiB."""
+    s = report()
+    with pytest.raises(ValueError, match="t_max / dt must be at most"):
+        fr.peak_displacement(s, 1.0, t_max=1e9)
+    with pytest.raises(ValueError, match="t_max / dt must be at most"):
+        fr.peak_displacements(s, t_max=1e5, dt=1e-3)
+    with pytest.raises(ValueError, match="more than the"):
+        fr.decaying_sine_response(s, np.linspace(1, 2, 1000), np.linspace(0, 1, 20000))
+    # Just inside the bound it runs.
+    assert fr.decaying_sine_response(s, 1.0, np.linspace(0, 1, 100_000)).shape == (6, 100_000)
+    # A long chain's receptance: tridiagonal solves, O(n) per frequency.
+    long = vl.chain(np.ones(300), np.ones(301), np.full(301, 0.01))
+    w = np.linspace(0.1, 1.9, 50)
+    H = fr.receptance(long, w, mass=1)
+    assert H.shape == (300, 50) and np.all(np.isfinite(H))
+    for k in (0, 22, 49):
+        A = long.K - w[k] ** 2 * long.M + 1j * w[k] * long.C
+        np.testing.assert_allclose(H[:, k], np.linalg.solve(A, np.eye(300)[0]), rtol=1e-9,
+                                   atol=1e-12 * np.abs(H[:, k]).max())
+    # A general system runs in chunks of frequencies (never n^2 len(omega) at once): here
+    # 12 masses and a bound of 600 entries, chunks of 4 frequencies.
+    monkeypatch.setattr(fr, "MAX_MATRIX_VALUES", 600)
+    short = vl.chain(np.ones(12), np.ones(13), np.full(13, 0.01))
+    K = np.array(short.K)
+    K[0, 2] = K[2, 0] = -0.1
+    K[0, 0] += 0.1
+    K[2, 2] += 0.1
+    general = vl.System(short.M, K, short.C)
+    w = np.linspace(0.1, 1.9, 10)
+    H = fr.receptance(general, w, mass=1)
+    for k in range(10):
+        A = K - w[k] ** 2 * short.M + 1j * w[k] * short.C
+        np.testing.assert_allclose(H[:, k], np.linalg.solve(A, np.eye(12)[0]), rtol=1e-12)
+    with pytest.raises(ValueError, match="natural frequency"):
+        fr.receptance(vl.chain(np.ones(40), np.ones(41)),
+                      vl.modal_analysis(vl.chain(np.ones(40), np.ones(41))).omega_n[3])
+
+
+def test_sdof_magnification_is_the_one_mass_receptance_scaled_by_k():
+    m, k, c = 2.0, 50.0, 4.0                              # omega_n = 5 rad/s, zeta = 0.2
+    w = np.array([0.0, 1.0, 4.9, 5.0, 12.0])
+    H = 1.0 / (k - m * w ** 2 + 1j * c * w)               # typed in: one mass
+    np.testing.assert_allclose(fr.sdof_magnification(w / 5.0, 0.2), k * H, rtol=1e-13)
+    D = fr.sdof_magnification(1.0, 0.2)
+    assert isinstance(D, complex) and abs(D) == pytest.approx(2.5) and \
+        np.degrees(np.angle(D)) == pytest.approx(-90.0)
+    # Broadcasting zeta against r.
+    assert fr.sdof_magnification([0.5, 2.0], [[0.1], [0.5]]).shape == (2, 2)
+
+
+@pytest.mark.parametrize("zeta", [0.002, 0.01, 0.05])
+def test_half_power_points_measure_zeta_of_one_mode(zeta):
+    # The exact half-power points of one mode's |H|, found here by brentq.
+    wn = 3.0
+    w = np.linspace(2.0, 4.0, 400_001)
+    mag = np.abs(1.0 / (wn ** 2 - w ** 2 + 2j * zeta * wn * w))
+    hp = fr.half_power_points(w, mag)
+    peak = 1 / (2 * zeta * wn ** 2 * np.sqrt(1 - zeta ** 2))   # |H| at omega_n sqrt(1 - 2 zeta^2)
+    assert hp.peak == pytest.approx(peak, rel=1e-6)
+    assert hp.omega_peak == pytest.approx(wn * np.sqrt(1 - 2 * zeta ** 2), abs=1e-5)
+
+    def level(x):
+        return abs(1.0 / (wn ** 2 - x ** 2 + 2j * zeta * wn * x)) - peak / np.sqrt(2)
+    w1 = scipy.optimize.brentq(level, 2.0, hp.omega_peak)
+    w2 = scipy.optimize.brentq(level, hp.omega_peak, 4.0)
+    assert hp.omega_1 == pytest.approx(w1, abs=1e-6) and hp.omega_2 == pytest.approx(w2, abs=1e-6)
+    # The bandwidth gives zeta to first order.
+    assert (hp.omega_2 - hp.omega_1) / (2 * hp.omega_peak) == pytest.approx(zeta, rel=3 * zeta)
+
+
 def test_non_proportional_damping_and_singular_receptance_are_refused():
     s = vl.chain(MASSES, SPRINGS, dampers=[5, 0, 0, 0, 0, 0, 0])
     with pytest.raises(ValueError, match="proportional"):
         fr.decaying_sine_response(s, 1.0, [0.0, 1.0])
     with pytest.raises(ValueError, match="natural frequency of the undamped system"):
         fr.receptance(vl.System([[1.0]], [[4.0]]), [1.0, 2.0])
+
+
+# --------------------------------------------------------------------------- transmissibility
+def T_closed_form(r, zeta):
+    """|X/Y| of one mass on a spring and damper to a moving wall (typed in by hand)."""
+    return np.sqrt((1 + (2 * zeta * r) ** 2) / ((1 - r ** 2) ** 2 + (2 * zeta * r) ** 2))
+
+
+@pytest.mark.parametrize("zeta", [0.0, 0.05, 0.3, 1.0, 2.5])
+def test_transmissibility_of_one_mass_is_the_closed_form(zeta):
+    m, k = 4.0, 900.0                                   # omega_n = 15 rad/s
+    wn = np.sqrt(k / m)
+    r = np.array([0.0, 0.3, 0.9, 1.3, np.sqrt(2), 2.0, 7.0])
+    if zeta == 0.0:
+        r = r[r != 1.0]
+    s = vl.chain([m], [k], [2 * zeta * wn * m], right="free")
+    T = fr.transmissibility(s, r * wn)
+    assert T.shape == r.shape
+    assert np.allclose(np.abs(T), T_closed_form(r, zeta), rtol=1e-12)
+    # Isolation begins at r = sqrt(2) for every zeta.
+    assert abs(abs(fr.transmissibility(s, np.sqrt(2) * wn)) - 1.0) < 1e-12
+    # The phase: the mass lags the wall, by less than 180 degrees.
+    assert np.all(np.angle(T[1:]) <= 1e-12) and np.all(np.angle(T) >= -np.pi)
+
+
+def full_wall_matrices(masses, springs, dampers, grounded):
+    """(n+1)-DOF matrices with the left wall as coordinate 0, assembled element by element."""
+    n = len(masses)
+    K = np.zeros((n + 2, n + 2))
+    C = np.zeros((n + 2, n + 2))
+    for e, (kk, cc) in enumerate(zip(springs, dampers)):   # element e joins e and e+1
+        for A, v in ((K, kk), (C, cc)):
+            A[e, e] += v
+            A[e + 1, e + 1] += v
+            A[e, e + 1] -= v
+            A[e + 1, e] -= v
+    C[1:n + 1, 1:n + 1] += np.diag(grounded)       # dashpots to the fixed frame
+    M = np.diag(np.r_[0.0, masses, 0.0])
+    return M[:n + 1, :n + 1], K[:n + 1, :n + 1], C[:n + 1, :n + 1]   # right wall held
+
+
+def wall_solve(masses, springs, dampers, grounded, w):
+    """X / Y from the partitioned full equations: A_ff X = -A_f0 Y (Y = 1)."""
+    M, K, C = full_wall_matrices(masses, springs, dampers, grounded)
+    A = K - w ** 2 * M + 1j * w * C
+    return np.linalg.solve(A[1:, 1:], -A[1:, 0])
+
+
+@pytest.mark.parametrize("w", [0.0, 0.7, 2.3, 5.0, 11.0])
+def test_transmissibility_of_the_chain_against_the_partitioned_solve(w):
+    dampers = [3.0, 0.5, 0.0, 1.0, 2.0, 0.0, 4.0]
+    s = vl.chain(MASSES, SPRINGS, dampers)
+    ref = wall_solve(MASSES, SPRINGS, dampers, np.zeros(6), w)
+    assert np.allclose(fr.transmissibility(s, [w], of=None)[:, 0], ref, rtol=1e-11, atol=0)
+    assert np.isclose(fr.transmissibility(s, w, of=3), ref[2], rtol=1e-11)
+    # Rayleigh damping: spring dampers beta k_j, grounded dashpots alpha m_i.
+    r = vl.rayleigh(vl.report_system(), 0.1, 0.2)
+    ref = wall_solve(MASSES, SPRINGS, 0.2 * np.array(SPRINGS), 0.1 * np.array(MASSES), w)
+    assert np.allclose(fr.transmissibility(r, w, of=[1, 6]), ref[[0, 5], None], rtol=1e-11)
+
+
+def test_transmissibility_at_zero_frequency_and_shapes():
+    s = vl.rayleigh(vl.report_system(), 0.1, 0.2)
+    # A static wall displacement Y stretches a fixed-fixed chain: X_j / Y falls from the wall.
+    T0 = fr.transmissibility(s, 0.0, of=None)[:, 0].real
+    k = np.array(SPRINGS)
+    # Springs in series carry the same force: X_j = 1 - (sum_{i<=j} 1/k_i) / (sum 1/k_i).
+    ref = 1 - np.cumsum(1 / k)[:6] / np.sum(1 / k)
+    assert np.allclose(T0, ref, rtol=1e-12)
+    assert isinstance(fr.transmissibility(s, 1.0), complex)
+    assert fr.transmissibility(s, [1.0, 2.0, 3.0], of=2).shape == (3,)
+    assert fr.transmissibility(s, [1.0, 2.0], of=[1, 2, 3]).shape == (3, 2)
+
+
+def test_transmissibility_refuses_systems_without_a_left_wall():
+    with pytest.raises(ValueError, match="left='free'"):
+        fr.transmissibility(vl.chain([1.0, 1.0], [1.0, 1.0], left="free"), 1.0)
+    with pytest.raises(ValueError, match="general System"):
+        fr.transmissibility(vl.System([[1.0]], [[4.0]]), 1.0)
+    with pytest.raises(ValueError, match="k1 = c1 = 0"):
+        fr.transmissibility(vl.chain([1.0, 1.0], [0.0, 1.0, 1.0]), 1.0)
+    whole = vl.report_system().with_damping(np.eye(6))
+    with pytest.raises(ValueError, match="not known"):
+        fr.transmissibility(whole, 1.0)
+    with pytest.raises(TypeError, match="system must be a vibelib System"):
+        fr.transmissibility("chain", 1.0)
+    with pytest.raises(ValueError, match="of must be from 1 to 6"):
+        fr.transmissibility(vl.report_system(), 1.0, of=7)
+    with pytest.raises(ValueError, match="natural frequency of the undamped system"):
+        fr.transmissibility(vl.report_system(), vl.modal_analysis(vl.report_system()).omega_n[0])
+
+
+def test_receptance_at_a_computed_natural_frequency_is_refused():
+    """Issue 10 item 9: solve returned 1.8e12 m/N at omega_1 of the undamped chain."""
+    s = vl.report_system()
+    for w in vl.modal_analysis(s).omega_n:
+        with pytest.raises(ValueError, match="natural frequency of the undamped system"):
+            fr.receptance(s, [0.5, w])
+        with pytest.raises(ValueError, match="natural frequency"):
+            fr.bode(s, w)
+        with pytest.raises(ValueError, match="natural frequency"):
+            fr.steady_state(s, w, [0.0, 1.0])
+    # A rigid-body mode at omega = 0.
+    with pytest.raises(ValueError, match="rigid-body"):
+        fr.receptance(vl.chain([1.0, 2.0], [3.0], left="free", right="free"), 0.0)
+    # Close to (not at) a resonance the answer is finite and right: one mass, by hand.
+    w = 2.0 * (1 + 1e-8)
+    H = fr.receptance(vl.System([[1.0]], [[4.0]]), w)[0, 0]
+    assert np.isclose(H.real, 1 / (4 - w ** 2), rtol=1e-6)
+    # Very light damping at resonance is bounded by it: H = 1 / (i c w).
+    H = fr.receptance(vl.System([[1.0]], [[4.0]], [[1e-9]]), 2.0)[0, 0]
+    assert np.isclose(H, 1 / (1j * 1e-9 * 2.0), rtol=1e-6)
+
+
+@pytest.mark.parametrize("j", [1, 2, 25, 49, 50])
+def test_antiresonances_of_a_long_chain_without_dense_matrices(j):
+    rng = np.random.default_rng(0)
+    m, k = rng.uniform(1, 3, 50), rng.uniform(1, 5, 51)
+    s = vl.chain(m, k)
+    keep = np.delete(np.arange(50), j - 1)
+    K = np.diag(k[:-1] + k[1:]) - np.diag(k[1:-1], 1) - np.diag(k[1:-1], -1)   # by hand
+    ref = np.sqrt(scipy.linalg.eigvalsh(K[np.ix_(keep, keep)], np.diag(m[keep])))
+    np.testing.assert_allclose(fr.antiresonances(s, j), ref, rtol=1e-12)

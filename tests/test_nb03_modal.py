@@ -19,6 +19,8 @@ import scipy.optimize  # noqa: E402
 
 import vibelib as vl  # noqa: E402
 from vibelib.exercises import ex03_modal as ex  # noqa: E402
+from vibelib.presentation import modal as pm  # noqa: E402
+from vibelib.topics import modal_free as mf  # noqa: E402
 from vibelib.widgets import modal as wm  # noqa: E402
 
 # The report's chain (Figure 1 and 2.8), typed in.
@@ -202,35 +204,60 @@ def test_decoupled_equation_coefficients_as_printed_in_the_report():
     assert lines == expected
 
 
-def test_graph_1_plots_omega_n_and_omega_d_against_a_dimensionless_zeta():
+def test_graph_1_plots_zeta_against_omega_on_the_rayleigh_curve():
     m = vl.modal_analysis(vl.rayleigh(vl.report_system(), ALPHA, BETA))
-    ax = wm.plot_graph_1(m)
+    ax = pm.plot_graph_1(m)
     lines = {ln.get_gid(): ln for ln in ax.get_lines()}
     w, _ = eig_reference()
     z = zeta_formula(w, ALPHA, BETA)
-    np.testing.assert_allclose(lines["omega_n"].get_xdata(), z, rtol=1e-10)
-    np.testing.assert_allclose(lines["omega_n"].get_ydata(), w, rtol=1e-10)
-    np.testing.assert_allclose(lines["omega_d"].get_ydata(), w * np.sqrt(1 - z ** 2),
+    np.testing.assert_allclose(lines["omega_n"].get_xdata(), w, rtol=1e-10)
+    np.testing.assert_allclose(lines["omega_n"].get_ydata(), z, rtol=1e-10)
+    np.testing.assert_allclose(lines["omega_d"].get_xdata(), w * np.sqrt(1 - z ** 2),
                                rtol=1e-10)
+    np.testing.assert_allclose(lines["omega_d"].get_ydata(), z, rtol=1e-10)
+    grid, curve = lines["rayleigh"].get_data()
+    np.testing.assert_allclose(curve, zeta_formula(grid, ALPHA, BETA), rtol=1e-12)
+    # The curve reaches zeta = 1 at both ends inside the axes; both crossings are marked.
+    lo = scipy.optimize.brentq(lambda x: zeta_formula(x, ALPHA, BETA) - 1, 1e-3, 1.0)
+    hi = scipy.optimize.brentq(lambda x: zeta_formula(x, ALPHA, BETA) - 1, 1.0, 50.0)
+    assert lo == pytest.approx(0.0503, abs=1e-4) and hi == pytest.approx(9.9497, abs=1e-4)
+    bounds = sorted(lines[g].get_xdata()[0] for g in ("bound0", "bound1"))
+    np.testing.assert_allclose(bounds, [lo, hi], rtol=1e-10)
+    assert grid[0] < lo and grid[-1] > hi
+    assert ax.get_xlim()[0] < lo and ax.get_xlim()[1] > hi
     assert lines["no_oscillation"].get_xdata().size == 0
-    assert "(-)" in ax.get_xlabel() and "zeta" in ax.get_xlabel()
-    assert "Nm/s" not in ax.get_xlabel()
-    assert ax.get_ylabel() == "frequency (rad/s)"
-    # No mode is over-damped here, so the legend does not list the no-oscillation marker.
+    assert "(-)" in ax.get_ylabel() and "zeta" in ax.get_ylabel()
+    assert "Nm/s" not in ax.get_ylabel()
+    assert "rad/s" in ax.get_xlabel()
     texts = [t.get_text() for t in ax.get_legend().get_texts()]
-    assert len(texts) == 2 and not any("no oscillation" in t for t in texts)
-    # With beta = 2 s every mode is over-damped: omega_d = 0, drawn as crosses, no NaN lines.
+    assert not any("no oscillation, " in t for t in texts)
+    assert any("0.0503 and 9.95 rad/s" in t for t in texts)
+    # With beta = 2 s every mode is over-damped: crosses at omega_n, no damped frequencies.
     m2 = vl.modal_analysis(vl.rayleigh(vl.report_system(), ALPHA, 2.0))
-    ax2 = wm.plot_graph_1(m2)
+    ax2 = pm.plot_graph_1(m2)
     lines2 = {ln.get_gid(): ln for ln in ax2.get_lines()}
-    np.testing.assert_array_equal(lines2["no_oscillation"].get_ydata(), np.zeros(6))
+    np.testing.assert_allclose(lines2["no_oscillation"].get_xdata(), w, rtol=1e-10)
     assert lines2["omega_d"].get_xdata().size == 0
     for ln in ax2.get_lines():
         assert np.all(np.isfinite(np.asarray(ln.get_ydata(), float)))
     texts2 = [t.get_text() for t in ax2.get_legend().get_texts()]
-    assert sum("no oscillation" in t for t in texts2) == 1
-    with pytest.raises(ValueError, match="modal must be a ModalAnalysis"):
-        wm.plot_graph_1("not a modal analysis")
+    assert sum("no oscillation, " in t for t in texts2) == 1
+    # Damping from dampers (no alpha, beta known): the modes, no curve.
+    m3 = vl.modal_analysis(vl.report_system(dampers=[5.0] * 7))
+    ax3 = pm.plot_graph_1(m3)
+    assert "rayleigh" not in {ln.get_gid() for ln in ax3.get_lines()}
+    with pytest.raises(TypeError, match="modal must be a ModalAnalysis"):
+        pm.plot_graph_1("not a modal analysis")
+
+
+def test_graph_1_without_a_zeta_1_crossing():
+    # beta = 0: zeta = alpha/(2 omega) falls for ever; alpha beta >= 1: zeta >= 1 everywhere.
+    for alpha, beta in ((2.0, 0.0), (2.0, 0.6)):
+        ax = pm.plot_graph_1(vl.modal_analysis(vl.rayleigh(vl.report_system(), alpha, beta)))
+        gids = {ln.get_gid() for ln in ax.get_lines()}
+        assert "rayleigh" in gids and "bound0" not in gids
+        grid, curve = next(ln for ln in ax.get_lines() if ln.get_gid() == "rayleigh").get_data()
+        np.testing.assert_allclose(curve, zeta_formula(grid, alpha, beta), rtol=1e-12)
 
 
 def test_zeta_has_no_limit_and_the_numbers_the_notebook_derives():
@@ -271,7 +298,7 @@ def test_modal_free_vibration_matches_expm_and_solve_ivp():
     d = vl.rayleigh(vl.report_system(), ALPHA, BETA)
     t = np.linspace(0.0, 10.0, 401)
     x0 = np.linalg.solve(K_REPORT, [2.5, 0, 0, 0, 0, 0])
-    fv = wm.modal_free_vibration(d, t, x0)
+    fv = mf.modal_free_vibration(d, t, x0)
     ref = expm_free(M_REPORT, K_REPORT, damped(), x0, t)
     np.testing.assert_allclose(fv.x, ref, atol=1e-12)
     Mi = np.linalg.inv(M_REPORT)
@@ -308,7 +335,7 @@ def test_modal_free_vibration_over_damped_undamped_and_critical(alpha, beta):
     t = np.linspace(0.0, 6.0, 241)
     x0 = 0.01 * static_shape(2)
     v0 = np.array([0.0, 0.0, 0.02, 0.0, 0.0, -0.01])
-    fv = wm.modal_free_vibration(d, t, x0, v0)
+    fv = mf.modal_free_vibration(d, t, x0, v0)
     C = alpha * M_REPORT + beta * K_REPORT
     np.testing.assert_allclose(fv.x, expm_free(M_REPORT, K_REPORT, C, x0, t, v0), atol=1e-11)
 
@@ -317,14 +344,20 @@ def test_plot_modal_contributions_lines_add_up_to_the_response():
     d = vl.rayleigh(vl.report_system(), ALPHA, BETA)
     t = np.linspace(0.0, 10.0, 401)
     x0 = np.linalg.solve(K_REPORT, [2.5, 0, 0, 0, 0, 0])
-    fig = wm.plot_modal_contributions(wm.modal_free_vibration(d, t, x0), mass=1)
-    top, bottom = fig.axes[:2]
+    fig = pm.plot_modal_contributions(mf.modal_free_vibration(d, t, x0), mass=1)
+    zoom_top, top, zoom_bottom, bottom = fig.axes[:4]
+    # Left: the first 2 s only, where modes 3-6 live; right: the whole 10 s.
+    assert zoom_top.get_xlim() == (0.0, 2.0) and top.get_xlim() == (0.0, 10.0)
+    first = {ln.get_gid(): ln.get_ydata() for ln in zoom_bottom.get_lines()}
+    keep = t <= 2.0
+    np.testing.assert_allclose(first["sum"], expm_free(M_REPORT, K_REPORT, damped(), x0,
+                                                       t)[0, keep], atol=1e-12)
     parts = {ln.get_gid(): ln.get_ydata() for ln in bottom.get_lines()}
     ref = expm_free(M_REPORT, K_REPORT, damped(), x0, t)
     np.testing.assert_allclose(parts["sum"], ref[0], atol=1e-12)
     np.testing.assert_allclose(sum(parts[f"part{i}"] for i in range(1, 7)), ref[0], atol=1e-12)
     assert {ln.get_gid() for ln in top.get_lines()} == {f"r{i}" for i in range(1, 7)}
-    assert "kg$^{1/2}$ m" in top.get_ylabel() and "(m)" in bottom.get_ylabel()
+    assert "kg$^{1/2}$ m" in zoom_top.get_ylabel() and "(m)" in zoom_bottom.get_ylabel()
     assert bottom.get_xlabel() == "time t (s)"
     styles = {(ln.get_color(), str(ln.get_linestyle())) for ln in top.get_lines()}
     assert len(styles) == 6
@@ -334,24 +367,30 @@ def test_free_vibration_bad_input():
     d = vl.rayleigh(vl.report_system(), ALPHA, BETA)
     t = np.linspace(0, 1, 11)
     with pytest.raises(ValueError, match="x0 must have one displacement per mass"):
-        wm.modal_free_vibration(d, t, [0.01, 0.0])
+        mf.modal_free_vibration(d, t, [0.01, 0.0])
     with pytest.raises(ValueError, match="x0 must be finite"):
-        wm.modal_free_vibration(d, t, [np.nan] * 6)
+        mf.modal_free_vibration(d, t, [np.nan] * 6)
     with pytest.raises(ValueError, match="v0 must have one velocity per mass"):
-        wm.modal_free_vibration(d, t, np.zeros(6), v0=[1.0])
+        mf.modal_free_vibration(d, t, np.zeros(6), v0=[1.0])
     with pytest.raises(ValueError, match="t must be strictly increasing"):
-        wm.modal_free_vibration(d, [0, 2, 1], np.zeros(6))
+        mf.modal_free_vibration(d, [0, 2, 1], np.zeros(6))
     with pytest.raises(ValueError, match="proportional damping"):
-        wm.modal_free_vibration(vl.report_system(dampers=[1, 0, 0, 0, 0, 0, 0]), t, np.zeros(6))
-    with pytest.raises(ValueError, match="system must be a vibelib System"):
-        wm.modal_free_vibration(K_REPORT, t, np.zeros(6))
-    fv = wm.modal_free_vibration(d, t, np.zeros(6))
-    with pytest.raises(ValueError, match="mass must be a whole number from 1 to 6"):
+        mf.modal_free_vibration(vl.report_system(dampers=[1, 0, 0, 0, 0, 0, 0]), t, np.zeros(6))
+    with pytest.raises(TypeError, match="system must be a vibelib System"):
+        mf.modal_free_vibration(K_REPORT, t, np.zeros(6))
+    with pytest.raises(TypeError, match="x0 must be numeric"):
+        mf.modal_free_vibration(d, t, "0.01")
+    with pytest.raises(ValueError, match="at most 100000 times"):
+        mf.modal_free_vibration(d, np.arange(100_001.0), np.zeros(6))
+    fv = mf.modal_free_vibration(d, t, np.zeros(6))
+    with pytest.raises(ValueError, match="mass must be from 1 to 6"):
         fv.contributions(0)
-    with pytest.raises(ValueError, match="mass must be a whole number from 1 to 6"):
-        wm.plot_modal_contributions(fv, mass=7)
-    with pytest.raises(ValueError, match="free must be the result of modal_free_vibration"):
-        wm.plot_modal_contributions(d)
+    with pytest.raises(TypeError, match="mass must be a whole number from 1 to 6"):
+        fv.contributions(1.0)
+    with pytest.raises(ValueError, match="mass must be from 1 to 6"):
+        pm.plot_modal_contributions(fv, mass=7)
+    with pytest.raises(TypeError, match="free must be the result of modal_free_vibration"):
+        pm.plot_modal_contributions(d)
 
 
 # --------------------------------------------------------------------------------------------
@@ -520,13 +559,15 @@ def test_explorer_undamped_is_allowed_with_a_note(explorer):
 
 
 def test_explorer_bad_arguments():
-    with pytest.raises(ValueError, match="system must be a vibelib System"):
+    with pytest.raises(TypeError, match="system must be a vibelib System"):
         wm.rayleigh_explorer(system=K_REPORT)
+    with pytest.raises(TypeError, match="alpha must be a real number"):
+        wm.rayleigh_explorer(alpha="0.1")
     with pytest.raises(ValueError, match="alpha must be at least 0"):
         wm.rayleigh_explorer(alpha=-1.0)
     with pytest.raises(ValueError, match="beta in \\[0, 2\\] s"):
         wm.rayleigh_explorer(beta=5.0)
-    with pytest.raises(ValueError, match="mass must be a whole number from 1 to 6"):
+    with pytest.raises(ValueError, match="mass must be from 1 to 6"):
         wm.rayleigh_explorer(mass=7)
     with pytest.raises(ValueError, match="at most 5000 times"):
         wm.rayleigh_explorer(t=np.linspace(0, 1, 6000))
@@ -539,20 +580,47 @@ def test_explorer_bad_arguments():
 # --------------------------------------------------------------------------------------------
 
 def test_exercise_1_zeta_3():
-    # Lambda_C[2, 2] / (2 sqrt(Lambda_K[2, 2])) with the report's printed diagonals.
-    hand = 3.7735 / (2 * np.sqrt(18.3677))
-    assert bool(ex.check_1(hand)) and bool(ex.check_1(0.4402))
+    # alpha = 0.3 1/s, beta = 0.05 s: zeta_3 = alpha/(2 w3) + beta w3/2 with w3 from scipy.
+    w, _ = eig_reference()
+    hand = 0.3 / (2 * w[2]) + 0.05 * w[2] / 2
+    assert hand == pytest.approx(0.1421, abs=1e-4)
+    assert bool(ex.check_1(hand)) and bool(ex.check_1(0.1421)) and bool(ex.check_1("0.1421"))
     placeholder = ex.check_1(None)
     assert not placeholder and "None" in placeholder.reason
-    assert bool(ex.check_1("0.4402"))            # a numeric string counts, as in every check
-    for slip in (3.7735 / np.sqrt(18.3677), 3.7735 / (2 * 18.3677), 0.2847, 0.5196, 0.3, -0.44,
-                 "zero point four"):
+    for slip, word in ((0.4402, "report's alpha"), (0.3 / w[2] + 0.05 * w[2], "factor of 2"),
+                       (0.3 / (2 * w[2] ** 2) + 0.05 * w[2] ** 2 / 2, "omega_3 itself"),
+                       (0.3 / (2 * w[3]) + 0.05 * w[3] / 2, "another mode"),
+                       (-0.14, "positive"), (0.3, None), ("zero point one", None)):
         fb = ex.check_1(slip)
         assert not fb
-        assert "0.44" not in fb.reason
-    assert "factor of 2" in ex.check_1(3.7735 / np.sqrt(18.3677)).reason
-    assert "square root" in ex.check_1(3.7735 / (2 * 18.3677)).reason
-    assert "another mode" in ex.check_1(0.5196).reason
+        assert "0.142" not in fb.reason and "0.14" not in fb.reason
+        if word:
+            assert word in fb.reason, (slip, fb)
+
+
+def test_exercise_4_log_decrement_of_the_generated_record():
+    t, x = ex.decay_record()
+    assert t.size == x.size == 1201 and x[0] == pytest.approx(0.02)
+    # Independent: the record is a 1 kg oscillator's free decay; fit it by least squares.
+    def model(p):
+        wn, z = p
+        wd = wn * np.sqrt(1 - z ** 2)
+        return 0.02 * np.exp(-z * wn * t) * (np.cos(wd * t) + z * wn / wd * np.sin(wd * t))
+    fit = scipy.optimize.least_squares(lambda p: model(p) - x, [6.2, 0.03])
+    wn, zeta = fit.x
+    assert np.abs(model(fit.x) - x).max() < 1e-12
+    # The student's way: peaks one period apart, the logarithmic decrement.
+    i = np.nonzero((x[1:-1] > x[:-2]) & (x[1:-1] >= x[2:]))[0] + 1
+    delta = np.log(x[i[0]] / x[i[3]]) / 3
+    assert bool(ex.check_4(delta / np.sqrt(4 * np.pi ** 2 + delta ** 2)))
+    assert bool(ex.check_4(zeta)) and bool(ex.check_4(str(zeta)))
+    for slip, word in ((2 * np.pi * zeta, "decrement delta itself"), (2 * zeta, "twice"),
+                       (4 * zeta, "several"),
+                       (1.5, "0 < zeta < 1"), (None, "None"), (0.5 * zeta, None)):
+        fb = ex.check_4(slip)
+        assert not fb and "0.04" not in fb.reason
+        if word:
+            assert word in fb.reason, (slip, fb)
 
 
 def test_exercise_2_over_damped_modes():
@@ -584,3 +652,76 @@ def test_exercise_3_alpha_for_critical_mode_1():
         assert not fb
         assert "2.48" not in fb.reason
     assert "beta term" in ex.check_3(2 * w[0]).reason
+
+
+# --------------------------------------------------------------------------------------------
+# The lesson written in the notebook (sections 3 and 6): its printed numbers
+# --------------------------------------------------------------------------------------------
+
+def test_S_is_mass_orthonormal_as_the_notebook_shows():
+    m = vl.modal_analysis(vl.rayleigh(vl.report_system(), ALPHA, BETA))
+    _, V = eig_reference()                       # scipy's eigh(K, M): mass-normalised
+    np.testing.assert_allclose(np.abs(m.S), np.abs(V), atol=1e-12)
+    np.testing.assert_array_equal((m.S.T @ M_REPORT @ m.S).round(12) + 0.0, np.eye(6))
+
+
+@pytest.mark.parametrize("zeta", [0.1, 1.0, 2.5])
+def test_one_oscillator_free_response_cases_of_the_notebook(zeta):
+    # The notebook's three oscillators (omega_n = 2 rad/s, 1 cm, 5 cm/s) by vl.response
+    # against the matrix exponential of [[0, 1], [-4, -2 zeta 2]]: they agree to 1e-12 m,
+    # which is what the notebook prints ("0.0").
+    tc = np.linspace(0.0, 8.0, 801)
+    one = vl.System([[1.0]], [[4.0]], [[2 * zeta * 2.0]])
+    x = vl.response(one, t=tc, x0=[0.01], v0=[0.05]).x[0]
+    ref = expm_free(np.eye(1), np.array([[4.0]]), np.array([[4.0 * zeta]]), np.array([0.01]),
+                    tc, np.array([0.05]))[0]
+    assert round(float(np.abs(x - ref).max()), 12) == 0.0
+    # The peaks the alt text names: 2.5 cm, 1.7 cm, 1.4 cm.
+    assert round(100 * float(x.max()), 1) == {0.1: 2.5, 1.0: 1.7, 2.5: 1.4}[zeta]
+
+
+def test_log_decrement_of_the_notebook():
+    zeta, wn = 0.1, 2.0
+    wd = wn * np.sqrt(1 - zeta ** 2)
+    tl = np.linspace(0.0, 20.0, 2001)
+    x = expm_free(np.eye(1), np.array([[4.0]]), np.array([[0.4]]), np.array([0.01]), tl,
+                  np.array([0.05]))[0]
+    peaks = np.nonzero((x[1:-1] > x[:-2]) & (x[1:-1] >= x[2:]))[0] + 1
+    assert peaks.size >= 6
+    delta = np.log(x[peaks[0]] / x[peaks[5]]) / 5
+    assert f"{delta:.4f}" == "0.6315"
+    assert delta == pytest.approx(2 * np.pi * zeta / np.sqrt(1 - zeta ** 2), rel=1e-3)
+    assert f"{delta / np.sqrt(4 * np.pi ** 2 + delta ** 2):.4f}" == "0.1000"
+    assert 2 * np.pi / wd * 5 < 20.0                    # five periods fit in the record
+
+
+def test_modal_sum_in_numpy_is_the_coupled_solution():
+    # The notebook's 6.3: r_i from the closed forms, x = S r, against expm of the full system.
+    d = vl.rayleigh(vl.report_system(), ALPHA, BETA)
+    t = np.linspace(0.0, 10.0, 401)
+    x0 = np.linalg.solve(K_REPORT, [2.5, 0, 0, 0, 0, 0])
+    w, V = eig_reference()
+    z = zeta_formula(w, ALPHA, BETA)
+    wd = w * np.sqrt(1 - z ** 2)
+    r0 = V.T @ M_REPORT @ x0
+    r = np.array([r0[i] * np.exp(-z[i] * w[i] * t) * (np.cos(wd[i] * t) + z[i] * w[i] / wd[i]
+                                                       * np.sin(wd[i] * t)) for i in range(6)])
+    ref = expm_free(M_REPORT, K_REPORT, damped(), x0, t)
+    assert round(float(np.abs(V @ r - ref).max()), 12) == 0.0
+    assert round(float(np.abs(vl.response(d, t=t, x0=x0).x - ref).max()), 12) == 0.0
+    assert round(float(np.abs(mf.modal_free_vibration(d, t, x0).x - ref).max()), 12) == 0.0
+
+
+def test_modal_free_vibration_of_a_free_chain_with_a_damped_rigid_body_mode():
+    # alpha M damps the rigid-body mode (omega_n = 0, zeta infinite): r'' + alpha r' = 0.
+    M = np.diag([1.0, 2.0])
+    K = np.array([[3.0, -3.0], [-3.0, 3.0]])
+    s = vl.rayleigh(vl.chain([1.0, 2.0], [3.0], left="free", right="free"), 0.5, 0.1)
+    t = np.linspace(0.0, 5.0, 51)
+    x0, v0 = np.array([0.01, 0.0]), np.array([0.1, 0.0])
+    fv = mf.modal_free_vibration(s, t, x0, v0)
+    ref = expm_free(M, K, 0.5 * M + 0.1 * K, x0, t, v0)
+    np.testing.assert_allclose(fv.x, ref, atol=1e-13)
+    fv0 = mf.modal_free_vibration(vl.chain([1.0, 2.0], [3.0], left="free", right="free"), t,
+                                  x0, v0)
+    np.testing.assert_allclose(fv0.x, expm_free(M, K, np.zeros((2, 2)), x0, t, v0), atol=1e-13)

@@ -19,12 +19,18 @@ import scipy.signal  # noqa: E402
 
 import vibelib as vl  # noqa: E402
 from vibelib.exercises import ex05_excitation as ex  # noqa: E402
+from vibelib.presentation import frequency as frp  # noqa: E402
 from vibelib.widgets import excitation as wx  # noqa: E402
 
 MASSES = np.array([10.0, 20.0, 30.0, 20.0, 40.0, 60.0])              # kg
 SPRINGS = np.array([200.0, 200.0, 300.0, 300.0, 300.0, 400.0, 400.0])  # N/m
 EVERY = "every mass (B = I)"
 MASS1 = "mass 1 (B = e1)"
+
+
+def report_damped(fraction=1.0):
+    """The notebook's system: the report's chain with fraction x (0.1 M + 0.2 K)."""
+    return vl.rayleigh(vl.report_system(), 0.1 * fraction, 0.2 * fraction)
 
 
 def matrices(fraction=1.0):
@@ -93,7 +99,7 @@ def test_impulse_of_the_decaying_sine():
 
 
 def test_modal_table_and_modal_forces():
-    s = wx.report_damped_system()
+    s = report_damped()
     m = vl.modal_analysis(s)
     omega, zeta, S = modes()
     np.testing.assert_allclose(m.omega_n, omega, rtol=1e-12)
@@ -139,7 +145,7 @@ def true_peaks(b, w, t_max=20.0):
 
 
 def test_peak_table_of_the_notebook():
-    tab = vl.frequency.peak_table(wx.report_damped_system(), omegas=(5.0, 50.0), loads=(1, "all"))
+    tab = frp.peak_table(report_damped(), omegas=(5.0, 50.0), loads=(1, "all"))
     for load, b, name in ((1, np.eye(6)[0], "on mass 1"), ("all", np.ones(6), "on every mass")):
         for w in (5.0, 50.0):
             np.testing.assert_allclose(tab.columns[f"{name}, omega = {w:g} rad/s (mm)"],
@@ -148,7 +154,7 @@ def test_peak_table_of_the_notebook():
     assert tab.columns["on mass 1, omega = 5 rad/s (mm)"][0] == pytest.approx(1.8766, abs=1e-4)
     assert tab.columns["on mass 1, omega = 50 rad/s (mm)"][0] == pytest.approx(0.1957, abs=1e-4)
     assert tab.columns["on every mass, omega = 50 rad/s (mm)"][0] == pytest.approx(0.2666, abs=1e-4)
-    sampled = vl.frequency.peak_table(wx.report_damped_system(), omegas=(50.0,), loads=(1,),
+    sampled = frp.peak_table(report_damped(), omegas=(50.0,), loads=(1,),
                                       refine=False)
     assert sampled.columns["on mass 1, omega = 50 rad/s (mm)"][0] == pytest.approx(0.1951, abs=1e-4)
     ratio = (np.array(tab.columns["on mass 1, omega = 5 rad/s (mm)"])
@@ -161,14 +167,14 @@ def test_resonance_table_and_antiresonances_of_the_notebook():
     peak = vl.frequency.sdof_peak_frequency(omega, zeta)
     np.testing.assert_allclose(peak[:5], omega[:5] * np.sqrt(1 - 2 * zeta[:5] ** 2), rtol=1e-12)
     assert np.isnan(peak[5]) and zeta[5] > 1 / np.sqrt(2)
-    tab = vl.frequency.resonance_table(vl.modal_analysis(wx.report_damped_system()))
-    col = tab.columns["peak of one mode (rad/s)"]
+    tab = frp.resonance_table(vl.modal_analysis(report_damped()))
+    col = tab.columns["peak of that mode alone (rad/s)"]
     np.testing.assert_allclose(col[:5], omega[:5] * np.sqrt(1 - 2 * zeta[:5] ** 2), rtol=1e-12)
     assert col[5] == "no peak (zeta >= 0.7071)" and "nan" not in str(tab)
     np.testing.assert_allclose(tab.columns["omega_d (rad/s)"], omega * np.sqrt(1 - zeta ** 2))
     M, K, _ = matrices()
     held = np.sqrt(scipy.linalg.eigvalsh(K[1:, 1:], M[1:, 1:]))
-    anti = vl.frequency.antiresonances(wx.report_damped_system(), mass=1)
+    anti = vl.frequency.antiresonances(report_damped(), mass=1)
     np.testing.assert_allclose(anti, held, rtol=1e-12)
     np.testing.assert_allclose(anti, [1.6388, 2.8638, 4.4721, 5.5657, 6.6310], atol=6e-5)
     # Static flexibility quoted in the text: (K^-1)_11 = 0.004 m/N.
@@ -176,7 +182,7 @@ def test_resonance_table_and_antiresonances_of_the_notebook():
 
 
 def test_steady_state_table_of_the_notebook():
-    tab = vl.frequency.steady_state_table(wx.report_damped_system(), 2.0, mass=1)
+    tab = frp.steady_state_table(report_damped(), 2.0, mass=1)
     H = receptance_ref(2.0, 0)[:, 0]
     np.testing.assert_allclose(tab.columns["amplitude |X| (mm)"], 1e3 * np.abs(H), rtol=1e-10)
     np.testing.assert_allclose(tab.columns["lag behind the force (degrees)"],
@@ -186,7 +192,7 @@ def test_steady_state_table_of_the_notebook():
 # ------------------------------------------------------------------------ static figures
 
 def test_forcing_figure_draws_the_force_and_envelope():
-    fig = wx.forcing_figure((5.0, 50.0))
+    fig = frp.forcing_figure((5.0, 50.0))
     for ax, w in zip(fig.axes[:2], (5.0, 50.0)):
         force = next(line for line in ax.lines if line.get_gid() == "force")
         t, f = force.get_data()
@@ -197,11 +203,11 @@ def test_forcing_figure_draws_the_force_and_envelope():
         assert ax.get_ylabel() == "force F (N)"
     assert fig.axes[1].get_xlabel() == "time t (s)"
     with pytest.raises(ValueError, match="omegas must be greater than 0"):
-        wx.forcing_figure((0.0,))
+        frp.forcing_figure((0.0,))
 
 
 def test_response_figure_lines_match_lsim():
-    fig = wx.response_figure(wx.report_damped_system(), omega=5.0)
+    fig = frp.response_figure(report_damped(), omega=5.0)
     tf = np.linspace(0.0, 15.0, 15001)
     for ax, b in zip(fig.axes[:2], (np.eye(6)[0], np.ones(6))):
         ref = 1e3 * lsim_x(b, 5.0, tf)
@@ -216,8 +222,8 @@ def test_response_figure_lines_match_lsim():
 
 
 def test_bode_figure_lines_and_markers():
-    light = wx.report_damped_system(0.01)
-    fig = wx.bode_figure({"report": wx.report_damped_system(), "light": light})
+    light = report_damped(0.01)
+    fig = frp.bode_figure({"report": report_damped(), "light": light})
     ax_m, ax_p = fig.axes[:2]
     for k, fraction in enumerate((1.0, 0.01)):
         mag = next(li for li in ax_m.lines if li.get_gid() == f"mag{k}")
@@ -227,10 +233,14 @@ def test_bode_figure_lines_and_markers():
         ph = next(li for li in ax_p.lines if li.get_gid() == f"phase{k}")
         np.testing.assert_allclose(np.mod(ph.get_ydata() + 1e-9, 360),
                                    np.mod(np.degrees(np.angle(H)) + 1e-9, 360), atol=1e-6)
-        anti = next(li for li in ax_m.lines if li.get_gid() == f"anti{k}")
-        M, K, _ = matrices()
-        held = np.sqrt(scipy.linalg.eigvalsh(K[1:, 1:], M[1:, 1:]))
-        np.testing.assert_allclose(anti.get_xdata(), held, rtol=1e-12)
+    # The anti-resonance markers sit on the lightly damped curve, the only one with dips.
+    anti = [li for li in ax_m.lines if li.get_gid() == "anti"]
+    assert len(anti) == 1
+    M, K, _ = matrices()
+    held = np.sqrt(scipy.linalg.eigvalsh(K[1:, 1:], M[1:, 1:]))
+    np.testing.assert_allclose(anti[0].get_xdata(), held, rtol=1e-12)
+    np.testing.assert_allclose(anti[0].get_ydata(), np.abs(receptance_ref(held, 0, 0.01)[0]),
+                               rtol=1e-8)
     vlines = sorted(li.get_xdata()[0] for li in ax_m.lines
                     if (li.get_gid() or "").startswith("omega_n"))
     np.testing.assert_allclose(vlines, modes()[0], rtol=1e-12)
@@ -241,10 +251,16 @@ def test_bode_figure_lines_and_markers():
     assert ax_m.get_ylabel() == "$|H_{11}|$ (m/N)" and "rad/s" in ax_p.get_xlabel()
     # The legend explains every kind of mark: both curves, both sets of triangles, the dotted lines.
     labels = [t.get_text() for t in ax_m.get_legend().get_texts()]
-    assert labels == ["report", "anti-resonances, report", "light", "anti-resonances, light",
+    assert labels == ["report", "light", "anti-resonances, light",
                       r"natural frequencies $\omega_n$"]
-    with pytest.raises(ValueError, match="systems must be a dict"):
-        wx.bode_figure([light])
+    # Asked for, the markers go on the named curve.
+    fig = frp.bode_figure({"report": report_damped(), "light": light}, mark="report")
+    assert [t.get_text() for t in fig.axes[0].get_legend().get_texts()][1] == \
+        "anti-resonances, report"
+    with pytest.raises(ValueError, match="mark must be one of the labels"):
+        frp.bode_figure({"light": light}, mark="heavy")
+    with pytest.raises(TypeError, match="systems must be a dict"):
+        frp.bode_figure([light])
 
 
 # ------------------------------------------------------------------------ peak explorer
@@ -433,9 +449,9 @@ def test_widgets_panel_holds_the_play_button():
     w.close()
 
 
-def test_bad_load_and_fraction():
-    with pytest.raises(ValueError, match="fraction must be at least 0"):
-        wx.report_damped_system(-1.0)
+def test_bad_load():
+    with pytest.raises(ValueError, match="load must be one of"):
+        wx.peak_explorer(load="mass 7")
     w = wx.peak_explorer()
     with pytest.raises(ValueError, match="load must be one of"):
         w.redraw(omega=1.0, of=1, load="mass 7", damping=1.0)
@@ -506,3 +522,122 @@ def test_exercise_3():
         for n in (2, 3):
             assert digits_of(expected, n) not in re.sub(r"[^0-9]", "", fb.reason)
     assert not ex.check_3(None) and "None" in ex.check_3(None).reason
+
+
+def test_exercise_2_refuses_huge_or_deep_units_without_echoing_them():
+    for answer in ("(" * 600 + "m" + ")" * 600, "m^" + "9" * 5000, "m" * 10 ** 6):
+        fb = ex.check_2(answer)
+        assert not fb and len(fb.reason) < 300 and "m/N" not in fb.reason
+    fb = ex.check_2("(" * 40 + "m" + ")" * 40 + "/N")          # short, and read
+    assert fb or "could not read" in fb.reason
+
+
+def test_exercise_4_half_power_of_the_generated_frf():
+    omega, mag = ex.frf_record()
+    # Independent: fit |1/(k - m w^2 + i c w)| to the record by least squares.
+    def model(p):
+        m, k, c = p
+        return np.abs(1.0 / (k - m * omega ** 2 + 1j * c * omega))
+    fit = scipy.optimize.least_squares(lambda p: (model(p) - mag) / mag.max(), [2.5, 1000.0, 5.0],
+                                       x_scale=[1.0, 1000.0, 5.0])
+    m, k, c = fit.x
+    zeta = c / (2 * np.sqrt(k * m))
+    assert np.abs(model(fit.x) - mag).max() < 1e-9 * mag.max()
+    # The student's way: the half-power points of the sampled curve.
+    top = np.argmax(mag)
+    above = np.nonzero(mag >= mag[top] / np.sqrt(2))[0]
+    estimate = (omega[above[-1]] - omega[above[0]]) / (2 * omega[top])
+    assert bool(ex.check_4(estimate)) and bool(ex.check_4(zeta))
+    for slip, word in ((2 * zeta, "divide by 2 omega_n"), (1 / (2 * zeta), "quality factor"),
+                       (zeta / 2, "factor of 2"), (None, "None"), (0.9, None)):
+        fb = ex.check_4(slip)
+        assert not fb and "0.02" not in fb.reason
+        if word:
+            assert word in fb.reason, (slip, fb)
+
+
+# ------------------------------------------------------------------------ the notebook's new numbers
+
+def test_section_0_magnification_numbers():
+    zeta = 0.1
+    r = np.linspace(0.0, 3.0, 3001)
+    mag = 1 / np.sqrt((1 - r ** 2) ** 2 + (2 * zeta * r) ** 2)      # typed in
+    np.testing.assert_allclose(np.abs(vl.frequency.sdof_magnification(r, zeta)), mag, rtol=1e-13)
+    assert f"{mag[1000]:.3f}" == "5.000"
+    # The peak: maximise numerically, against the closed form 1 / (2 zeta sqrt(1 - zeta^2)).
+    res = scipy.optimize.minimize_scalar(lambda x: -1 / np.hypot(1 - x ** 2, 2 * zeta * x),
+                                         bounds=(0.5, 1.5), method="bounded",
+                                         options={"xatol": 1e-12})
+    assert -res.fun == pytest.approx(1 / (2 * zeta * np.sqrt(1 - zeta ** 2)), rel=1e-9)
+    assert f"{-res.fun:.3f}" == f"{mag.max():.3f}" == "5.025"
+    assert f"{res.x:.3f}" == f"{r[np.argmax(mag)]:.3f}" == "0.990"
+    lag = np.degrees(-np.angle(vl.frequency.sdof_magnification(1.0, zeta)))
+    assert lag == pytest.approx(90.0, abs=1e-12)
+
+
+def test_section_0_half_power_numbers():
+    m1, k1, zeta1 = 2.0, 50.0, 0.05
+    c1 = 2 * zeta1 * np.sqrt(k1 * m1)
+
+    def mag(w):
+        return np.abs(1 / (k1 - m1 * w ** 2 + 1j * c1 * w))
+    wp = 5.0 * np.sqrt(1 - 2 * zeta1 ** 2)                      # where |H| peaks (by hand)
+    peak = mag(wp)
+    w1 = scipy.optimize.brentq(lambda w: mag(w) - peak / np.sqrt(2), 3.0, wp)
+    w2 = scipy.optimize.brentq(lambda w: mag(w) - peak / np.sqrt(2), wp, 7.0)
+    # What the notebook prints (plain numpy on a 1 mrad/s grid, then interpolated).
+    assert f"{peak:.4f}" == "0.2003" and f"{wp:.3f}" == "4.987"
+    assert abs(w1 - 4.731) < 1e-3 and abs(w2 - 5.231) < 1e-3
+    assert f"{w1:.4f}" == "4.7306" and f"{w2:.4f}" == "5.2318"
+    hp = vl.frequency.half_power_points(np.linspace(3.0, 7.0, 4001),
+                                        mag(np.linspace(3.0, 7.0, 4001)))
+    assert hp.omega_1 == pytest.approx(w1, abs=2e-6) and hp.omega_2 == pytest.approx(w2, abs=2e-6)
+    assert f"{(w2 - w1) / (2 * wp):.4f}" == "0.0503"
+    assert f"{peak * k1:.2f}" == "10.01"
+
+
+def test_mass_3_moves_most_because_of_mode_1():
+    peaks = true_peaks(np.ones(6), 5.0)
+    assert np.argmax(peaks) == 2 and np.argmax(MASSES) == 5          # not the heaviest
+    _, _, S = modes()
+    assert np.argmax(np.abs(S[:, 0])) == 2
+    assert f"{1e3 * peaks[2]:.0f}" == "6"                               # the alt text's 6 mm
+
+
+def test_peaks_of_H11_are_not_the_single_mode_peaks():
+    w = np.linspace(0.3, 10.0, 20001)
+    h = np.abs(receptance_ref(w, 0)[0])
+    k = np.nonzero((h[1:-1] > h[:-2]) & (h[1:-1] >= h[2:]))[0] + 1
+    assert k.size == 2
+    tops = [scipy.optimize.minimize_scalar(lambda x: -abs(receptance_ref(x, 0)[0, 0]),
+                                           bounds=(w[i - 1], w[i + 1]), method="bounded").x
+            for i in k]
+    np.testing.assert_allclose(tops, [1.302, 2.407], atol=6e-4)
+    omega, zeta, _ = modes()
+    single = omega[:2] * np.sqrt(1 - 2 * zeta[:2] ** 2)
+    assert np.all(np.abs(np.array(tops) - single) > 0.02)
+
+
+def test_forces_on_the_walls_against_the_reactions_of_the_full_model():
+    # Wall DOFs 0 and 7 held; the reactions are rows 0 and 7 of the full dynamic stiffness
+    # (assembled element by element, dampers beta k_j, grounded dashpots alpha m_i) times X.
+    w0 = 2.0
+    n = 8
+    Kf = np.zeros((n, n))
+    Cf = np.zeros((n, n))
+    for e, kk in enumerate(SPRINGS):
+        for A, v in ((Kf, kk), (Cf, 0.2 * kk)):
+            A[e, e] += v
+            A[e + 1, e + 1] += v
+            A[e, e + 1] -= v
+            A[e + 1, e] -= v
+    Cf[1:7, 1:7] += np.diag(0.1 * MASSES)
+    Mf = np.diag(np.r_[0.0, MASSES, 0.0])
+    A = Kf - w0 ** 2 * Mf + 1j * w0 * Cf
+    X = np.linalg.solve(A[1:7, 1:7], np.eye(6)[0])
+    full = np.r_[0.0, X, 0.0]
+    reaction_left, reaction_right = -(A[0] @ full), -(A[7] @ full)   # force the chain puts on each wall
+    assert f"{abs(reaction_left):.4f}" == "0.6492" and f"{abs(reaction_right):.4f}" == "0.6035"
+    H = vl.frequency.receptance(report_damped(), w0, mass=1)[:, 0]
+    assert abs(200 * (1 + 1j * w0 * 0.2) * H[0] - reaction_left) < 1e-12
+    assert abs(400 * (1 + 1j * w0 * 0.2) * H[5] - reaction_right) < 1e-12

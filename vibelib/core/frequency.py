@@ -31,22 +31,35 @@ Harmonic forcing ``F0 sin(w t)``: the receptance
     (anti-resonances), at the natural frequencies of the system with mass j held fixed.
 """
 
+import collections
+
 import numpy as np
 import scipy.linalg
 
-from . import checks
+from . import checks, kernels
 from .modal import modal_analysis
-from .systems import System
+from .systems import Chain
 
 __all__ = ["sdof_decaying_sine_response", "decaying_sine_response",
            "modal_decaying_sine_response", "peak_displacement",
-           "receptance", "bode", "antiresonances", "sdof_peak_frequency", "steady_state",
-           "load_vector", "peak_table", "resonance_table", "steady_state_table"]
+           "peak_displacements", "receptance", "transmissibility", "left_wall", "bode", "antiresonances",
+           "sdof_peak_frequency", "sdof_magnification", "half_power_points", "HalfPower",
+           "steady_state", "load_vector", "omega_array", "MAX_SAMPLES", "MAX_VALUES",
+           "MAX_MATRIX_VALUES"]
 
 # Where the force's pole q = -a + i w comes within this fraction of a mode's root s1, the
 # two-term formula would lose digits to cancellation (error ~ eps / this); a divided-difference
 # recursion that has no small denominator is used there instead.
 _NEAR_POLE_RTOL = 1e-3
+
+#: Bounds on the work one call may ask for, so that a typo (t_max = 1e9) is refused with a
+#: message instead of allocating hundreds of GiB: time samples of a grid, and values
+#: (times x frequencies x modes) of a decaying-sine response computed at once (80 MB each).
+MAX_SAMPLES = 1e6
+MAX_VALUES = 1e7
+#: The receptance of a general system is solved for as many frequencies at once as keep the
+#: matrices within this many entries (32 MB of complex numbers).
+MAX_MATRIX_VALUES = 2e6
 
 
 # --------------------------------------------------------------------------- input checks
@@ -79,16 +92,8 @@ def load_vector(n, mass=1):
         raise ValueError("mass must name at least one mass")
     b = np.zeros(n)
     for m in masses:
-        b[_index("mass", m, n)] += 1.0
+        b[checks.index("mass", m, n)] += 1.0
     return b
-
-
-def _index(name, m, n):
-    if isinstance(m, bool) or not isinstance(m, (int, np.integer)):
-        raise ValueError(f"{name} must be a whole number from 1 to {n}, got {m!r}")
-    if not 1 <= m <= n:
-        raise ValueError(f"{name} must be from 1 to {n} (masses are numbered from 1), got {m}")
-    return int(m) - 1
 
 
 def _outputs(of, n):
@@ -98,16 +103,33 @@ def _outputs(of, n):
     items = list(of) if isinstance(of, (list, tuple, np.ndarray)) else [of]
     if not items:
         raise ValueError("of must name at least one mass")
-    return np.array([_index("of", m, n) for m in items])
+    return np.array([checks.index("of", m, n) for m in items])
 
 
-def _system(system):
-    if not isinstance(system, System):
-        raise ValueError("system must be a vibelib System (vl.chain, vl.System or vl.rayleigh)")
-    return system
+def omega_array(omega, name="omega"):
+    """Return ``omega`` as a float array of frequencies (rad/s): a number or a 1-D sequence.
 
+    Parameters
+    ----------
+    omega : float or 1-D array_like
+        Angular frequencies (rad/s), finite and non-negative.
+    name : str
+        The parameter's name, for the message.
 
-def _frequencies(omega, name="omega"):
+    Returns
+    -------
+    ndarray, 0-D or 1-D
+
+    Raises
+    ------
+    TypeError
+        If ``omega`` is not made of real numbers.
+    ValueError
+        If it has more than one dimension, or holds NaN, inf or a negative value.
+
+    >>> omega_array([0.0, 5.0]).tolist()
+    [0.0, 5.0]
+    """
     w = checks.finite_array(name, omega)
     if w.ndim > 1:
         raise ValueError(f"{name} must be a number or a 1-D sequence of frequencies (rad/s)")
@@ -124,16 +146,9 @@ def _times(t):
 
 
 # --------------------------------------------------------------------------- decaying sine
-def _phi1(z):
-    """``(e^z - 1) / z``, exact at and near z = 0 (complex z)."""
-    z = np.asarray(z, dtype=complex)
-    small = np.abs(z) < 1e-300
-    return np.where(small, 1.0, np.expm1(z) / np.where(small, 1.0, z))
-
-
 def _dd2(x, y, t):
     """Divided difference ``(e^{x t} - e^{y t}) / (x - y)`` without cancellation."""
-    return t * np.exp(y * t) * _phi1((x - y) * t)
+    return t * np.exp(y * t) * kernels.exprel((x - y) * t)
 
 
 def _roots(c, w2):
@@ -205,9 +220,14 @@ def _modal_decaying_sine(c, w2, W, a, w, t):
     c, w2 : (N,) modal damping factors (1/s) and squared natural frequencies (1/s^2).
     W : (n_out, N) participation ``S[j, i] (S^T b)_i``.
     """
+    n_out, N = W.shape
+    size = max(n_out, N) * w.size * t.size
+    if size > MAX_VALUES:
+        raise ValueError(f"t and omega ask for {t.size} times x {w.size} frequencies x "
+                         f"{max(n_out, N)} modes = {size:.3g} values, more than the "
+                         f"{MAX_VALUES:g} this computes at once: use fewer times or frequencies")
     s1, s2 = _roots(c, w2)                       # (N,)
     q = -a + 1j * w                              # (n_w,)
-    n_out, N = W.shape
     out = np.zeros((n_out, w.size, t.size))
     live = w > 0                                 # w = 0: the force is identically zero
     if not live.any() or t.size == 0:
@@ -351,7 +371,7 @@ def decaying_sine_response(system, omega, t, mass=1, decay=1.0, amplitude=1.0, o
     >>> decaying_sine_response(s, 5.0, [0.0, 1.0], mass="all").shape
     (6, 2)
     """
-    system = _system(system)
+    system = checks.system("system", system)
     m = modal_analysis(system)
     if not m.proportional:
         raise ValueError("system must have proportional (classical) damping, e.g. from "
@@ -399,7 +419,7 @@ def modal_decaying_sine_response(omega_n, damping_factor, shapes, b, omega, t, d
         raise ValueError(f"shapes must be (n, N) = ({b.size}, {omega_n.size}) to match b and "
                          f"omega_n, and damping_factor must have N entries; got shapes "
                          f"{S.shape}, damping_factor {c.size}")
-    w = _frequencies(omega)
+    w = omega_array(omega)
     t = _times(t)
     if t.ndim != 1:
         raise ValueError("t must be a 1-D sequence of times (s)")
@@ -445,7 +465,11 @@ def _time_grid(t_max, dt):
     dt = checks.real_number("dt", dt, minimum=0.0, strict=True)
     if dt > t_max:
         raise ValueError(f"dt must not exceed t_max ({t_max} s), got {dt}")
-    return np.arange(int(np.floor(t_max / dt + 1e-9)) + 1) * dt
+    steps = t_max / dt
+    if steps > MAX_SAMPLES:
+        raise ValueError(f"t_max / dt must be at most {MAX_SAMPLES:g} time steps (the work "
+                         f"and memory grow with it), got {steps:.3g}: raise dt or lower t_max")
+    return np.arange(int(np.floor(steps + 1e-9)) + 1) * dt
 
 
 def peak_displacement(system, omega, mass=1, of=1, decay=1.0, amplitude=1.0, t_max=20.0,
@@ -483,10 +507,10 @@ def peak_displacement(system, omega, mass=1, of=1, decay=1.0, amplitude=1.0, t_m
     """
     t = _time_grid(t_max, dt)
     if isinstance(of, (list, tuple, np.ndarray)):
-        raise ValueError("of must be one mass number for peak_displacement")
+        raise TypeError("of must be one mass number for peak_displacement")
     if not isinstance(refine, (bool, np.bool_)):
-        raise ValueError(f"refine must be True or False, got {refine!r}")
-    w = np.atleast_1d(_frequencies(omega))
+        raise TypeError(f"refine must be True or False, got {refine!r}")
+    w = np.atleast_1d(omega_array(omega))
     x = decaying_sine_response(system, w, t, mass=mass, decay=decay, amplitude=amplitude,
                                of=of)[0]
     peak = np.abs(x).max(axis=-1)
@@ -538,18 +562,172 @@ def receptance(system, omega, mass=1):
     >>> complex(H[0, 0].round(6))
     -0.05j
     """
-    system = _system(system)
-    w = np.atleast_1d(_frequencies(omega))
+    system = checks.system("system", system)
+    w = np.atleast_1d(omega_array(omega))
     b = load_vector(system.n, mass)
-    A = (system.K[None] - (w ** 2)[:, None, None] * system.M[None]
-         + 1j * w[:, None, None] * system.C[None])
-    try:
-        X = np.linalg.solve(A, np.broadcast_to(b[:, None], (w.size, system.n, 1)))
-    except np.linalg.LinAlgError:
-        raise ValueError("omega hits a natural frequency of the undamped system (or 0 with a "
-                         "rigid-body mode): K - omega^2 M + i omega C is singular, so the "
-                         "steady-state amplitude is unbounded; add damping or move omega") from None
+    message = ("omega hits a natural frequency of the undamped system (or 0 with a "
+               "rigid-body mode): K - omega^2 M + i omega C is singular, so the steady-state "
+               "amplitude is unbounded; add damping or move omega")
+    X = np.empty((w.size, system.n, 1), dtype=complex)
+    norm_A = np.empty(w.size)                  # the 1-norm of each matrix
+    band = system.bands
+    if band is not None and system.n > 32:
+        # A long chain: K - w^2 M + i w C is tridiagonal, solved in O(n) per frequency (for a
+        # few masses numpy's batched dense solve over all frequencies at once is quicker).
+        for k, wk in enumerate(w):
+            diag = band.k_diag - wk ** 2 * band.m + 1j * wk * band.c_diag
+            off = band.k_off + 1j * wk * band.c_off
+            ab = np.zeros((3, system.n), dtype=complex)
+            ab[0, 1:], ab[1], ab[2, :-1] = off, diag, off
+            try:
+                X[k, :, 0] = scipy.linalg.solve_banded((1, 1), ab, b.astype(complex))
+            except np.linalg.LinAlgError:
+                raise ValueError(message) from None
+            norm_A[k] = np.abs(ab).sum(axis=0).max()
+    else:
+        # In chunks of frequencies: one (n x n) complex matrix per frequency at once would
+        # need len(omega) n^2 16 bytes (a 1000-mass system at 1000 frequencies: 16 GB).
+        chunk = max(1, int(MAX_MATRIX_VALUES // system.n ** 2))
+        for lo in range(0, w.size, chunk):
+            wc = w[lo:lo + chunk]
+            A = (system.K[None] - (wc ** 2)[:, None, None] * system.M[None]
+                 + 1j * wc[:, None, None] * system.C[None])
+            try:
+                X[lo:lo + chunk] = np.linalg.solve(A, np.broadcast_to(b[:, None],
+                                                                      (wc.size, system.n, 1)))
+            except np.linalg.LinAlgError:
+                raise ValueError(message) from None
+            norm_A[lo:lo + chunk] = np.abs(A).sum(axis=1).max(axis=1)
+    # At a natural frequency computed in floating point, A is singular only to rounding and
+    # solve returns a huge number (1e12 m/N) instead of failing. ||A|| ||X|| / ||b|| is a lower
+    # bound on A's condition number: past 1e-3 / eps, X may have no correct digit left.
+    size = norm_A * np.abs(X[:, :, 0]).sum(axis=1) / np.abs(b).sum()
+    bad = ~np.isfinite(size) | (size > 1e-3 / np.finfo(float).eps)
+    if np.any(bad):
+        at = float(w[np.argmax(bad)])
+        if not system.damped:
+            raise ValueError(f"{message} (omega = {at:.10g} rad/s)")
+        raise ValueError(f"K - omega^2 M + i omega C is singular to working precision at "
+                         f"omega = {at:.10g} rad/s (the damping is too small to bound the "
+                         f"amplitude there); move omega or add damping")
     return X[:, :, 0].T
+
+
+def left_wall(system):
+    """``(k1, c1)``: the spring (N/m) and damper (N s/m) joining mass 1 to the left wall.
+
+    Wall motion ``y(t)`` reaches the chain through these alone: mass 1 feels
+    ``k1 y + c1 y'`` (see :func:`transmissibility`). ``c1`` is the chain's first damper; for
+    Rayleigh damping ``C = alpha M + beta K`` it is ``beta k1`` (the ``alpha M`` dashpots act on
+    absolute velocities); 0 for an undamped chain.
+
+    Parameters
+    ----------
+    system : Chain
+        A chain with ``left="fixed"``.
+
+    Returns
+    -------
+    k1, c1 : float
+
+    Raises
+    ------
+    ValueError
+        For a chain with ``left="free"`` or a general System (its matrices do not say which
+        spring meets a wall), a chain whose C was given as a whole (its wall damper is not
+        known), or ``k1 = c1 = 0``.
+
+    >>> import vibelib as vl
+    >>> left_wall(vl.rayleigh(vl.report_system(), 0.1, 0.2))
+    (200.0, 40.0)
+    """
+    checks.system("system", system)
+    if not isinstance(system, Chain) or system.left != "fixed":
+        what = ("a chain with left='free'" if isinstance(system, Chain)
+                else "a general System (its matrices do not say which spring meets a wall)")
+        raise ValueError(f"system must be a chain with a left wall (vl.chain(..., "
+                         f"left='fixed')): wall motion acts through the first spring and "
+                         f"damper, and {what} has none")
+    k1 = float(system.springs[0])
+    if system.dampers is not None:
+        c1 = float(system.dampers[0])
+    elif system.beta is not None:
+        # C = alpha M + beta K: the first spring's share is beta k1; alpha M acts on the
+        # absolute velocities (dashpots to a fixed frame), which a moving wall does not drag.
+        c1 = float(system.beta) * k1
+    elif not system.damped:
+        c1 = 0.0
+    else:
+        raise ValueError("system's damping matrix C was given as a whole, so the damper "
+                         "between mass 1 and the left wall is not known: build the chain "
+                         "with dampers=[...] or with vl.rayleigh")
+    if k1 == 0.0 and c1 == 0.0:
+        raise ValueError("system has no spring or damper between mass 1 and the left wall "
+                         "(k1 = c1 = 0), so wall motion does not reach the chain")
+    return k1, c1
+
+
+def transmissibility(system, omega, of=1):
+    """Transmissibility ``X_of / Y``: the motion of a mass per unit motion of the left wall.
+
+    When the left wall moves as ``y(t) = Y e^{i omega t}``, the first spring and damper push
+    mass 1 with ``k1 y + c1 y'`` (report, section 2, with the wall no longer at rest), so
+
+        (K - omega^2 M + i omega C) X = e_1 (k1 + i omega c1) Y,
+        X_of / Y = (k1 + i omega c1) H_{of,1}(omega),
+
+    with ``H`` the :func:`receptance` for a force on mass 1. For one mass on a spring and
+    damper (``vl.chain([m], [k], [c], right="free")``), ``r = omega / omega_n``:
+
+        |X / Y| = sqrt((1 + (2 zeta r)^2) / ((1 - r^2)^2 + (2 zeta r)^2)),
+
+    above 1 below ``r = sqrt(2)`` and below 1 (isolation) above it.
+
+    ``c1`` is the chain's first damper (``dampers[0]``); for Rayleigh damping
+    ``C = alpha M + beta K`` (:func:`vibelib.rayleigh`) it is ``beta k1``, the ``alpha M``
+    dashpots acting on absolute velocities, which the wall does not drag.
+
+    Parameters
+    ----------
+    system : Chain
+        A chain with ``left="fixed"`` (from ``vl.chain`` or ``vl.rayleigh`` of one), with
+        dampers, Rayleigh damping or none.
+    omega : float or 1-D array
+        Frequencies of the wall motion (rad/s), >= 0.
+    of : int, list of int or None
+        The mass(es) watched, numbered from 1 (default 1); None for every mass.
+
+    Returns
+    -------
+    complex or ndarray of complex
+        Dimensionless (m per m). For one mass ``of``: the shape of ``omega`` (a complex number
+        for a scalar omega); for a list or None: shape ``(len(of), len(omega))``.
+
+    Raises
+    ------
+    ValueError
+        For a system with no left wall spring or damper (a chain with ``left="free"`` or a
+        general System), a chain whose wall damper is unknown (C given as a whole), or a
+        natural frequency of an undamped system.
+
+    Examples
+    --------
+    One mass, 1 kg on 100 N/m with 2 N s/m (zeta = 0.1), at r = 1: ``|T| = sqrt(1 + 0.04) / 0.2``
+
+    >>> import vibelib as vl
+    >>> T = transmissibility(vl.chain([1.0], [100.0], [2.0], right="free"), 10.0)
+    >>> round(abs(T), 6), round(float(np.sqrt(1.04) / 0.2), 6)
+    (5.09902, 5.09902)
+    """
+    checks.system("system", system)
+    k1, c1 = left_wall(system)
+    w = omega_array(omega)
+    rows = _outputs(of, system.n)
+    T = (k1 + 1j * np.atleast_1d(w) * c1)[None, :] * receptance(system, w, mass=1)[rows]
+    if of is None or isinstance(of, (list, tuple, np.ndarray)):
+        return T
+    T = T[0]
+    return complex(T[0]) if w.ndim == 0 else T
 
 
 def bode(system, omega, mass=1, of=1, deg=True):
@@ -575,8 +753,8 @@ def bode(system, omega, mass=1, of=1, deg=True):
     >>> mag.round(4).tolist(), ph.round(1).tolist()
     ([0.02, 0.05], [0.0, -90.0])
     """
-    system = _system(system)
-    j = _index("of", of, system.n)
+    system = checks.system("system", system)
+    j = checks.index("of", of, system.n)
     H = receptance(system, omega, mass)[j]
     phase = np.unwrap(np.angle(H))
     return np.abs(H), (np.degrees(phase) if deg else phase)
@@ -607,14 +785,25 @@ def antiresonances(system, mass=1):
     >>> antiresonances(vl.chain([1.0, 1.0], [1.0, 1.0, 1.0]), mass=1).round(6).tolist()
     [1.414214]
     """
-    system = _system(system)
-    j = _index("mass", mass, system.n)
+    system = checks.system("system", system)
+    j = checks.index("mass", mass, system.n)
     keep = np.delete(np.arange(system.n), j)
     if keep.size == 0:
         return np.zeros(0)
-    lam = scipy.linalg.eigh(system.K[np.ix_(keep, keep)], system.M[np.ix_(keep, keep)],
-                            eigvals_only=True)
-    return np.sqrt(np.clip(lam, 0.0, None))
+    band = system.bands
+    if band is not None and system.n > 32:
+        # A long chain held at mass j is two chains: still tridiagonal (no coupling across j),
+        # solved in O(n^2) without dense matrices.
+        r = 1.0 / np.sqrt(np.delete(band.m, j))
+        off = np.delete(band.k_off, [i for i in (j - 1, j) if 0 <= i < band.k_off.size])
+        if 0 < j < system.n - 1:
+            off = np.insert(off, j - 1, 0.0)
+        lam = scipy.linalg.eigh_tridiagonal(np.delete(band.k_diag, j) * r * r,
+                                            off * r[:-1] * r[1:], eigvals_only=True)
+    else:
+        lam = scipy.linalg.eigh(system.K[np.ix_(keep, keep)], system.M[np.ix_(keep, keep)],
+                                eigvals_only=True)
+    return np.sqrt(np.clip(np.sort(lam), 0.0, None))
 
 
 def sdof_peak_frequency(omega_n, zeta):
@@ -622,6 +811,18 @@ def sdof_peak_frequency(omega_n, zeta):
 
     ``w_peak = omega_n sqrt(1 - 2 zeta^2)`` (rad/s), below ``omega_d = omega_n sqrt(1 - zeta^2)``;
     for ``zeta >= 1/sqrt(2)`` there is no peak (NaN): the magnitude only falls.
+
+    Parameters
+    ----------
+    omega_n : float or array_like
+        Natural frequencies (rad/s), >= 0.
+    zeta : float or array_like
+        Damping ratios (dimensionless), >= 0; broadcast against omega_n.
+
+    Returns
+    -------
+    ndarray
+        The peak frequencies (rad/s), NaN where there is no peak.
 
     >>> sdof_peak_frequency([2.0, 2.0], [0.1, 0.8]).round(4).tolist()
     [1.9799, nan]
@@ -635,6 +836,109 @@ def sdof_peak_frequency(omega_n, zeta):
     arg = 1.0 - 2.0 * zeta ** 2
     with np.errstate(invalid="ignore"):
         return np.where(arg > 0, omega_n * np.sqrt(np.where(arg > 0, arg, 0.0)), np.nan)
+
+
+def sdof_magnification(r, zeta):
+    """One oscillator's dimensionless receptance ``k X / F0 = 1 / (1 - r^2 + 2 i zeta r)``.
+
+    Under ``F0 sin(omega t)`` the steady state of ``m x'' + c x' + k x`` is
+    ``x = (F0/k) |D| sin(omega t + angle(D))`` with ``r = omega / omega_n``: ``|D|`` is the
+    magnification (1 at r = 0, ``1/(2 zeta)`` at r = 1, about ``1/r^2`` far above) and
+    ``-angle(D)`` the phase lag, 90 degrees at r = 1 for every zeta (report, section 6, for one
+    mode; each mode of the chain has this form with its own zeta).
+
+    Parameters
+    ----------
+    r : float or array_like
+        Frequency ratio ``omega / omega_n`` (dimensionless), >= 0.
+    zeta : float or array_like
+        Damping ratio (dimensionless), >= 0; broadcast against r.
+
+    Returns
+    -------
+    complex ndarray (a complex number for scalar r and zeta)
+
+    Raises
+    ------
+    ValueError
+        At r = 1 with zeta = 0 (resonance of an undamped oscillator: no steady state).
+
+    >>> D = sdof_magnification([0.0, 1.0], 0.1)
+    >>> np.abs(D).round(6).tolist(), np.degrees(-np.angle(D)).round(6).tolist()
+    ([1.0, 5.0], [0.0, 90.0])
+    """
+    r = checks.finite_array("r", r)
+    zeta = checks.finite_array("zeta", zeta)
+    if np.any(r < 0):
+        raise ValueError("r must be non-negative (a frequency ratio omega / omega_n)")
+    if np.any(zeta < 0):
+        raise ValueError("zeta must be non-negative")
+    denom = 1.0 - r ** 2 + 2j * zeta * r
+    if np.any(denom == 0):
+        raise ValueError("r = 1 with zeta = 0 is the resonance of an undamped oscillator: the "
+                         "steady-state amplitude is unbounded; add damping or move r")
+    D = 1.0 / denom
+    return complex(D) if D.ndim == 0 else D
+
+
+#: What :func:`half_power_points` measures on a frequency response.
+HalfPower = collections.namedtuple("HalfPower", ["omega_peak", "peak", "omega_1", "omega_2"])
+
+
+def half_power_points(omega, magnitude):
+    """The peak of a sampled ``|H(omega)|`` and its half-power points on either side.
+
+    The half-power points are where ``|H|`` has fallen to ``peak / sqrt(2)`` (the response's
+    power to half), found by linear interpolation between the samples that straddle it. For
+    one lightly damped mode ``omega_2 - omega_1 = 2 zeta omega_n`` (the bandwidth), so
+    ``zeta = (omega_2 - omega_1) / (2 omega_peak)`` and the quality factor
+    ``Q = omega_peak / (omega_2 - omega_1) = 1 / (2 zeta)``, to first order in zeta.
+
+    Parameters
+    ----------
+    omega : 1-D array_like
+        Frequencies (rad/s), strictly increasing, at least three.
+    magnitude : 1-D array_like
+        ``|H|`` at those frequencies (any unit), non-negative, same length.
+
+    Returns
+    -------
+    HalfPower
+        ``omega_peak`` (rad/s), ``peak`` (the unit of ``magnitude``), ``omega_1``, ``omega_2``
+        (rad/s) of the largest sample.
+
+    Raises
+    ------
+    ValueError
+        When the curve does not fall to ``peak / sqrt(2)`` on both sides within ``omega``.
+
+    >>> w = np.linspace(5.0, 15.0, 20001)
+    >>> hp = half_power_points(w, np.abs(sdof_magnification(w / 10.0, 0.01)))
+    >>> round((hp.omega_2 - hp.omega_1) / (2 * hp.omega_peak), 4)
+    0.01
+    """
+    w = checks.time_vector(omega, name="omega")
+    if w.size < 3:
+        raise ValueError("omega must hold at least three frequencies")
+    mag = checks.finite_array("magnitude", magnitude, ndim=1)
+    if mag.size != w.size:
+        raise ValueError(f"magnitude must have one value per frequency ({w.size}), "
+                         f"got {mag.size}")
+    if np.any(mag < 0):
+        raise ValueError("magnitude must be non-negative (|H|)")
+    k = int(np.argmax(mag))
+    peak = float(mag[k])
+    level = peak / np.sqrt(2.0)
+    below = np.nonzero(mag[:k] < level)[0]
+    above = np.nonzero(mag[k + 1:] < level)[0]
+    if peak == 0 or below.size == 0 or above.size == 0:
+        raise ValueError("magnitude must fall below peak / sqrt(2) on both sides of its peak "
+                         "within omega: widen the frequency range")
+    i = int(below[-1])                       # mag[i] < level <= mag[i + 1]
+    j = k + 1 + int(above[0])                # mag[j - 1] >= level > mag[j]
+    w1 = w[i] + (level - mag[i]) * (w[i + 1] - w[i]) / (mag[i + 1] - mag[i])
+    w2 = w[j - 1] + (mag[j - 1] - level) * (w[j] - w[j - 1]) / (mag[j - 1] - mag[j])
+    return HalfPower(float(w[k]), peak, float(w1), float(w2))
 
 
 def steady_state(system, omega, t, mass=1, amplitude=1.0):
@@ -661,7 +965,7 @@ def steady_state(system, omega, t, mass=1, amplitude=1.0):
     >>> float(x[0, 0].round(6))    # (1/(4 - 1)) sin(pi/2)
     0.333333
     """
-    w = _frequencies(omega)
+    w = omega_array(omega)
     if w.ndim != 0:
         raise ValueError("omega must be one frequency (rad/s) for steady_state")
     F0 = checks.real_number("amplitude", amplitude)
@@ -670,35 +974,57 @@ def steady_state(system, omega, t, mass=1, amplitude=1.0):
     return F0 * (H[:, None] * np.exp(1j * float(w) * t[None, :])).imag
 
 
-# --------------------------------------------------------------------------- tables
-def peak_table(system, omegas=(5.0, 50.0), loads=(1, "all"), decay=1.0, t_max=20.0, dt=0.01,
-               refine=True):
-    """Peak ``|x_j|`` (mm) of every mass under ``e^{-decay t} sin(omega t)``, as a Table.
+# --------------------------------------------------------------------------- peaks of every mass
+def peak_displacements(system, omegas=(5.0, 50.0), loads=(1, "all"), decay=1.0, t_max=20.0,
+                       dt=0.01, refine=True):
+    """Peak ``|x_j|`` of every mass under ``e^{-decay t} sin(omega t)``, for several loads (m).
 
-    One column per (load, omega), one row per mass: the largest ``|x_j(t)|`` over
-    ``0 <= t <= t_max``, found on a grid of step ``dt`` (s) and then, with ``refine`` (the
-    default), refined around each sampled maximum with the closed form (05.1), so that the
-    table shows the true peaks (see :func:`peak_displacement`).
+    For each load and omega, the largest ``|x_j(t)|`` over ``0 <= t <= t_max`` (report,
+    section 6, figures 13 and 14), found on a grid of step ``dt`` (s) and then, with ``refine``
+    (the default), refined around each sampled maximum with the closed form (05.1), so that the
+    values are the true peaks (see :func:`peak_displacement`). One modal analysis serves all.
+
+    Parameters
+    ----------
+    system : System
+        Proportionally damped (e.g. ``vl.rayleigh(vl.report_system(), 0.1, 0.2)``).
+    omegas : float or 1-D array
+        Force frequencies (rad/s), >= 0.
+    loads : sequence
+        Where the force acts, each as the ``mass`` of :func:`load_vector` (1, [1, 3], "all").
+    decay : float
+        Decay rate a (1/s), >= 0.
+    t_max, dt : float
+        Time window and sampling step (s).
+    refine : bool
+        Refine the sampled maxima.
+
+    Returns
+    -------
+    ndarray, shape (len(loads), len(omegas), n)
+        Peaks in m; ``[k, l, j]`` is mass j+1 for load k at omega l.
 
     >>> import vibelib as vl
-    >>> tab = peak_table(vl.rayleigh(vl.report_system(), 0.1, 0.2), omegas=[5.0], loads=[1])
-    >>> list(tab.columns)
-    ['mass', 'on mass 1, omega = 5 rad/s (mm)']
+    >>> p = peak_displacements(vl.rayleigh(vl.report_system(), 0.1, 0.2), [5.0], [1])
+    >>> p.shape, round(1e3 * float(p[0, 0, 0]), 4)
+    ((1, 1, 6), 1.8766)
     """
-    from ..presentation.tables import Table
-    system = _system(system)
+    system = checks.system("system", system)
     t = _time_grid(t_max, dt)
     if not isinstance(refine, (bool, np.bool_)):
-        raise ValueError(f"refine must be True or False, got {refine!r}")
+        raise TypeError(f"refine must be True or False, got {refine!r}")
+    if isinstance(loads, (str, int, np.integer)) or not hasattr(loads, "__len__") \
+            or len(loads) == 0:
+        raise TypeError("loads must be a non-empty list of loads, e.g. (1, 'all')")
+    w_all = np.atleast_1d(omega_array(omegas, "omegas"))
     m = modal_analysis(system)
     if not m.proportional:
         raise ValueError("system must have proportional (classical) damping, e.g. from "
                          "vl.rayleigh: the modal equations of section 6 decouple only then")
-    cols = {"mass": list(range(1, system.n + 1))}
-    for load in loads:
-        name = "on every mass" if isinstance(load, str) else f"on mass {load}"
+    out = np.empty((len(loads), w_all.size, system.n))
+    for k, load in enumerate(loads):
         b = load_vector(system.n, load)
-        for w in np.atleast_1d(_frequencies(omegas)):
+        for l, w in enumerate(w_all):
             def x_of(tt, of=None, w=float(w)):
                 return modal_decaying_sine_response(m.omega_n, m.damping_factor, m.shapes, b,
                                                     w, tt, decay=decay, of=of)
@@ -707,52 +1033,5 @@ def peak_table(system, omegas=(5.0, 50.0), loads=(1, "all"), decay=1.0, t_max=20
             if refine:
                 peaks = np.array([_refined_peak(lambda tt, j=j: x_of(tt, of=j + 1)[0], t, x[j])
                                   for j in range(system.n)])
-            cols[f"{name}, omega = {w:g} rad/s (mm)"] = 1e3 * peaks
-    return Table(cols, digits=4)
-
-
-def resonance_table(modal):
-    """Per mode: omega_n, zeta, where one mode's receptance peaks, and omega_d, as a Table.
-
-    The peak of ``|1/(omega_n^2 - w^2 + 2 i zeta omega_n w)|`` is at
-    ``omega_n sqrt(1 - 2 zeta^2)`` (:func:`sdof_peak_frequency`); a mode with
-    ``zeta >= 1/sqrt(2)`` has none, and the table says so in words instead of showing NaN.
-
-    >>> import vibelib as vl
-    >>> tab = resonance_table(vl.modal_analysis(vl.rayleigh(vl.report_system(), 0.1, 0.2)))
-    >>> tab.columns["peak of one mode (rad/s)"][5]
-    'no peak (zeta >= 0.7071)'
-    """
-    from ..presentation.tables import Table
-    peak = sdof_peak_frequency(modal.omega_n, modal.zeta)
-    return Table({"mode": list(range(1, len(peak) + 1)),
-                  "omega_n (rad/s)": modal.omega_n,
-                  "zeta (-)": modal.zeta,
-                  "peak of one mode (rad/s)": [float(p) if np.isfinite(p) else
-                                               "no peak (zeta >= 0.7071)" for p in peak],
-                  "omega_d (rad/s)": modal.omega_d}, digits=4)
-
-
-def steady_state_table(system, omega, mass=1, amplitude=1.0):
-    """Steady-state amplitude (mm) and phase lag (degrees) of every mass under ``F0 sin(omega t)``.
-
-    ``x_j(t) = |X_j| sin(omega t - lag_j)``, ``X = H(omega) b F0`` (see :func:`receptance`), with
-    the lag ``-angle(X_j)`` taken from 0 to 360 degrees: near 0 the mass moves in step with the
-    force, near 180 degrees against it.
-
-    >>> import vibelib as vl
-    >>> print(steady_state_table(vl.System([[1.0]], [[4.0]], [[1.0]]), 2.0))
-    mass  amplitude |X| (mm)  lag behind the force (degrees)
-       1            500.0000                         90.0000
-    """
-    from ..presentation.tables import Table
-    F0 = checks.real_number("amplitude", amplitude)
-    w = _frequencies(omega)
-    if w.ndim != 0:
-        raise ValueError("omega must be one frequency (rad/s) for steady_state_table")
-    X = F0 * receptance(system, float(w), mass)[:, 0]
-    lag = np.mod(-np.degrees(np.angle(X)), 360.0)
-    lag = np.where(np.isclose(lag, 360.0, rtol=0, atol=1e-9), 0.0, lag)
-    return Table({"mass": list(range(1, system.n + 1)),
-                  "amplitude |X| (mm)": 1e3 * np.abs(X),
-                  "lag behind the force (degrees)": lag}, digits=4)
+            out[k, l] = peaks
+    return out

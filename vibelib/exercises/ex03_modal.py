@@ -4,11 +4,14 @@ Each check takes the student's answer and returns :class:`~vibelib.exercises.Fee
 wrong and why, never the answer itself.
 
 ``check_1(zeta_3)``
-    the damping ratio of mode 3 from the diagonals of Lambda_C and Lambda_K;
+    the damping ratio of mode 3 for alpha = 0.3 1/s, beta = 0.05 s, from the natural
+    frequencies;
 ``check_2(modes)``
     which modes of the report's chain are over-damped for alpha = 0.1 1/s, beta = 0.4 s;
 ``check_3(alpha)``
-    the alpha (1/s) that makes mode 1 critically damped when beta = 0.2 s.
+    the alpha (1/s) that makes mode 1 critically damped when beta = 0.2 s;
+``decay_record()``, ``check_4(zeta)``
+    a measured free decay of one mode, and its damping ratio from the logarithmic decrement.
 """
 
 import numbers
@@ -17,14 +20,19 @@ import numpy as np
 
 from ..core.damping import rayleigh
 from ..core.modal import modal_analysis
-from ..core.systems import report_system
-from ._feedback import as_number, close_to, right, wrong
+from ..core.response import response
+from ..core.systems import REPORT_ALPHA, REPORT_BETA, System, report_system
+from ._feedback import close_to, read_number, right, wrong
 
-__all__ = ["check_1", "check_2", "check_3", "EXERCISE_2_ALPHA", "EXERCISE_2_BETA",
-           "EXERCISE_3_BETA"]
+__all__ = ["check_1", "check_2", "check_3", "check_4", "decay_record", "EXERCISE_1_ALPHA",
+           "EXERCISE_1_BETA", "EXERCISE_2_ALPHA", "EXERCISE_2_BETA", "EXERCISE_3_BETA"]
 
+EXERCISE_1_ALPHA, EXERCISE_1_BETA = 0.3, 0.05    # 1/s, s
 EXERCISE_2_ALPHA, EXERCISE_2_BETA = 0.1, 0.4     # 1/s, s
-EXERCISE_3_BETA = 0.2                            # s
+EXERCISE_3_BETA = REPORT_BETA                    # s
+
+# Exercise 4's oscillator (kept out of the notebook: the student measures it). 1 kg.
+_DECAY_OMEGA_N, _DECAY_ZETA, _DECAY_X0 = 6.0, 0.045, 0.02     # rad/s, -, m
 
 
 def _modes(alpha, beta):
@@ -32,37 +40,50 @@ def _modes(alpha, beta):
 
 
 def check_1(zeta_3):
-    """Exercise 1: zeta_3, the damping ratio of mode 3 (dimensionless), from Lambda_C.
+    """Exercise 1: zeta_3 (dimensionless) of the report's chain with alpha = 0.3 1/s, beta = 0.05 s.
 
-    The report's chain with alpha = 0.1 1/s, beta = 0.2 s: ``Lambda_C[i, i] = 2 zeta_i omega_i``
-    and ``Lambda_K[i, i] = omega_i^2``, so ``zeta_i = Lambda_C[i, i] / (2 sqrt(Lambda_K[i, i]))``
-    (report, section 4). Accepted to within 0.1 %.
+    The natural frequencies do not change with Rayleigh damping, and
+    ``2 zeta_i omega_i = alpha + beta omega_i^2`` (report, section 4), so
+    ``zeta_3 = alpha / (2 omega_3) + beta omega_3 / 2``. Accepted to within 0.1 %.
+
+    Parameters
+    ----------
+    zeta_3 : float
+        The student's damping ratio of mode 3.
+
+    Returns
+    -------
+    Feedback
 
     >>> check_1(None)
-    Not yet: zeta_3 should be a number (a damping ratio has no unit):
-    put your answer in place of None
-    >>> bool(check_1(3.7735 / 2))
+    Not yet: no answer yet: put your value of zeta_3 (a number) in place of None
+    >>> bool(check_1(0.4402))
     False
     """
-    x = as_number(zeta_3)
-    if x is None:
-        return wrong("zeta_3 should be a number (a damping ratio has no unit): put your answer "
-                     "in place of None" if zeta_3 is None else
-                     f"zeta_3 should be a number (a damping ratio has no unit), not a "
-                     f"{type(zeta_3).__name__}")
-    m = _modes(0.1, 0.2)
-    expected = m.Lambda_C[2, 2] / (2 * np.sqrt(m.Lambda_K[2, 2]))
+    x, fb = read_number(zeta_3, "zeta_3")
+    if fb is not None:
+        return fb
+    m = _modes(EXERCISE_1_ALPHA, EXERCISE_1_BETA)
+    expected = m.zeta[2]
     if np.isclose(x, expected, rtol=1e-3):
-        return right("zeta_3 = Lambda_C[2, 2] / (2 omega_3), with omega_3 = sqrt(Lambda_K[2, 2]) "
-                     "and Python counting modes from zero")
+        return right("zeta_3 = alpha/(2 omega_3) + beta omega_3/2: the natural frequencies are "
+                     "the undamped ones, whatever alpha and beta are")
     # Common slips, recognised without saying the value.
-    zetas = m.zeta
-    if np.any(np.isclose(x, np.delete(zetas, 2), rtol=1e-3)):
+    if np.isclose(x, _modes(REPORT_ALPHA, REPORT_BETA).zeta[2], rtol=1e-3):
+        return wrong("that is zeta_3 for the report's alpha and beta; this exercise changes "
+                     "them")
+    if np.any(np.isclose(x, np.delete(m.zeta, 2), rtol=1e-3)):
         return wrong("that is the damping ratio of another mode: arrays count from zero, so "
-                     "the third mode is the third entry of the diagonal")
-    c, w2 = m.Lambda_C[2, 2], m.Lambda_K[2, 2]
-    if np.isclose(x, c / (2 * w2), rtol=1e-3) or np.isclose(x, c / w2, rtol=1e-3):
-        return wrong("Lambda_K holds omega squared: take its square root before dividing")
+                     "the third mode is index 2")
+    w = m.omega_n[2]
+    a, b = EXERCISE_1_ALPHA, EXERCISE_1_BETA
+    if np.isclose(x, a / w + b * w, rtol=1e-3):
+        return wrong("that is alpha + beta omega^2 over omega, the damping factor 2 zeta omega "
+                     "divided by omega: one more factor of 2")
+    if np.isclose(x, a / (2 * w ** 2) + b * w ** 2 / 2, rtol=1e-3) or \
+            np.isclose(x, a / (2 * np.sqrt(w)) + b * np.sqrt(w) / 2, rtol=1e-3):
+        return wrong("use omega_3 itself (rad/s), the square root of Lambda_K's third diagonal "
+                     "entry")
     if x < 0:
         return wrong("a damping ratio of a damped mode is positive")
     return close_to(x, expected, rtol=1e-3, what="zeta_3")
@@ -74,6 +95,15 @@ def check_2(modes):
     ``zeta_i = alpha / (2 omega_i) + beta omega_i / 2`` with the report's natural frequencies.
     Give the mode numbers (1 = lowest frequency) as a list, e.g. ``[1, 2]``; an empty list if
     none is.
+
+    Parameters
+    ----------
+    modes : list of int
+        The student's over-damped modes, in any order.
+
+    Returns
+    -------
+    Feedback
 
     >>> check_2(None)
     Not yet: give a list of mode numbers (mode one has the lowest frequency);
@@ -118,14 +148,21 @@ def check_3(alpha):
     ``alpha = 2 omega_1 (1 - beta omega_1 / 2)`` with the report's omega_1. Accepted to within
     0.2 %.
 
+    Parameters
+    ----------
+    alpha : float
+        The student's alpha (1/s).
+
+    Returns
+    -------
+    Feedback
+
     >>> check_3(None)
-    Not yet: alpha should be a number in 1/s: put your answer in place of None
+    Not yet: no answer yet: put your value of alpha (a number in 1/s) in place of None
     """
-    x = as_number(alpha)
-    if x is None:
-        return wrong("alpha should be a number in 1/s: put your answer in place of None"
-                     if alpha is None else
-                     f"alpha should be a number in 1/s, not a {type(alpha).__name__}")
+    x, fb = read_number(alpha, "alpha", "1/s")
+    if fb is not None:
+        return fb
     w1 = _modes(0.0, 0.0).omega_n[0]
     beta = EXERCISE_3_BETA
     expected = 2 * w1 * (1 - beta * w1 / 2)
@@ -141,3 +178,62 @@ def check_3(alpha):
     if x < 0:
         return wrong("alpha must be positive: beta = 0.2 s alone leaves mode 1 under-damped")
     return close_to(x, expected, rtol=2e-3, what="alpha", unit="1/s")
+
+
+def decay_record():
+    """Exercise 4's measurement: the free decay of one mode, sampled every 5 ms for 6 s.
+
+    A 1 kg oscillator released from rest at 2 cm; its natural frequency and damping are not
+    given: measure them from the record.
+
+    Returns
+    -------
+    t, x : ndarray
+        Times (s) and displacements (m), 1201 samples each.
+    """
+    t = np.arange(1201) * 0.005
+    c = 2 * _DECAY_ZETA * _DECAY_OMEGA_N
+    one = System([[1.0]], [[_DECAY_OMEGA_N ** 2]], [[c]])
+    return t, response(one, t=t, x0=[_DECAY_X0]).x[0]
+
+
+def check_4(zeta):
+    """Exercise 4: the damping ratio of :func:`decay_record`'s oscillator, from its decay.
+
+    Successive peaks one period apart shrink by the same factor: the logarithmic decrement
+    ``delta = ln(x_k / x_{k+1}) = 2 pi zeta / sqrt(1 - zeta^2)``, so
+    ``zeta = delta / sqrt(4 pi^2 + delta^2)``. Accepted to within 3 % (peaks read off the
+    samples, or over several periods).
+
+    Parameters
+    ----------
+    zeta : float
+        The student's damping ratio (dimensionless).
+
+    Returns
+    -------
+    Feedback
+
+    >>> check_4(None)
+    Not yet: no answer yet: put your value of zeta (a number) in place of None
+    """
+    x, fb = read_number(zeta, "zeta")
+    if fb is not None:
+        return fb
+    expected = _DECAY_ZETA
+    if np.isclose(x, expected, rtol=0.03):
+        return right("zeta = delta / sqrt(4 pi^2 + delta^2); with delta taken over n periods, "
+                     "delta = ln(x_k / x_{k+n}) / n is less sensitive to where the samples fall")
+    delta = 2 * np.pi * expected / np.sqrt(1 - expected ** 2)
+    if np.isclose(x, delta, rtol=0.03):
+        return wrong("that is the logarithmic decrement delta itself; zeta is delta divided by "
+                     "about 2 pi")
+    if np.isclose(x, 2 * expected, rtol=0.03):
+        return wrong("twice too large: one period holds 2 pi radians (divide delta by 2 pi, "
+                     "not pi), and a decrement over two periods must be halved")
+    for n in (3, 4, 5):
+        if np.isclose(x, n * expected, rtol=0.03):
+            return wrong("your decrement spans several periods: divide it by their number")
+    if x <= 0 or x >= 1:
+        return wrong("the record oscillates while it decays, so 0 < zeta < 1")
+    return close_to(x, expected, rtol=0.03, what="zeta")

@@ -9,19 +9,29 @@ wrong and why, never the answer itself.
 ``check_2(unit)``
     the unit of the receptance;
 ``check_3(amplitude)``
-    the steady-state amplitude of mass 1 under ``1 N sin(3 t)`` on mass 1 (the report's damping).
+    the steady-state amplitude of mass 1 under ``1 N sin(3 t)`` on mass 1 (the report's damping);
+``frf_record()``, ``check_4(zeta)``
+    a measured frequency response of one oscillator, and its damping ratio from the half-power
+    bandwidth.
 """
 
 import numpy as np
 
 from ..core import frequency as fr
-from . import units
 from ..core.damping import rayleigh
-from ..core.systems import report_system
+from ..core.systems import REPORT_ALPHA, REPORT_BETA, System, report_system
+from . import units
+from ._feedback import close_to, quote, read_number, right, wrong
 from .units import UnitError
-from ._feedback import as_number, close_to, right, wrong
 
-__all__ = ["check_1", "check_2", "check_3", "parse_unit", "UnitError", "EXERCISE_1_T_MAX", "EXERCISE_3_OMEGA"]
+__all__ = ["check_1", "check_2", "check_3", "check_4", "frf_record", "parse_unit", "UnitError",
+           "EXERCISE_1_T_MAX", "EXERCISE_3_OMEGA", "MAX_UNIT_LENGTH"]
+
+#: Longest unit text read (characters): a unit is short, and a huge text is refused unread.
+MAX_UNIT_LENGTH = 100
+
+# Exercise 4's oscillator (kept out of the notebook: the student measures it).
+_FRF_M, _FRF_K, _FRF_ZETA = 3.0, 1200.0, 0.025       # kg, N/m, -
 
 EXERCISE_1_T_MAX = 20.0        # s: the peak is taken over the first 20 s, as in the explorer
 EXERCISE_1_RTOL = 0.01         # an omega whose peak is within 1 % of the largest is accepted
@@ -29,7 +39,7 @@ EXERCISE_3_OMEGA = 3.0         # rad/s
 
 
 def _report():
-    return rayleigh(report_system(), 0.1, 0.2)
+    return rayleigh(report_system(), REPORT_ALPHA, REPORT_BETA)
 
 
 def _peak(omega):
@@ -44,16 +54,23 @@ def check_1(omega):
     starting settings. Any omega whose peak is within 1 % of the largest peak is accepted (the
     maximum is broad).
 
+    Parameters
+    ----------
+    omega : float
+        The student's forcing frequency (rad/s).
+
+    Returns
+    -------
+    Feedback
+
     >>> check_1(None)
-    Not yet: omega should be a number in rad/s: put your answer in place of None
+    Not yet: no answer yet: put your value of omega (a number in rad/s) in place of None
     >>> bool(check_1(50.0))
     False
     """
-    x = as_number(omega)
-    if x is None:
-        return wrong("omega should be a number in rad/s: put your answer in place of None"
-                     if omega is None else
-                     f"omega should be a number in rad/s, not a {type(omega).__name__}")
+    x, fb = read_number(omega, "omega", "rad/s")
+    if fb is not None:
+        return fb
     if not 0.5 <= x <= 50.0:
         return wrong("the question asks about forcing frequencies from half a rad/s to fifty "
                      "rad/s, the range of the explorer's omega slider")
@@ -79,6 +96,15 @@ def parse_unit(text):
     ``^``, superscripts or digits, a ``/`` dividing by the one factor after it); only the
     order of the exponents, (m, kg, s), is this module's own. Raises :class:`UnitError`
     (a ``ValueError``) for text it cannot read.
+
+    Parameters
+    ----------
+    text : str
+        The unit, e.g. ``"m/N"``.
+
+    Returns
+    -------
+    (int, int, int)
 
     >>> parse_unit("m/N"), parse_unit("kg^-1 s^2"), parse_unit("1/(N/m)"), parse_unit("s²/kg")
     ((0, -1, 2), (0, -1, 2), (0, -1, 2), (0, -1, 2))
@@ -109,6 +135,15 @@ def check_2(unit):
     Give it as a string (``"..."``). Every equivalent SI form is accepted: the answer is read
     by :func:`parse_unit` into powers of m, kg and s (N = kg m s^-2) and those are compared.
 
+    Parameters
+    ----------
+    unit : str
+        The student's unit, as text.
+
+    Returns
+    -------
+    Feedback
+
     >>> check_2(None)
     Not yet: give the unit as a string, e.g. "kg" (in quotes): put it in place of None
     >>> bool(check_2("N/m"))
@@ -118,11 +153,18 @@ def check_2(unit):
         return wrong('give the unit as a string, e.g. "kg" (in quotes): put it in place of None'
                      if unit is None else
                      'give the unit as a string in quotes, e.g. "kg"')
+    if len(unit) > MAX_UNIT_LENGTH:
+        return wrong(f"that is {len(unit)} characters long; a unit is a few symbols such as "
+                     f"kg or N/m: write it with m, kg, s and N")
     try:
         u = parse_unit(unit)
     except UnitError as err:
         return wrong(f"I could not read that unit ({err.reason}): write it with m, kg, s and N, "
                      f"using spaces or * to multiply, / to divide and ^ for powers")
+    except (ValueError, ArithmeticError, RecursionError):
+        # The parser's own limits (a huge exponent, deep nesting): not a unit either.
+        return wrong(f"I could not read {quote(unit)} as a unit: write it with m, kg, s and "
+                     f"N, using spaces or * to multiply, / to divide and ^ for small powers")
     if u == _RECEPTANCE:
         return right("H multiplies a force in newtons and gives a displacement in metres; the "
                      "matrix it inverts, K - omega^2 M + i omega C, is a dynamic stiffness in "
@@ -137,15 +179,21 @@ def check_3(amplitude):
 
     The report's chain and damping (alpha = 0.1 1/s, beta = 0.2 s). Accepted to within 0.5 %.
 
+    Parameters
+    ----------
+    amplitude : float
+        The student's amplitude (m).
+
+    Returns
+    -------
+    Feedback
+
     >>> check_3(None)
-    Not yet: the amplitude should be a number in metres: put your answer in place of None
+    Not yet: no answer yet: put your value of the amplitude (a number in m) in place of None
     """
-    x = as_number(amplitude)
-    if x is None:
-        return wrong("the amplitude should be a number in metres: put your answer in place of "
-                     "None" if amplitude is None else
-                     f"the amplitude should be a number in metres, not a "
-                     f"{type(amplitude).__name__}")
+    x, fb = read_number(amplitude, "the amplitude", "m")
+    if fb is not None:
+        return fb
     s = _report()
     H = fr.receptance(s, EXERCISE_3_OMEGA, mass=1)[0, 0]
     expected = abs(H)
@@ -168,3 +216,59 @@ def check_3(amplitude):
         return wrong("that is only the real or the imaginary part of H_11: the amplitude is "
                      "its modulus")
     return close_to(x, expected, rtol=rtol, what="the amplitude", unit="m")
+
+
+def frf_record():
+    """Exercise 4's measurement: ``|X / F|`` of one oscillator at 2001 forcing frequencies.
+
+    A mass on a spring and damper, driven by ``F0 sin(omega t)``; its mass, stiffness and
+    damping are not given: measure the damping ratio from the curve.
+
+    Returns
+    -------
+    omega, magnitude : ndarray
+        Frequencies (rad/s) from 10 to 30 and the receptance magnitude (m/N) at each.
+    """
+    omega = np.linspace(10.0, 30.0, 2001)
+    c = 2 * _FRF_ZETA * np.sqrt(_FRF_K * _FRF_M)
+    one = System([[_FRF_M]], [[_FRF_K]], [[c]])
+    return omega, np.abs(fr.receptance(one, omega)[0])
+
+
+def check_4(zeta):
+    """Exercise 4: the damping ratio of :func:`frf_record`'s oscillator, from its FRF.
+
+    The half-power points omega_1, omega_2, where ``|H|`` is its peak over ``sqrt(2)``, are
+    ``2 zeta omega_n`` apart (for light damping), so ``zeta = (omega_2 - omega_1) / (2 omega_n)``
+    and ``Q = 1 / (2 zeta)``. Accepted to within 3 %.
+
+    Parameters
+    ----------
+    zeta : float
+        The student's damping ratio (dimensionless).
+
+    Returns
+    -------
+    Feedback
+
+    >>> check_4(None)
+    Not yet: no answer yet: put your value of zeta (a number) in place of None
+    """
+    x, fb = read_number(zeta, "zeta")
+    if fb is not None:
+        return fb
+    expected = _FRF_ZETA
+    if np.isclose(x, expected, rtol=0.03):
+        return right("the half-power bandwidth is 2 zeta omega_n: a sharper peak means less "
+                     "damping, and Q = 1/(2 zeta) is how many times the static deflection the "
+                     "peak reaches")
+    if np.isclose(x, 2 * expected, rtol=0.03):
+        return wrong("the bandwidth omega_2 - omega_1 is 2 zeta omega_n: divide by 2 omega_n")
+    if np.isclose(x, expected / 2, rtol=0.03):
+        return wrong("too small by a factor of 2: the half-power points are 2 zeta omega_n "
+                     "apart, where |H| is its peak over sqrt(2)")
+    if np.isclose(x, 1 / (2 * expected), rtol=0.03):
+        return wrong("that is the quality factor Q; zeta is 1 / (2 Q)")
+    if x <= 0 or x >= 1:
+        return wrong("the curve has a peak, so 0 < zeta < 1/sqrt(2)")
+    return close_to(x, expected, rtol=0.03, what="zeta")

@@ -1,12 +1,5 @@
-"""Figures and explorers of notebook 05, other excitation (report, section 6).
+"""The explorers of notebook 05, other excitation (report, section 6).
 
-``forcing_figure(omegas)``
-    the report's figures 13 and 14: ``F(t) = e^{-t} sin(omega t)`` at omega = 5 and 50 rad/s;
-``response_figure(system, omega)``
-    every mass's displacement under that force, on mass 1 and on every mass (the report's B),
-    from the closed form, with ``solve_ivp`` samples on top as a check;
-``bode_figure(systems)``
-    magnitude and phase of a receptance, resonances and anti-resonances marked;
 ``peak_explorer()``
     an omega slider: the peak |x_j| against omega (natural frequencies marked) and the time
     history at the slider's omega;
@@ -14,40 +7,29 @@
     a forcing-frequency slider and a play button: the masses moving in their steady state
     ``x_j = |X_j| sin(omega t + phase_j)``, beside the receptance of every mass.
 
-Every figure is made once. The static ones are made under ``plt.ioff()`` and returned: the
-notebook shows each with ``vl.plotting.show(fig)``. The explorers update their artists in place.
+The numbers are :mod:`vibelib.core.frequency`'s; the static figures and tables of the notebook
+are in :mod:`vibelib.presentation.frequency`. The explorers update their artists in place.
 """
 
 import ipywidgets as widgets
-import matplotlib.pyplot as plt
 import numpy as np
 
 from ..core import checks
 from ..core import frequency as fr
 from ..core.damping import rayleigh
-from ..core.excitation import decaying_sine
 from ..core.modal import modal_analysis
-from ..presentation.plotting import COLORS, TIME_LABEL, legend_outside, new_figure, style
-from ..core.response import response
-from ..core.systems import System, report_system
+from ..core.systems import REPORT_ALPHA, REPORT_BETA, report_system
+from ..presentation.frequency import (GREY, MM, MM_LABEL, OMEGA_LABEL, exponent_text,
+                                      mark_frequencies)
+from ..presentation.plotting import COLORS, TIME_LABEL, legend_outside, style
 from .base import LiveFigure, int_slider, slider
 from .limits import follow_limits
 
-__all__ = ["REPORT_ALPHA", "REPORT_BETA", "LOADS", "report_damped_system", "forcing_figure",
-           "response_figure", "bode_figure", "PeakExplorer", "peak_explorer",
-           "SteadyStateExplorer", "steady_state_explorer"]
-
-REPORT_ALPHA, REPORT_BETA = 0.1, 0.2        # 1/s and s: the report's Rayleigh damping (section 4)
+__all__ = ["LOADS", "PeakExplorer", "peak_explorer", "SteadyStateExplorer",
+           "steady_state_explorer"]
 
 #: The two input matrices of section 6: a force on mass 1 (B = e_1) or on every mass (B = I).
 LOADS = {"mass 1 (B = e1)": 1, "every mass (B = I)": "all"}
-
-FORCE_LABEL = "force F (N)"
-MM_LABEL = "displacement x (mm)"
-MM = 1e3                                    # mm per m: displacements are drawn in mm
-OMEGA_LABEL = r"forcing frequency $\omega$ (rad/s)"
-_GREY = "#777777"
-
 
 RESPONSE_LABEL = r"amplitude per newton $|X_j|/F_0$ (m/N)"
 
@@ -59,22 +41,8 @@ def _receptance_title(mass):
     return rf"$|X_j|/F_0 = |H_{{j{mass}}}|$"
 
 
-def _static_figure(nrows, ncols=1, figsize=(7, 4), **kw):
-    """A new static figure, made under ``plt.ioff()`` so that no backend shows it by itself:
-    the notebook shows it once, with ``vl.plotting.show(fig)``."""
-    with plt.ioff():
-        return new_figure(nrows, ncols, figsize=figsize, **kw)
-
-
-def _system(system):
-    if not isinstance(system, System):
-        raise ValueError(f"system must be a vibelib System (vl.chain, vl.rayleigh or "
-                         f"vl.System), got {type(system).__name__}")
-    return system
-
-
 def _load(load):
-    if load in LOADS:
+    if isinstance(load, str) and load in LOADS:
         return LOADS[load]
     if load in LOADS.values():
         return load
@@ -85,22 +53,10 @@ def _load_name(mass):
     return "every mass" if mass == "all" else f"mass {mass}"
 
 
-def report_damped_system(fraction=1.0):
-    """The report's chain with Rayleigh damping ``fraction * (0.1 M + 0.2 K)`` (section 4).
-
-    ``fraction = 1`` is the report's damping (zeta from 0.18 to 0.72); 0.05 is light damping
-    (zeta below 0.04) with the same natural frequencies and mode shapes.
-
-    >>> float(report_damped_system(0.5).C[0, 0])     # 0.5 (0.1 x 10 + 0.2 x 400) N s/m
-    40.5
-    """
-    fraction = checks.real_number("fraction", fraction, minimum=0.0)
+def _scaled_report(fraction):
+    """The report's chain with ``fraction`` times its Rayleigh damping (section 4)."""
+    fraction = checks.real_number("damping", fraction, minimum=0.0)
     return rayleigh(report_system(), REPORT_ALPHA * fraction, REPORT_BETA * fraction)
-
-
-def _exponent(decay):
-    """The exponent of e^{-a t} in LaTeX: "-t" for a = 1, "-0.5t" otherwise."""
-    return "-t" if decay == 1 else f"-{decay:g}t"
 
 
 def _pin_ylabels(axes, x=-0.1):
@@ -108,150 +64,6 @@ def _pin_ylabels(axes, x=-0.1):
     wider tick labels later must not push the label off the figure."""
     for ax in np.ravel(axes):
         ax.yaxis.set_label_coords(x, 0.5)
-
-
-def _mark_frequencies(ax, omegas, label=r"natural frequencies $\omega_n$"):
-    lines = []
-    for k, w in enumerate(omegas):
-        lines.append(ax.axvline(w, color=_GREY, linestyle=":", linewidth=1.2, zorder=1,
-                                label=label if k == 0 else None, gid=f"omega_n{k + 1}"))
-    return lines
-
-
-# --------------------------------------------------------------------------------------------
-# Static figures
-# --------------------------------------------------------------------------------------------
-
-def forcing_figure(omegas=(5.0, 50.0), decay=1.0, t_max=6.0, figsize=(8, 4.6)):
-    """``F(t) = e^{-decay t} sin(omega t)`` for each omega, with its envelope (figures 13-14).
-
-    Returns
-    -------
-    Figure
-        One row per omega; the force lines have gid ``"force"``, the envelopes ``"envelope"``.
-    """
-    omegas = [checks.real_number("omegas", w, minimum=0.0, strict=True)
-              for w in np.atleast_1d(omegas)]
-    decay = checks.real_number("decay", decay, minimum=0.0)
-    t_max = checks.real_number("t_max", t_max, minimum=0.0, strict=True)
-    t = np.linspace(0.0, t_max, 3001)
-    fig, axes = _static_figure(len(omegas), 1, figsize=figsize, sharex=True, squeeze=False)
-    for k, (w, ax) in enumerate(zip(omegas, axes[:, 0])):
-        f = decaying_sine(1.0, decay, w)(t)
-        env = np.exp(-decay * t)
-        e = _exponent(decay)
-        ax.plot(t, f, color=COLORS[0], linestyle="-", gid="force",
-                label=rf"$e^{{{e}}}\sin({w:g}t)$")
-        ax.plot(t, env, color=_GREY, linestyle="--", linewidth=1.2, gid="envelope",
-                label=rf"envelope $\pm e^{{{e}}}$")
-        ax.plot(t, -env, color=_GREY, linestyle="--", linewidth=1.2, gid="envelope")
-        ax.set_ylabel(FORCE_LABEL)
-        ax.set_title(rf"$\omega$ = {w:g} rad/s", loc="left")
-        ax.set_ylim(-1.1, 1.1)
-        legend_outside(ax)
-    axes[-1, 0].set_xlabel(TIME_LABEL)
-    axes[-1, 0].set_xlim(0.0, t_max)
-    return fig
-
-
-def response_figure(system, omega=5.0, t_max=15.0, loads=(1, "all"), check_every=40,
-                    figsize=(8.5, 6.0)):
-    """Displacements under ``e^{-t} sin(omega t)``: closed form (lines), ODE check (markers).
-
-    One row per load (default: on mass 1, then on every mass). Lines are
-    :func:`vibelib.frequency.decaying_sine_response`; the markers on mass 1 are
-    ``vl.response(method="ode")`` every ``check_every`` samples.
-
-    Returns
-    -------
-    Figure
-        Lines gid ``"x1"``.., markers ``"ode-x1"`` (displacements in mm).
-    """
-    system = _system(system)
-    omega = checks.real_number("omega", omega, minimum=0.0)
-    t = np.linspace(0.0, t_max, 1501)
-    fig, axes = _static_figure(len(loads), 1, figsize=figsize, sharex=True, squeeze=False)
-    for ax, load in zip(axes[:, 0], loads):
-        x = fr.decaying_sine_response(system, omega, t, mass=load)
-        for j in range(system.n):
-            st = style(j)
-            ax.plot(t, MM * x[j], color=st["color"], linestyle=st["linestyle"], gid=f"x{j + 1}",
-                    label=f"x{j + 1}")
-        ode = response(system, decaying_sine(1.0, 1.0, omega), t[::check_every], mass=load,
-                       method="ode")
-        ax.plot(ode.t, MM * ode.x[0], linestyle="none", marker="o", markersize=6,
-                markerfacecolor="none", markeredgecolor="#000000", gid="ode-x1",
-                label="x1, solve_ivp")
-        ax.set_ylabel(MM_LABEL)
-        ax.set_title(rf"force $e^{{-t}}\sin({omega:g}t)$ N on {_load_name(load)}", loc="left")
-        legend_outside(ax)
-    axes[-1, 0].set_xlabel(TIME_LABEL)
-    axes[-1, 0].set_xlim(0.0, t_max)
-    return fig
-
-
-def bode_figure(systems, mass=1, of=1, omega=None, figsize=(9.5, 6.0)):
-    """Bode plot of the receptance ``H_{of, mass}``: magnitude (log-log) and phase.
-
-    Parameters
-    ----------
-    systems : dict label -> System
-        One curve pair per system (e.g. the report's damping and a light one).
-    mass, of : int
-        Driven and measured mass (numbered from 1). For ``of == mass`` (driving point) the
-        anti-resonances, natural frequencies of the system with that mass held, are marked.
-    omega : array, optional
-        Frequencies (rad/s); default 1000 per decade from 0.5 to 20 rad/s plus the natural and
-        anti-resonance frequencies, so that sharp peaks and dips are drawn at full height.
-
-    Returns
-    -------
-    Figure
-        Magnitude lines gid ``"mag0"``.., phase ``"phase0"``.., natural-frequency lines
-        ``"omega_n1"``.., anti-resonance markers ``"anti0"``...
-    """
-    if not isinstance(systems, dict) or not systems:
-        raise ValueError("systems must be a dict {label: System} with at least one system")
-    first = next(iter(systems.values()))
-    _system(first)
-    if omega is None:
-        # 1000 per decade, plus the natural and anti-resonance frequencies themselves, so that
-        # sharp peaks and dips are drawn at their true height.
-        special = [modal_analysis(first).omega_n] + (
-            [fr.antiresonances(s, mass) for s in systems.values()] if of == mass else [])
-        omega = np.union1d(np.geomspace(0.5, 20.0, 1603), np.concatenate(special))
-        omega = omega[(omega >= 0.5) & (omega <= 20.0)]
-    else:
-        omega = np.atleast_1d(fr._frequencies(omega))
-    fig, (ax_m, ax_p) = _static_figure(2, 1, figsize=figsize, sharex=True)
-    for k, (label, system) in enumerate(systems.items()):
-        _system(system)
-        mag, phase = fr.bode(system, omega, mass=mass, of=of)
-        st = style(k)
-        ax_m.loglog(omega, mag, color=st["color"], linestyle=st["linestyle"], gid=f"mag{k}",
-                    label=label)
-        ax_p.semilogx(omega, phase, color=st["color"], linestyle=st["linestyle"],
-                      gid=f"phase{k}", label=label)
-        if of == mass:
-            wa = fr.antiresonances(system, mass)
-            wa = wa[(wa >= omega[0]) & (wa <= omega[-1])]
-            if wa.size:
-                ma, _ = fr.bode(system, wa, mass=mass, of=of)
-                ax_m.plot(wa, ma, linestyle="none", marker="v", markersize=8, color=st["color"],
-                          markeredgecolor="#000000", gid=f"anti{k}",
-                          label=f"anti-resonances, {label}")
-    _mark_frequencies(ax_m, modal_analysis(first).omega_n)
-    _mark_frequencies(ax_p, modal_analysis(first).omega_n, label=None)
-    ax_m.set_ylabel(f"$|H_{{{of}{mass}}}|$ (m/N)")
-    ax_p.set_ylabel(f"phase of $H_{{{of}{mass}}}$ (degrees)")
-    ax_p.set_xlabel(OMEGA_LABEL)
-    ax_p.set_xlim(omega[0], omega[-1])
-    kind = "driving-point" if of == mass else "transfer"
-    ax_m.set_title(f"{kind} receptance: force on mass {mass}, displacement of mass {of}",
-                   loc="left")
-    legend_outside(ax_m)
-    legend_outside(ax_p)
-    return fig
 
 
 # --------------------------------------------------------------------------------------------
@@ -281,6 +93,7 @@ class PeakExplorer(LiveFigure):
     t = np.arange(2001) * 0.01                       # s: the first 20 s, every 10 ms
 
     def setup(self):
+        """Create the peak curve, the slider's marker and the time history (once)."""
         ax_c, ax_t = self.axes
         self.curve, = ax_c.semilogx([], [], color=COLORS[0], linestyle="-", gid="curve",
                                     label=r"peak $|x_j|$ in the first 20 s")
@@ -290,7 +103,7 @@ class PeakExplorer(LiveFigure):
                                  color=COLORS[1], gid="marker", label=r"slider's $\omega$")
         modes = modal_analysis(report_system())
         self.omega_n, self.shapes = modes.omega_n, modes.shapes
-        _mark_frequencies(ax_c, self.omega_n)
+        mark_frequencies(ax_c, self.omega_n)
         # a little beyond the slider's ends, so that its line stays visible there
         ax_c.set_xlim(self.omega_grid[0] / 1.1, self.omega_grid[-1] * 1.1)
         ax_c.set_xlabel(OMEGA_LABEL)
@@ -317,6 +130,21 @@ class PeakExplorer(LiveFigure):
                                                decay=decay, of=of)[0]
 
     def redraw(self, omega, of, load, damping, decay=1.0):
+        """Redraw for the slider values (the curve only when of, load, damping or decay change).
+
+        Parameters
+        ----------
+        omega : float
+            Force frequency (rad/s), in (0, 1000].
+        of : int
+            The watched mass (1-based).
+        load : str
+            A key of :data:`LOADS`.
+        damping : float
+            Fraction of the report's alpha, beta, > 0.
+        decay : float
+            Decay rate a (1/s), >= 0.
+        """
         mass = _load(load)
         if not damping > 0:
             raise ValueError("With no damping the masses never stop vibrating, so the peak "
@@ -354,19 +182,37 @@ class PeakExplorer(LiveFigure):
         self.vline.set_xdata([omega, omega])
         self.marker.set_data([omega], [MM * peak])
         self.x, self.peak = x, peak          # m
-        ax_c.set_title(f"force $e^{{{_exponent(decay)}}}\\sin(\\omega t)$ N on {_load_name(mass)}, "
+        ax_c.set_title(f"force $e^{{{exponent_text(decay)}}}\\sin(\\omega t)$ N on {_load_name(mass)}, "
                        f"watching mass {of}", loc="left")
         ax_t.set_title(rf"$\omega$ = {omega:.2f} rad/s: peak $|x_{{{of}}}|$ = "
                        f"{MM * peak:.3f} mm", loc="left")
 
 
-def peak_explorer(omega=5.0, of=1, load="mass 1 (B = e1)", damping=1.0, decay=1.0):
+def peak_explorer(omega=5.0, of=1, load="mass 1 (B = e1)", damping=1.0, decay=1.0, alt=None):
     """The omega explorer of section 6: sliders omega (0.5-50 rad/s), of, load, damping, decay.
 
-    ``damping`` multiplies the report's alpha = 0.1 1/s and beta = 0.2 s (1 = the report);
-    ``decay`` is a in ``e^{-at} sin(omega t)`` (1/s; the report's 6.1 has a = 1). A slower decay
-    lets the force pump energy in for longer, so resonances stand out.
+    A slower decay lets the force pump energy in for longer, so resonances stand out.
+
+    Parameters
+    ----------
+    omega : float
+        Initial force frequency (rad/s), 0.5 to 50.
+    of : int
+        The watched mass (1-based).
+    load : str
+        A key of :data:`LOADS`.
+    damping : float
+        Multiplies the report's alpha = 0.1 1/s and beta = 0.2 s (1 = the report), 0 to 1.
+    decay : float
+        a in ``e^{-at} sin(omega t)`` (1/s; the report's 6.1 has a = 1), 0.05 to 2.
+    alt : str, optional
+        Alt text of the still image stored with the widget.
+
+    Returns
+    -------
+    PeakExplorer
     """
+    _load(load)
     sliders = {
         "omega": slider("omega", omega, 0.5, 50.0, 0.05, unit="rad/s", readout_format=".2f"),
         "of": int_slider("watched mass", of, 1, 6),
@@ -375,7 +221,7 @@ def peak_explorer(omega=5.0, of=1, load="mass 1 (B = e1)", damping=1.0, decay=1.
         "damping": slider("damping (x report)", damping, 0.0, 1.0, 0.05, readout_format=".2f"),
         "decay": slider("decay a", decay, 0.05, 2.0, 0.05, unit="1/s", readout_format=".2f"),
     }
-    return PeakExplorer(sliders, nrows=2, figsize=(8.5, 6.2))
+    return PeakExplorer(sliders, nrows=2, figsize=(8.5, 6.2), alt=alt)
 
 
 # --------------------------------------------------------------------------------------------
@@ -405,6 +251,7 @@ class SteadyStateExplorer(LiveFigure):
     omega_grid = np.geomspace(0.27, 16.5, 400)       # rad/s, a little beyond the slider's ends
 
     def setup(self):
+        """Create the masses, their envelope and the receptance curves (once)."""
         ax_s, ax_h = self.axes
         n = 6
         self.n = n
@@ -420,7 +267,7 @@ class SteadyStateExplorer(LiveFigure):
         self.driven, = ax_s.plot([], [], linestyle="none", marker="s", markersize=14,
                                  markerfacecolor="none", markeredgecolor=COLORS[1],
                                  markeredgewidth=3, gid="driven", label="force acts here")
-        ax_s.axhline(0.0, color=_GREY, linewidth=1.0)
+        ax_s.axhline(0.0, color=GREY, linewidth=1.0)
         ax_s.set_xlim(0.4, n + 0.6)
         ax_s.set_xticks(j)
         ax_s.set_xlabel("mass")
@@ -433,7 +280,7 @@ class SteadyStateExplorer(LiveFigure):
                                 color=st["color"], linestyle=st["linestyle"], gid=f"H{k + 1}",
                                 label=f"mass {k + 1}")
             self.receptance_lines.append(line)
-        _mark_frequencies(ax_h, self.omega_n, label=r"$\omega_n$")
+        mark_frequencies(ax_h, self.omega_n, label=r"$\omega_n$")
         self.vline = ax_h.axvline(1.0, color="#000000", linestyle="-", linewidth=1.0,
                                   gid="vline", label=r"slider's $\omega$")
         ax_h.set_xlim(self.omega_grid[0], self.omega_grid[-1])
@@ -445,6 +292,19 @@ class SteadyStateExplorer(LiveFigure):
         self._point = None
 
     def redraw(self, omega, damping, load, frame):
+        """Redraw the steady state for the slider values.
+
+        Parameters
+        ----------
+        omega : float
+            Forcing frequency (rad/s).
+        damping : float
+            Fraction of the report's alpha, beta, >= 0.
+        load : str
+            A key of :data:`LOADS`.
+        frame : int
+            The time step within one period, 0 to ``frames - 1``.
+        """
         mass = _load(load)
         if not damping >= 0:
             raise ValueError(f"damping must be at least 0, got {damping}")
@@ -457,7 +317,7 @@ class SteadyStateExplorer(LiveFigure):
                     f"({self.omega_n[k]:.4f} rad/s): the steady-state amplitude grows without "
                     f"bound. Move omega or add damping.")
         ax_s, ax_h = self.axes
-        system = report_damped_system(damping)
+        system = _scaled_report(damping)
         key = (damping, mass)
         if key != self._key:
             H = fr.receptance(system, self.omega_grid, mass=mass)
@@ -507,6 +367,15 @@ class SteadyStateExplorer(LiveFigure):
         """How play shows the motion: "play: slowed 3.4x", "play: sped up 1.6x" or "about real time".
 
         The period ``2 pi / omega`` is played in :attr:`loop_seconds` whatever omega is.
+
+        Parameters
+        ----------
+        omega : float
+            Forcing frequency (rad/s), > 0.
+
+        Returns
+        -------
+        str
         """
         speed = 2 * np.pi / omega / self.loop_seconds
         if abs(np.log(speed)) < np.log(1.05):
@@ -517,20 +386,37 @@ class SteadyStateExplorer(LiveFigure):
 
     @property
     def widget(self):
-        if self._widget is None:
-            box = LiveFigure.widget.fget(self)
-            controls = box.children[0]
+        """The panel, with the :attr:`play` button first among the controls."""
+        box = super().widget
+        controls = box.children[0]
+        if self.play not in controls.children:
             controls.children = (self.play,) + tuple(controls.children)
-        return self._widget
+        return box
 
 
-def steady_state_explorer(omega=2.0, damping=0.05, load="mass 1 (B = e1)"):
+def steady_state_explorer(omega=2.0, damping=0.05, load="mass 1 (B = e1)", alt=None):
     """The forcing-frequency explorer: sliders omega (0.3-15 rad/s), damping, load, time.
 
     The time slider is linked to a play button (``.play``, an ``ipywidgets.Play``) that loops
     through one period in 32 x 60 ms = 1.92 s, whatever omega is: the motion is slowed down
     for omega above 2 pi / 1.92 s = 3.27 rad/s and sped up below, and the title says by how much.
+
+    Parameters
+    ----------
+    omega : float
+        Initial forcing frequency (rad/s), 0.3 to 15.
+    damping : float
+        Multiplies the report's alpha, beta (1 = the report), 0 to 1.
+    load : str
+        A key of :data:`LOADS`.
+    alt : str, optional
+        Alt text of the still image stored with the widget.
+
+    Returns
+    -------
+    SteadyStateExplorer
     """
+    _load(load)
     frames = SteadyStateExplorer.frames
     sliders = {
         "omega": slider("omega", omega, 0.3, 15.0, 0.01, unit="rad/s", readout_format=".2f"),
@@ -539,7 +425,7 @@ def steady_state_explorer(omega=2.0, damping=0.05, load="mass 1 (B = e1)"):
                                       style={"button_width": "11em"}),
         "frame": int_slider("time step", 0, 0, frames - 1),
     }
-    w = SteadyStateExplorer(sliders, nrows=2, figsize=(8.5, 6.6))
+    w = SteadyStateExplorer(sliders, nrows=2, figsize=(8.5, 6.6), alt=alt)
     w.play = widgets.Play(value=0, min=0, max=frames - 1, step=1,
                           interval=SteadyStateExplorer.interval, repeat=True,
                           description="play")

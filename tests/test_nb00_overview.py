@@ -311,3 +311,12 @@ def test_parse_unit_refuses_what_it_cannot_read_unambiguously(text, words):
     with pytest.raises(ValueError, match="text") as info:
         ex.parse_unit(text)
     assert words in str(info.value) and words in info.value.reason
+
+
+def test_check_1_capital_n_gets_its_own_hint():
+    fb = ex.check_1("N + 1")
+    assert not fb and "lower-case n" in fb.reason
+
+
+def test_text_says_notebook_02_is_undamped(notebook):
+    assert "Notebook 02 leaves the damping out; from notebook 03 on" in _markdown(notebook)

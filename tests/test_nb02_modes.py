@@ -503,3 +503,25 @@ def test_explorer_uses_the_public_extension_points_only():
     from vibelib.widgets.base import LiveFigure
     assert "_on_change" not in modes.ModeExplorer.__dict__
     assert modes.ModeExplorer._on_change is LiveFigure._on_change
+
+
+def test_holzer_prose_matches_the_residual_between_1_and_3_rad_per_s():
+    # R > 0 at both 1 and 3 rad/s, < 0 between the two roots 1.4514 and 2.6591: the text must
+    # not claim a sign change between 1 and 3 rad/s (review1).
+    import json
+    import pathlib
+    M, K = matrices()
+    R = [np.linalg.det(K - w * w * M) / np.prod(SPRINGS[1:6]) for w in (1.0, 2.0, 3.0)]
+    assert R[0] > 0 and R[1] < 0 and R[2] > 0
+    nb = json.loads((pathlib.Path(__file__).parents[1] / "notebooks"
+                     / "02_natural_frequencies_and_modes.ipynb").read_text())
+    text = "".join("".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "markdown")
+    assert "changes sign between 1 and 3" not in text
+    assert "positive at both 1 and 3 rad/s" in text
+
+
+def test_check_1_and_3_teach_when_right_and_spot_omega_squared():
+    expected = 1.4514462 / np.sqrt(2)
+    assert "omega squared" in ex.check_1(expected ** 2).reason
+    assert "sqrt(2)" in ex.check_1(expected).reason
+    assert "softer" in ex.check_3(0.5999).reason

@@ -560,3 +560,9 @@ def test_check_impulse():
         fb = ex.check_impulse(bad)
         assert not fb and "10" not in fb.reason
     assert not ex.check_impulse(None) and "N s" in ex.check_impulse(None).reason
+
+
+def test_check_impulse_hints_on_sign_half_and_start():
+    assert "sign" in ex.check_impulse(-10.0).reason
+    assert "rectangle" in ex.check_impulse(5.0).reason
+    assert "until 5 s" in ex.check_impulse(15.0).reason

@@ -187,8 +187,11 @@ def test_transmissibility_peaks_and_isolation_frequency(nb):
             lambda x: -abs(solve_T(M6, K6, C6, [x])[j, 0]), bounds=(1.0, 2.0), method="bounded")
         assert -res.fun == pytest.approx(printed[j], abs=0.006)
         assert res.x == pytest.approx(printed[6 + j], abs=0.015)
-    # The prose: mass 6 never above 0.52, and 0.0002 of the wall's motion at 10 rad/s.
-    assert T[5].max() <= 0.52
+    # The prose: mass 6 never above about 0.51, and 0.0002 of the wall's motion at 10 rad/s.
+    assert "never moves more than about 0.51 of the wall's" in markdown(nb)
+    peak6 = scipy.optimize.minimize_scalar(
+        lambda x: -abs(solve_T(M6, K6, C6, [x])[5, 0]), bounds=(1.0, 2.0), method="bounded")
+    assert round(-peak6.fun, 2) == 0.51
     assert "at 10 rad/s only 0.0002 of it" in markdown(nb)
     assert round(abs(solve_T(M6, K6, C6, [10.0])[5, 0]), 4) == 0.0002
     alt = alts(nb)[0]

@@ -62,6 +62,8 @@ def check_1(answer):
         return wrong(str(error))
     n = sp.Symbol("n", positive=True)
     if a.free_symbols - {n}:
+        if {str(x) for x in a.free_symbols} == {"N"}:
+            return wrong("write the number of masses as a lower-case n")
         return wrong("write the formula in n alone (the number of masses)")
     if not a.free_symbols:
         return wrong("that is one count; the number of springs grows with n: write it in n")

@@ -75,6 +75,11 @@ def check_1(omega):
         return wrong("heavier masses on the same springs vibrate more slowly, not faster")
     if np.isclose(a, expected / (2 * np.pi), rtol=1e-3):
         return wrong("that is in Hz: the answer is wanted in rad/s")
+    if np.isclose(a, expected ** 2, rtol=1e-3):
+        return wrong("that is omega squared (1/s^2): take the square root")
+    if np.isclose(a, expected, rtol=RTOL, atol=0.0):
+        return right("doubling M halves every omega^2, so every frequency is divided by "
+                     "sqrt(2); the mode shapes do not change")
     return _compare(a, expected, "the new lowest frequency")
 
 
@@ -160,6 +165,10 @@ def check_3(omega):
         return wrong("that is a natural frequency of the free-ended chain, but not the lowest")
     if np.isclose(a, free[0] ** 2, rtol=1e-3):
         return wrong("that is omega squared: take the square root")
+    if np.isclose(a, free[0], rtol=RTOL, atol=0.0):
+        return right("without k7 the chain is softer, so every frequency drops, the lowest "
+                     "most: mode 1 moves the whole chain, and a free end lets mass 6 swing "
+                     "where the wall held it")
     return _compare(a, free[0], "the lowest frequency",
                     hint_low="too low: is every mass on a spring?",
                     hint_high="too high: with the right wall gone the chain is softer")

@@ -185,6 +185,14 @@ def check_impulse(answer):
                      "(N s)")
     if np.isclose(value, 100.0, rtol=1e-6):
         return wrong("that counts samples; multiply by the time step dt, not by 1")
+    if value < 0:
+        return wrong("check the sign: the force is +1 N throughout, so its integral is "
+                     "positive")
+    if np.isclose(value, 0.5 * expected, rtol=1e-3):
+        return wrong("half of it: the force is 1 N for the whole pulse, not rising from 0 "
+                     "as a triangle would; the area under a rectangle is height times width")
+    if np.isclose(value, 15.0, rtol=1e-3):
+        return wrong("that integrates from t = 0; the force is zero until 5 s")
     fb = close_to(value, expected, rtol=1e-3, what="the impulse", unit="N s",
                   hint_low="too small: integrate over the whole pulse, 5 s to 15 s",
                   hint_high="too large: the force is zero outside 5 s to 15 s")

@@ -201,5 +201,5 @@ def test_bad_input_raises_value_error_naming_parameter():
         vl.modal_analysis(vl.System(np.eye(2), -np.eye(2)))
     with pytest.raises(ValueError, match="K must be 2x2"):
         vl.System(np.eye(2), np.eye(3))
-    with pytest.raises(ValueError, match="system"):
+    with pytest.raises(TypeError, match="system"):
         vl.modal_analysis("not a system")

@@ -280,7 +280,7 @@ def test_bad_input(report):
         vl.rayleigh(report, 0.1, -0.2)
     with pytest.raises(ValueError, match="x0 must have one entry per mass"):
         vl.response(report, None, t, x0=[1, 2])
-    with pytest.raises(ValueError, match="force"):
+    with pytest.raises(TypeError, match="force"):
         vl.response(report, "pulse", t)
     with pytest.raises(ValueError, match="t must be equally spaced"):
         vl.response(report, f, np.array([0, 1, 3.0]), method="convolution")

@@ -19,6 +19,15 @@ def _is_real_scalar(value):
             and isinstance(value, (numbers.Real, np.floating, np.integer)))
 
 
+def _contains(value, kinds):
+    """Whether a (nested) list or tuple holds an item of one of ``kinds``."""
+    if isinstance(value, kinds):
+        return True
+    if isinstance(value, (list, tuple)):
+        return any(_contains(v, kinds) for v in value)
+    return False
+
+
 def finite_array(name, value, ndim=None, dtype=float):
     """Return ``value`` as a finite float array.
 
@@ -42,6 +51,10 @@ def finite_array(name, value, ndim=None, dtype=float):
     """
     if isinstance(value, (str, bytes)):
         raise TypeError(f"{name} must be numeric, got the text {value!r}")
+    if isinstance(value, (bool, np.bool_)) or (isinstance(value, (list, tuple))
+                                               and _contains(value, (bool, np.bool_))):
+        # numpy would quietly turn [True, 2.0] into [1.0, 2.0].
+        raise TypeError(f"{name} must hold real numbers, got booleans")
     try:
         raw = np.asarray(value)
     except (TypeError, ValueError):

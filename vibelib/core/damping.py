@@ -12,7 +12,7 @@ import numpy as np
 
 from . import checks
 from .modal import is_proportional
-from .systems import Chain, System
+from .systems import Chain
 
 __all__ = ["rayleigh", "fit_rayleigh", "rayleigh_zeta", "is_proportional"]
 
@@ -23,6 +23,8 @@ def rayleigh(system, alpha, beta):
     Parameters
     ----------
     system : System
+        The system to damp (its own damping is replaced). A chain stays a chain, built from
+        its bands in O(n).
     alpha : float
         Mass-proportional coefficient (1/s), >= 0.
     beta : float
@@ -43,11 +45,23 @@ def rayleigh(system, alpha, beta):
     >>> C[3, 3]
     np.float64(122.0)
     """
-    if not isinstance(system, System):
-        raise ValueError("system must be a vibelib System")
+    checks.system("system", system)
     alpha = checks.real_number("alpha", alpha, minimum=0.0)
     beta = checks.real_number("beta", beta, minimum=0.0)
-    C = alpha * system.M + beta * system.K
+    with np.errstate(over="ignore", invalid="ignore"):
+        if isinstance(system, Chain):
+            m, kd, ko = system.bands[:3] if system.bands is not None else \
+                (np.diag(system.M), np.diag(system.K), np.diag(system.K, 1))
+            cd, co = alpha * m + beta * kd, beta * ko
+            finite = np.all(np.isfinite(cd)) and np.all(np.isfinite(co))
+        else:
+            C = alpha * system.M + beta * system.K
+            finite = np.all(np.isfinite(C))
+    if not finite:
+        raise ValueError(f"alpha M + beta K overflows (entries past 1e308) with alpha = "
+                         f"{alpha:g} 1/s and beta = {beta:g} s: choose smaller alpha and beta")
+    if isinstance(system, Chain):
+        return system.with_damping_bands(cd, co, alpha=alpha, beta=beta)
     return system.with_damping(C, alpha=alpha, beta=beta)
 
 
@@ -56,15 +70,35 @@ def rayleigh_zeta(omega, alpha, beta):
 
     ``zeta = alpha / (2 omega) + beta omega / 2`` (from 7.1). ``inf`` at omega = 0 if alpha > 0.
 
+    Parameters
+    ----------
+    omega : float or array_like
+        Natural frequencies (rad/s), >= 0.
+    alpha : float
+        Mass-proportional coefficient (1/s), >= 0.
+    beta : float
+        Stiffness-proportional coefficient (s), >= 0.
+
+    Returns
+    -------
+    ndarray
+        zeta (dimensionless), the shape of ``omega``.
+
+    Examples
+    --------
     >>> float(rayleigh_zeta(7.1167, 0.1, 0.2).round(4))
     0.7187
     """
     omega = checks.finite_array("omega", omega)
     if np.any(omega < 0):
         raise ValueError("omega must be non-negative (rad/s)")
-    with np.errstate(divide="ignore", invalid="ignore"):
+    alpha = checks.real_number("alpha", alpha, minimum=0.0)
+    beta = checks.real_number("beta", beta, minimum=0.0)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         z = np.where(omega > 0, alpha / (2 * omega) + beta * omega / 2,
                      np.where(alpha > 0, np.inf, 0.0))
+    if np.any(np.isnan(z)) or np.any(np.isinf(z) & (omega > 0)):
+        raise ValueError("zeta overflows (past 1e308): alpha, beta or omega are too large")
     return z
 
 

@@ -22,7 +22,19 @@ __all__ = ["Force", "rectangular_pulse", "half_sine_pulse", "step", "impulse",
 
 @dataclasses.dataclass(frozen=True)
 class Piece:
-    """``Re[(c0 + c1 tau) exp(lam tau)]`` with ``tau = t - start`` on ``start <= t < stop``."""
+    """``Re[(c0 + c1 tau) exp(lam tau)]`` with ``tau = t - start`` on ``start <= t < stop``.
+
+    Parameters
+    ----------
+    start, stop : float
+        Where the piece acts (s); ``stop`` may be inf.
+    c0 : complex
+        Constant coefficient (N).
+    c1 : complex
+        Linear coefficient (N/s).
+    lam : complex
+        Exponent (1/s); ``Re lam <= 0`` for the exact modal solution's kernels.
+    """
     start: float
     stop: float
     c0: complex
@@ -39,7 +51,17 @@ class Piece:
 
 @dataclasses.dataclass(frozen=True)
 class Samples:
-    """Values at strictly increasing times, held between them ("zero" or "linear")."""
+    """Values at strictly increasing times, held between them ("zero" or "linear").
+
+    Parameters
+    ----------
+    t : ndarray
+        Sample times (s), strictly increasing.
+    values : ndarray
+        Force at those times (N); zero before ``t[0]``, the last value held after ``t[-1]``.
+    hold : {"zero", "linear"}
+        How the values are held between samples.
+    """
     t: np.ndarray
     values: np.ndarray
     hold: str
@@ -58,6 +80,17 @@ class Force:
 
     Forces add (``f1 + f2``) and scale (``2 * f``). Calling ``f(t)`` evaluates it; Dirac
     impulses are not shown by the call (they have no finite value) but are in ``impulses``.
+
+    Parameters
+    ----------
+    pieces : sequence of Piece
+        The analytic pieces, summed.
+    impulses : sequence of (time, magnitude)
+        Dirac impulses (s, N s).
+    samples : sequence of Samples
+        Sampled parts, summed.
+    label : str
+        A name for legends.
 
     Attributes
     ----------
@@ -81,6 +114,36 @@ class Force:
             out = out + p(t)
         for s in self.samples:
             out = out + s(t)
+        return out
+
+    def derivative(self, t):
+        """``df/dt`` (N/s) at times ``t``, jumps left out (pieces and sampled values only).
+
+        Parameters
+        ----------
+        t : array_like
+            Times (s).
+
+        Returns
+        -------
+        ndarray
+            The shape of ``t``; a zero-order-held sample has slope 0, a linear one the slope of
+            its segment.
+        """
+        t = np.asarray(t, dtype=float)
+        out = np.zeros(t.shape)
+        for p in self.pieces:
+            inside = (t >= p.start) & (t < p.stop)
+            tau = np.where(inside, t - p.start, 0.0)
+            val = ((p.c1 + p.lam * (p.c0 + p.c1 * tau)) * np.exp(p.lam * tau)).real
+            out = out + np.where(inside, val, 0.0)
+        for s in self.samples:
+            if s.hold == "linear":
+                k = np.searchsorted(s.t, t, side="right") - 1
+                inside = (k >= 0) & (k < s.t.size - 1)
+                kk = np.clip(k, 0, s.t.size - 2)
+                slope = np.diff(s.values)[kk] / np.diff(s.t)[kk]
+                out = out + np.where(inside, slope, 0.0)
         return out
 
     @property
@@ -141,6 +204,21 @@ def rectangular_pulse(amplitude=1.0, start=0.0, stop=1.0):
 def half_sine_pulse(amplitude=1.0, start=0.0, duration=1.0):
     """``F0 sin(pi (t - start) / duration)`` for one half period, else 0 (5.2).
 
+    Parameters
+    ----------
+    amplitude : float
+        F0 (N).
+    start : float
+        Time the pulse starts (s).
+    duration : float
+        Its length (s), > 0.
+
+    Returns
+    -------
+    Force
+
+    Examples
+    --------
     >>> f = half_sine_pulse(2.0, start=1.0, duration=2.0)
     >>> f([0.5, 2.0, 3.0]).round(12).tolist()
     [0.0, 2.0, 0.0]
@@ -153,14 +231,38 @@ def half_sine_pulse(amplitude=1.0, start=0.0, duration=1.0):
 
 
 def step(amplitude=1.0, start=0.0):
-    """``F0`` for ``t >= start`` (the sum of two steps makes a rectangular pulse, 5.4-5.6)."""
+    """``F0`` for ``t >= start`` (the sum of two steps makes a rectangular pulse, 5.4-5.6).
+
+    Parameters
+    ----------
+    amplitude : float
+        F0 (N).
+    start : float
+        Time the step is applied (s).
+
+    Returns
+    -------
+    Force
+    """
     a = _amp(amplitude)
     start = checks.real_number("start", start)
     return Force([Piece(start, np.inf, complex(a))], label=f"step {a:g} N at {start:g} s")
 
 
 def impulse(magnitude=1.0, time=0.0):
-    """A Dirac impulse ``F_hat delta(t - time)`` of ``magnitude`` N s (5.1, 5.2)."""
+    """A Dirac impulse ``F_hat delta(t - time)`` of ``magnitude`` N s (5.1, 5.2).
+
+    Parameters
+    ----------
+    magnitude : float
+        F_hat (N s).
+    time : float
+        When it acts (s).
+
+    Returns
+    -------
+    Force
+    """
     a = checks.real_number("magnitude", magnitude)
     time = checks.real_number("time", time)
     return Force(impulses=[(time, a)], label=f"impulse {a:g} N s at {time:g} s")
@@ -193,7 +295,23 @@ def decaying_sine(amplitude=1.0, decay=1.0, omega=5.0, start=0.0):
 
 
 def harmonic(amplitude=1.0, omega=1.0, phase=0.0, start=0.0):
-    """``F0 sin(omega t + phase)`` for ``t >= start`` (absolute time in the phase)."""
+    """``F0 sin(omega t + phase)`` for ``t >= start`` (absolute time in the phase).
+
+    Parameters
+    ----------
+    amplitude : float
+        F0 (N).
+    omega : float
+        Angular frequency (rad/s), >= 0.
+    phase : float
+        Phase (rad) at t = 0.
+    start : float
+        Time the force is switched on (s).
+
+    Returns
+    -------
+    Force
+    """
     a = _amp(amplitude)
     omega = checks.real_number("omega", omega, minimum=0.0)
     phase = checks.real_number("phase", phase)
@@ -236,6 +354,15 @@ def report_force_1(hold="linear"):
 
     The ones fill samples 51..150 (MATLAB's 1-based numbering): t = 5.0 ... 14.9 s. Held with
     zero order this is exactly a 1 N rectangular pulse on [5, 15) s.
+
+    Parameters
+    ----------
+    hold : {"linear", "zero"}
+        How the samples are held (see :func:`sampled`).
+
+    Returns
+    -------
+    Force
     """
     t = report_time()
     f = np.zeros(t.size)
@@ -249,6 +376,15 @@ def report_force_2(hold="linear"):
     It is *not* a half-sine pulse (the report calls it one): it is ``t sin t + 0.1`` for
     ``t < 8.1`` s, a growing oscillation that changes sign twice (at 3.17 s and 6.27 s). In floating point
     ``81*0.1 > 8.1``, so the last nonzero sample is at t = 8.0 s.
+
+    Parameters
+    ----------
+    hold : {"linear", "zero"}
+        How the samples are held (see :func:`sampled`).
+
+    Returns
+    -------
+    Force
     """
     t = report_time()
     f = (np.sin(t) * t + 0.1) * (t < 8.1)

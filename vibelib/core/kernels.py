@@ -16,6 +16,8 @@ import math
 
 import numpy as np
 
+__all__ = ["exprel", "F", "K", "impulse_pair"]
+
 _SERIES_RADIUS = 2.0
 _SERIES_TERMS = 32
 _FACT = np.array([math.factorial(k) for k in range(_SERIES_TERMS)], dtype=float)
@@ -31,15 +33,60 @@ def _series_coeffs(m, j):
 _COEFFS = {(m, j): _series_coeffs(m, j)[::-1] for m in (0, 1) for j in (0, 1)}
 
 
-def F(m, j, z):
-    """``int_0^1 (1-u)^m u^j e^(z u) du`` for complex ``z`` with ``Re z <= 0`` (any shape)."""
+def exprel(z):
+    """``(e^z - 1) / z``, 1 at z = 0, accurate to rounding for real or complex ``z``.
+
+    ``int_0^1 e^(z u) du`` = ``F_00(z)``: the relative error of ``expm1(z) / z`` stays at
+    rounding near 0 (numpy's complex ``expm1`` was checked against mpmath to 5e-16), where
+    ``(exp(z) - 1) / z`` loses every digit. This is the one copy in vibelib (the frequency
+    response uses it too).
+
+    Parameters
+    ----------
+    z : complex or array_like
+        Any shape.
+
+    Returns
+    -------
+    ndarray of complex
+        The shape of ``z``.
+
+    Examples
+    --------
+    >>> complex(exprel(1e-20))
+    (1+0j)
+    >>> bool(np.isclose(exprel(1.0), np.e - 1, rtol=1e-15))
+    True
+    """
     z = np.asarray(z, dtype=complex)
+    zero = z == 0
+    zs = np.where(zero, 1.0, z)
+    return np.where(zero, 1.0, np.expm1(zs) / zs)
+
+
+def F(m, j, z):
+    """``F_mj(z) = int_0^1 (1-u)^m u^j e^(z u) du`` for complex ``z`` with ``Re z <= 0``.
+
+    Parameters
+    ----------
+    m, j : {0, 1}
+        The powers of ``1 - u`` and ``u``.
+    z : complex or array_like
+        Any shape, ``Re z <= 0`` (larger values overflow sooner, but are not refused).
+
+    Returns
+    -------
+    ndarray of complex
+        The shape of ``z``: the power series for ``|z| < 2``, the closed form elsewhere.
+
+    Examples
+    --------
+    >>> complex(F(1, 1, 0.0)).real        # int_0^1 (1-u) u du
+    0.16666666666666666
+    """
     if (m, j) == (0, 0):
-        # (e^z - 1)/z: numpy's complex expm1 is accurate to rounding near 0 (checked against
-        # mpmath to 5e-16), and twice as fast as the series split.
-        zero = z == 0
-        zs = np.where(zero, 1.0, z)
-        return np.where(zero, 1.0, np.expm1(zs) / zs)
+        return exprel(z)
+    z = np.asarray(z, dtype=complex)
     out = np.empty(z.shape, dtype=complex)
     small = np.abs(z) < _SERIES_RADIUS
     if small.any():
@@ -52,9 +99,7 @@ def F(m, j, z):
     if big.any():
         zb = z[big]
         ez = np.exp(zb)
-        if (m, j) == (0, 0):
-            val = (ez - 1) / zb
-        elif (m, j) == (0, 1):
+        if (m, j) == (0, 1):
             val = (ez * (zb - 1) + 1) / zb ** 2
         elif (m, j) == (1, 0):
             val = (ez - 1 - zb) / zb ** 2
@@ -65,7 +110,29 @@ def F(m, j, z):
 
 
 def K(m, j, s, lam, T):
-    """``int_0^T (T-tau)^m tau^j e^(s(T-tau)) e^(lam tau) d tau`` (broadcasting, T >= 0)."""
+    """``K_mj = int_0^T (T-tau)^m tau^j e^(s(T-tau)) e^(lam tau) d tau`` (broadcasting).
+
+    Parameters
+    ----------
+    m, j : {0, 1}
+        The powers of ``T - tau`` and ``tau``.
+    s : complex or ndarray
+        The mode's root (1/s), ``Re s <= 0``.
+    lam : complex or ndarray
+        The force piece's exponent (1/s), ``Re lam <= 0`` or the scalar 0.
+    T : float or ndarray
+        Elapsed times (s), >= 0.
+
+    Returns
+    -------
+    ndarray of complex
+        Broadcast shape of the inputs (s^(m+j+1)).
+
+    Examples
+    --------
+    >>> complex(K(0, 0, 0j, 0, 2.0)).real      # int_0^2 d tau
+    2.0
+    """
     A = s * T
     if np.isscalar(lam) and lam == 0:
         # Polynomial force (constants, ramps): Re(sT) <= 0 already, no factoring needed.
@@ -84,9 +151,27 @@ def K(m, j, s, lam, T):
 def impulse_pair(s1, s2, T):
     """``h(T) = (e^(s1 T) - e^(s2 T)) / (s1 - s2)`` and its derivative, stable as s1 -> s2.
 
-    ``Re s1 >= Re s2`` is assumed; then ``h = T e^(s1 T) F_00(-(s1 - s2) T)``.
+    ``h = T e^(s1 T) F_00(-(s1 - s2) T)`` needs no division by ``s1 - s2``.
+
+    Parameters
+    ----------
+    s1, s2 : complex or ndarray
+        The roots (1/s), ``Re s1 >= Re s2``.
+    T : float or ndarray
+        Elapsed times (s), >= 0.
+
+    Returns
+    -------
+    h, hd : ndarray of complex
+        ``h`` (s) and ``dh/dT`` (dimensionless).
+
+    Examples
+    --------
+    >>> h, hd = impulse_pair(-1.0 + 0j, -1.0 + 0j, 1.0)     # double root: h = T e^(-T)
+    >>> bool(np.isclose(h.real, np.exp(-1.0))), bool(np.isclose(hd.real, 0.0))
+    (True, True)
     """
     d = s1 - s2
-    h = T * np.exp(s1 * T) * F(0, 0, -d * T)
+    h = T * np.exp(s1 * T) * exprel(-d * T)
     hd = s1 * h + np.exp(s2 * T)
     return h, hd

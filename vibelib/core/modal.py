@@ -10,23 +10,59 @@ import functools
 
 import numpy as np
 import scipy.linalg
+import scipy.linalg.lapack
+import scipy.sparse.csgraph
+import scipy.sparse.linalg
 
-from .systems import System, state_space
+from . import checks
+from . import sdof
+from .systems import MAX_DENSE_BYTES, Chain, dense_allowed, state_space
 
-__all__ = ["ModalAnalysis", "modal_analysis", "is_proportional", "kinetic_energy_fractions"]
+__all__ = ["ModalAnalysis", "modal_analysis", "is_proportional", "kinetic_energy_fractions",
+           "rigid_body_count", "static_deflection"]
 
 # Relative size of off-diagonal modal damping (or of the commutator C M^-1 K - K M^-1 C) below
 # which damping counts as proportional; rounding in a 3000-mass chain stays far below it.
 PROPORTIONAL_RTOL = 1e-9
 
+# Eigenvalues of K_tilde from the tridiagonal solver below this fraction of the largest have
+# lost more than ~1e-13 of their relative accuracy (its error is ~eps of the largest); those
+# modes are recomputed from the springs' bidiagonal factor.
+_REFINE_BELOW = 1e-3
+# Chains up to this many masses get every mode by bisection on the bidiagonal factor.
+_BISECT_ALL = 200
+# Chains longer than this give modes=k by Lanczos on the flexibility (K^-1 from the springs);
+# shorter ones are solved whole and cut.
+_LANCZOS_FROM = 400
+# ARPACK's residual tolerance; the Rayleigh-Ritz step from the springs that follows squares
+# the error of the vectors, so 1e-10 gives frequencies to rounding.
+_LANCZOS_TOL = 1e-10
 
-def modal_analysis(system):
+
+def modal_analysis(system, modes=None):
     """Modal analysis of a linear system (report, sections 3-4).
+
+    ``K phi = omega^2 M phi`` solved in its symmetric form ``K_tilde = M^-1/2 K M^-1/2``
+    (section 4): frequencies ascending, shapes mass-normalised (``S^T M S = I``).
+
+    Rigid-body modes are decided from the structure, not from small numbers: each part of a
+    chain (or connected component of K's graph) with no path to a wall has exactly one
+    (omega = 0, a uniform translation of that part); every other eigenvalue is positive. For a
+    chain, the low modes are computed to high relative accuracy from the springs themselves
+    (``K = B^T diag(k) B``): frequencies 1e-11 of the highest, or of masses 1e-12 and 1e12 side
+    by side, keep 14 digits.
 
     Parameters
     ----------
     system : System
         Any system; damping may be proportional or not.
+    modes : int, optional
+        Compute only the lowest ``modes`` modes (1 to n). For a long chain this is the way:
+        Lanczos (ARPACK) on the exact flexibility ``K^-1`` (solved with the LDL^T factors of K
+        written from the springs, no cancellation), then a Rayleigh-Ritz step whose stiffness is
+        the sum of ``k_j (s_j - s_(j-1))^2`` over the springs: 10 modes of a 10^6-mass chain in
+        seconds, every frequency to ~1e-14. Proportional damping only for partial modes of long
+        chains (complex modes need the whole state-space problem).
 
     Returns
     -------
@@ -42,11 +78,16 @@ def modal_analysis(system):
     array([1.4514, 2.6591, 4.2858, 5.0976, 6.4541, 7.1167])
     >>> m.zeta.round(4)
     array([0.1796, 0.2847, 0.4402, 0.5196, 0.6532, 0.7187])
+
+    The two lowest modes only:
+
+    >>> vl.modal_analysis(vl.report_system(), modes=2).omega_n.round(4)
+    array([1.4514, 2.6591])
     """
-    if not isinstance(system, System):
-        raise ValueError(f"system must be a vibelib System (from vl.chain or vl.System), "
-                         f"got {type(system).__name__}")
-    return ModalAnalysis(system)
+    checks.system("system", system)
+    if modes is not None:
+        modes = checks.whole_number("modes", modes, minimum=1, maximum=system.n)
+    return ModalAnalysis(system, modes)
 
 
 def _shape_signs(S):
@@ -59,11 +100,303 @@ def _shape_signs(S):
     return signs
 
 
+# --------------------------------------------------------------------------- structure
+def _chain_parts(system):
+    """(start, stop) of each part of a chain between zero springs, and whether it is grounded."""
+    k = system.element_springs
+    n = system.n
+    cuts = np.flatnonzero(k[1:-1] == 0) + 1          # element i joins masses i-1 and i
+    starts = np.concatenate([[0], cuts])
+    stops = np.concatenate([cuts, [n]])
+    grounded = np.zeros(starts.size, dtype=bool)
+    grounded[0] |= k[0] > 0
+    grounded[-1] |= k[n] > 0
+    return starts, stops, grounded
+
+
+def _graph_parts(system):
+    """Labels of K's connected components and, per component, whether it is grounded; None
+    when K is not a spring network (a positive off-diagonal entry)."""
+    K = system.K
+    off = K - np.diag(np.diag(K))
+    if np.any(off > 0):
+        return None
+    count, labels = scipy.sparse.csgraph.connected_components(off != 0, directed=False)
+    rows = K.sum(axis=1)
+    ground = rows > 1e-12 * np.abs(np.diag(K)).max(initial=0.0)
+    grounded = np.zeros(count, dtype=bool)
+    np.logical_or.at(grounded, labels, ground)
+    return labels, grounded
+
+
+def rigid_body_count(system):
+    """How many rigid-body modes ``system`` has, from its structure.
+
+    A chain: one per part (between zero springs) with no spring to a wall. A general system
+    whose K is a spring network (off-diagonal entries <= 0): one per connected component of K's
+    graph whose rows sum to zero (nothing ties it to the ground). Otherwise the count of
+    eigenvalues of ``K_tilde`` within 1e-12 of the largest.
+
+    Parameters
+    ----------
+    system : System
+        The system.
+
+    Returns
+    -------
+    int
+
+    Examples
+    --------
+    >>> import vibelib as vl
+    >>> rigid_body_count(vl.chain([1, 1, 1, 1], [1, 0, 1], left="free", right="free"))
+    2
+    >>> rigid_body_count(vl.chain([1, 1], [1e12, 1, 1e12]))
+    0
+    """
+    checks.system("system", system)
+    if isinstance(system, Chain):
+        return int(np.count_nonzero(~_chain_parts(system)[2]))
+    parts = _graph_parts(system)
+    if parts is not None:
+        return int(np.count_nonzero(~parts[1]))
+    lam = _dense_eigh(system)[0]
+    return int(np.count_nonzero(lam < 1e-12 * max(abs(lam).max(), 1e-300)))
+
+
+def static_deflection(system, load):
+    """The static deflection ``K^+ f`` (m) under the load ``f`` (N), rigid-body part removed.
+
+    For a chain, solved in O(n) with the LDL^T factors written from the springs. With
+    rigid-body modes the load's rigid part (which accelerates the free parts, and deflects
+    nothing) is removed first, and the deflection is M-orthogonal to those modes.
+
+    Parameters
+    ----------
+    system : System
+        The system.
+    load : (n,) array_like
+        The forces on the masses (N).
+
+    Returns
+    -------
+    ndarray, shape (n,)
+
+    Examples
+    --------
+    >>> import vibelib as vl
+    >>> static_deflection(vl.chain([1, 1], [2, 2, 2]), [1, 0]).round(12).tolist()
+    [0.333333333333, 0.166666666667]
+    """
+    checks.system("system", system)
+    f = checks.finite_array("load", load, ndim=1)
+    if f.size != system.n:
+        raise ValueError(f"load must have one entry per mass ({system.n}), got {f.size}")
+    if isinstance(system, Chain):
+        flex = _ChainFlexibility(system)
+        R, m = flex.rigid, flex.m
+        if R.shape[1]:
+            f = f - m * (R @ (R.T @ f))
+        return flex.project(flex.solve(f))
+    lam, V, Mi = _dense_eigh(system)
+    rigid = rigid_body_count(system)
+    S = Mi @ V[:, rigid:]
+    return S @ ((S.T @ f) / np.maximum(lam[rigid:], 1e-300))
+
+
+def _dense_eigh(system):
+    w, U = np.linalg.eigh(system.M)
+    Mi = (U / np.sqrt(w)) @ U.T
+    with np.errstate(over="ignore", invalid="ignore"):
+        Kt = Mi @ system.K @ Mi
+    if not np.all(np.isfinite(Kt)):
+        raise ValueError("M^-1 K overflows (entries past 1e308): rescale the units")
+    lam, V = np.linalg.eigh(0.5 * (Kt + Kt.T))
+    return lam, V, Mi
+
+
+# --------------------------------------------------------------------------- chains
+class _ChainFlexibility:
+    """``K^-1`` of a chain from its springs, and the Rayleigh-Ritz step from its springs.
+
+    ``K = LDL^T`` with ``D_j = c_j + k_(j+1)``, ``c_j`` the springs from the left wall to mass
+    j in series (``1/c_j = sum 1/k_i``): all positive sums, no cancellation, unlike the
+    factorisation of K's assembled diagonal ``k_j + k_(j+1)``. A part with no wall gets a
+    spring to ground at its last mass; for loads with zero resultant on that part (every load
+    orthogonal to its rigid-body mode) that spring carries nothing, so the solution is exact.
+    """
+
+    def __init__(self, system):
+        self.m = system.bands.m
+        self.r = 1.0 / np.sqrt(self.m)
+        k = system.element_springs
+        self.k = k
+        self.sqrt_k = np.sqrt(k)
+        n = system.n
+        starts, stops, grounded = _chain_parts(system)
+        # Exact rigid-body shapes: uniform on each free part, mass-normalised.
+        self.rigid = np.zeros((n, int(np.count_nonzero(~grounded))))
+        col = 0
+        extra = np.zeros(n)
+        g = k.max() if k.max() > 0 else 1.0
+        for a, b, gr in zip(starts, stops, grounded):
+            if not gr:
+                self.rigid[a:b, col] = 1.0 / np.sqrt(self.m[a:b].sum())
+                extra[b - 1] = g
+                col += 1
+        with np.errstate(divide="ignore"):
+            c = 1.0 / np.cumsum(1.0 / k[:-1])
+        self.d = c + k[1:] + extra
+        self.e = -k[1:-1] / self.d[:-1]
+
+    def solve(self, F):
+        """``x`` with ``K x = F`` for F (n, b) free of rigid-body loads."""
+        x, info = scipy.linalg.lapack.dpttrs(self.d, self.e, F)
+        return x
+
+    def project(self, X):
+        """Remove the rigid-body part (M-orthogonally) from physical columns X (or a vector)."""
+        if self.rigid.shape[1]:
+            mX = self.m[:, None] * X if X.ndim == 2 else self.m * X
+            X = X - self.rigid @ (self.rigid.T @ mX)
+        return X
+
+    def operator(self):
+        """``M^-1/2 K^+ M^-1/2`` on mass-weighted vectors ``y = M^1/2 x``, a LinearOperator.
+
+        Its largest eigenvalues are ``1/omega^2`` of the lowest modes.
+        """
+        n, r = self.m.size, self.r
+        rigid = self.rigid.shape[1] > 0
+
+        def mv(y):
+            y = np.asarray(y)
+            one = y.ndim == 1
+            y = y.reshape(n, -1)
+            if rigid:
+                f = self.m[:, None] * self.project(r[:, None] * y)
+                z = self.project(self.solve(f)) / r[:, None]
+            else:
+                # M^1/2 = diag(1/r): the load M^1/2 y is y / r.
+                z = self.solve(y / r[:, None]) / r[:, None]
+            return z.ravel() if one else z
+
+        return scipy.sparse.linalg.LinearOperator((n, n), matvec=mv, matmat=mv, dtype=float)
+
+    def rayleigh_ritz(self, X):
+        """Eigenvalues and M-orthonormal vectors of K in span(X), K's part from the springs.
+
+        ``X^T K X`` is formed as ``(G X)^T (G X)`` with ``G X`` the spring extensions times
+        ``sqrt(k)``: every diagonal entry a sum of positive terms. The basis is
+        M-orthonormalised by Cholesky (column combinations, which keep the relative accuracy
+        of small entries, unlike Householder reflections), falling back to QR.
+        """
+        n, b = X.shape
+        X = X / np.sqrt(np.einsum("ij,i,ij->j", X, self.m, X))
+        E = np.empty((n + 1, b))
+        E[0] = X[0]
+        E[1:-1] = X[1:] - X[:-1]
+        E[-1] = -X[-1]
+        GX = self.sqrt_k[:, None] * E
+        Kr = GX.T @ GX
+        Mr = X.T @ (self.m[:, None] * X)
+        try:
+            R = np.linalg.cholesky(Mr).T
+        except np.linalg.LinAlgError:
+            R = np.linalg.qr(np.sqrt(self.m)[:, None] * X, mode="r")
+        Rinv = scipy.linalg.solve_triangular(R, np.eye(b))
+        lam, Z = np.linalg.eigh(Rinv.T @ Kr @ Rinv)
+        return np.maximum(lam, 0.0), X @ (Rinv @ Z)
+
+
+def _tgk_modes(flex, nr, lo, hi):
+    """Elastic modes ``lo..hi`` (0-based, ascending) from the singular values of G.
+
+    ``K_tilde = G^T G`` with ``G = diag(sqrt k) B M^-1/2``, (n+1) x n and lower bidiagonal,
+    whose singular values are fixed to high relative accuracy by its entries (Demmel and
+    Kahan). They are found by bisection (LAPACK stebz, relative tolerance) on the
+    Golub-Kahan form: the tridiagonal matrix of zero diagonal whose off-diagonal interleaves
+    G's diagonal and subdiagonal, with eigenvalues ``+-sigma``; the right singular vectors
+    (K_tilde's eigenvectors) are every other entry of its eigenvectors (stein).
+    """
+    n = flex.m.size
+    r = flex.r
+    a = flex.sqrt_k[:-1] * r          # G[i, i]: spring i on mass i
+    b = -flex.sqrt_k[1:] * r          # G[i+1, i]: spring i+1 on mass i
+    e = np.empty(2 * n)
+    e[0::2], e[1::2] = a, b
+    # Eigenvalue n of the (2n+1) Golub-Kahan matrix is its extra 0; sigma_j follows at n + j.
+    first, last = n + 1 + nr + lo, n + 1 + nr + hi
+    tiny = np.finfo(float).tiny
+    sigma, Z = scipy.linalg.eigh_tridiagonal(np.zeros(2 * n + 1), e, select="i",
+                                             select_range=(first, last), lapack_driver="stebz",
+                                             tol=tiny)
+    V = np.sqrt(2.0) * Z[1::2]        # v-entries (right singular vectors), unit norm
+    V /= np.linalg.norm(V, axis=0)
+    return sigma * sigma, r[:, None] * V
+
+
+def _chain_modes(system, count):
+    """Lowest ``count`` eigenvalues of K_tilde and mass-normalised shapes of a chain."""
+    n = system.n
+    flex = _ChainFlexibility(system)
+    R = flex.rigid
+    nr = R.shape[1]
+    if count <= nr:
+        return np.zeros(count), R[:, :count].copy()
+    if count < n and n >= _LANCZOS_FROM and (count <= n // 10 or 8 * n * n > MAX_DENSE_BYTES):
+        want = count - nr
+        op = flex.operator()
+        ncv = min(n - nr, max(2 * want + 1, want + 20))
+        rng = np.random.default_rng(0)      # a fixed start: the same modes every run
+        v0 = flex.project(rng.standard_normal(n) * flex.r)
+        v0 = v0 / flex.r
+        try:
+            mu, Y = scipy.sparse.linalg.eigsh(op, k=want, which="LA", tol=_LANCZOS_TOL, ncv=ncv,
+                                              v0=v0, maxiter=max(300, 10 * n // ncv))
+        except scipy.sparse.linalg.ArpackNoConvergence as err:  # pragma: no cover
+            raise ValueError(f"modes={count}: the Lanczos iteration did not converge "
+                             f"({err}); ask for fewer modes") from None
+        X = flex.project(flex.r[:, None] * Y)
+        lam, X = flex.rayleigh_ritz(X)
+    else:
+        dense_allowed("the mode shapes", n)
+        want = count - nr
+        if n <= _BISECT_ALL:
+            lam, X = _tgk_modes(flex, nr, 0, want - 1)
+        else:
+            k, r = flex.k, flex.r
+            # K_tilde of a chain is tridiagonal: LAPACK's divide and conquer (stevd) solves
+            # it without a dense matrix, 4x faster here than the default MRRR (stemr). Its
+            # error is ~eps of the largest eigenvalue: the low modes are then redone by
+            # bisection on the springs' bidiagonal factor.
+            lam, V = scipy.linalg.eigh_tridiagonal((k[:-1] + k[1:]) * r * r,
+                                                   -k[1:-1] * r[:-1] * r[1:],
+                                                   lapack_driver="stevd")
+            lam, X = lam[nr:want + nr], r[:, None] * V[:, nr:want + nr]
+            low = int(np.count_nonzero(lam < _REFINE_BELOW * lam[-1]))
+            if low:
+                lam[:low], X[:, :low] = _tgk_modes(flex, nr, 0, low - 1)
+    return np.concatenate([np.zeros(nr), lam]), np.concatenate([R, X], axis=1)
+
+
 class ModalAnalysis:
     """The modes of a :class:`~vibelib.System`; build it with :func:`modal_analysis`.
 
+    Parameters
+    ----------
+    system : System
+        The system.
+    modes : int, optional
+        Keep only the lowest ``modes`` modes (see :func:`modal_analysis`).
+
     Attributes
     ----------
+    n : int
+        Degrees of freedom of the system.
+    modes : int
+        How many modes were computed (n unless ``modes`` was given); every per-mode array
+        below has that many entries (columns for the shapes).
     omega_n : ndarray
         Natural frequencies (rad/s), ascending. With non-proportional damping these are the
         moduli ``|lambda|`` of the complex eigenvalues; ``omega_undamped`` always holds the
@@ -79,6 +412,8 @@ class ModalAnalysis:
         Mass-normalised mode shapes as columns (``shapes.T @ M @ shapes = I``), each column's
         largest-magnitude entry positive. For non-proportional damping these are still the
         undamped (real) shapes; ``complex_shapes`` holds the damped ones.
+    rigid : int
+        The number of rigid-body modes (decided from the structure; they come first).
     proportional : bool
         True when C is proportional (classical): ``C M^-1 K = K M^-1 C``.
     eigenvalues : ndarray
@@ -92,38 +427,48 @@ class ModalAnalysis:
         matrix ``[[0, I], [-M^-1 K, -M^-1 C]]``, as solved; None for proportional damping.
     """
 
-    def __init__(self, system):
+    def __init__(self, system, modes=None):
         self.system = system
         self.n = system.n
-        band = system.bands
-        if band is not None:
-            m, kd, ko = band[0], band[1], band[2]
-            r = 1.0 / np.sqrt(m)
-            # K_tilde of a chain is tridiagonal: LAPACK's tridiagonal divide and conquer
-            # (stevd) solves it without forming a dense matrix, measured 4x faster here than
-            # the default MRRR (stemr).
-            lam, V = scipy.linalg.eigh_tridiagonal(kd * r * r, ko * r[:-1] * r[1:],
-                                                   lapack_driver="stevd")
+        count = self.n if modes is None else int(modes)
+        self.modes = count
+        if isinstance(system, Chain):
+            lam, S = _chain_modes(system, count)
             self._M_inv_half = None
-            self._r = r
+            self._r = 1.0 / np.sqrt(system.bands.m)
+            self.rigid = rigid_body_count(system)
+            V = None
         else:
-            w, U = np.linalg.eigh(system.M)
-            self._M_inv_half = (U / np.sqrt(w)) @ U.T
-            self._r = None
-            lam, V = np.linalg.eigh(self._M_inv_half @ system.K @ self._M_inv_half)
-        scale = max(abs(lam).max(), 1e-300)
-        if lam[0] < -1e-9 * scale:
-            raise ValueError("K must be positive semidefinite: M^-1 K has a negative eigenvalue "
-                             f"({lam[0]:.4g})")
-        # Rigid-body modes come out as rounding-level eigenvalues of either sign: make them 0.
-        lam = np.where(lam < 1e-12 * scale, 0.0, lam)
+            if system.bands is not None:
+                # Diagonal M, tridiagonal K: the tridiagonal solver, no dense eigenproblem.
+                b = system.bands
+                self._r = 1.0 / np.sqrt(b.m)
+                self._M_inv_half = None
+                lam, V = scipy.linalg.eigh_tridiagonal(b.k_diag * self._r ** 2,
+                                                       b.k_off * self._r[:-1] * self._r[1:],
+                                                       lapack_driver="stevd")
+            else:
+                lam, V, self._M_inv_half = _dense_eigh(system)
+                self._r = None
+            if not np.all(np.isfinite(lam)):
+                raise ValueError("M^-1 K overflows (entries past 1e308): rescale the units")
+            scale = max(abs(lam).max(), 1e-300)
+            if lam[0] < -1e-9 * scale:
+                raise ValueError("K must be positive semidefinite: M^-1 K has a negative "
+                                 f"eigenvalue ({lam[0]:.4g})")
+            self.rigid = rigid_body_count(system)
+            # Rigid-body modes (from the structure) are exactly 0; the others are positive.
+            lam = np.where(np.arange(lam.size) < self.rigid, 0.0, np.maximum(lam, 0.0))
+            lam, V = lam[:count], V[:, :count]
+            S = self._mass_inv_half(V)
+        if not np.all(np.isfinite(lam)):
+            raise ValueError("the frequencies overflow (past 1e154 rad/s): rescale the units")
         # Sign convention on the shapes S = M^-1/2 P; P (orthonormal) takes the same signs.
-        S = self._mass_inv_half(V)
         signs = _shape_signs(S)
-        S *= signs
+        S = S * signs
         self.shapes = S
         # For a chain, P = M^1/2 S is formed on first use: a 3000-mass chain needs only S.
-        self._P = None if self._r is not None else V * signs
+        self._P = None if V is None else V * signs
         self.omega_undamped = np.sqrt(lam)
         self.state_modes = None
         self.Lambda_K_diag = lam
@@ -135,24 +480,25 @@ class ModalAnalysis:
 
     def _modal_damping(self, system):
         S = self.shapes
-        C = system.C
         if not system.damped:
-            c = np.zeros(self.n)
+            c = np.zeros(self.modes)
             self.proportional = True
         elif system.bands is not None:
-            cd, co = system.bands.c_diag, system.bands.c_off
-            CS = cd[:, None] * S
-            CS[:-1] += co[:, None] * S[1:]
-            CS[1:] += co[:, None] * S[:-1]
-            c = np.einsum("ij,ij->j", S, CS)
+            c = np.einsum("ij,ij->j", S, _banded_times(system.bands.c_diag, system.bands.c_off,
+                                                       S))
             self.proportional = _commutes_banded(system)
         else:
-            LC = S.T @ C @ S
+            LC = S.T @ system.C @ S
             c = np.diag(LC).copy()
-            off = LC - np.diag(c)
-            self.proportional = bool(np.abs(off).max() <= PROPORTIONAL_RTOL * max(np.abs(LC).max(), 1e-300))
+            if self.modes < self.n:
+                self.proportional = is_proportional(system)
+            else:
+                off = LC - np.diag(c)
+                self.proportional = bool(np.abs(off).max()
+                                         <= PROPORTIONAL_RTOL * max(np.abs(LC).max(), 1e-300))
         if self.proportional:
-            self._set_from_roots(self.omega_undamped, c)
+            # C is positive semidefinite: a negative modal damping is rounding.
+            self._set_from_roots(self.omega_undamped, np.maximum(c, 0.0))
         else:
             self._complex_modes(system)
 
@@ -163,51 +509,45 @@ class ModalAnalysis:
         with np.errstate(divide="ignore", invalid="ignore"):
             zeta = np.where(omega > 0, c / (2 * omega), np.where(c > 0, np.inf, 0.0))
         self.zeta = zeta
-        disc = c * c - 4 * omega * omega
-        # Critical damping computed in floating point lands a rounding error either side of
-        # disc = 0; call it critical (omega_d = 0, a double root), as it is.
-        disc = np.where(np.abs(disc) <= 1e-12 * (c * c + 4 * omega * omega), 0.0, disc)
-        under = disc < 0
-        sq = np.sqrt(np.abs(disc))
-        self.omega_d = np.where(under, sq / 2, 0.0)
-        # Over-damped: slow root written without cancellation, -2 w^2 / (c + sqrt(c^2 - 4 w^2)).
-        with np.errstate(divide="ignore", invalid="ignore"):
-            slow = np.where(c + sq > 0, -2 * omega ** 2 / (c + sq), 0.0)
-        s1 = np.where(under, -c / 2 + 0.5j * sq, slow)
-        s2 = np.where(under, -c / 2 - 0.5j * sq, -(c + sq) / 2 + 0j)
-        self.eigenvalues = s1.astype(complex)
-        self.roots = (s1.astype(complex), s2.astype(complex))
+        s1, s2 = sdof.modal_roots(c, omega)
+        self.omega_d = s1.imag.copy()
+        self.eigenvalues = s1
+        self.roots = (s1, s2)
 
     def _complex_modes(self, system):
         n = self.n
         A, _ = state_space(system)
         lam, X = np.linalg.eig(A)
-        upper = lam.imag > 1e-12 * max(abs(lam).max(), 1.0)
-        real = np.abs(lam.imag) <= 1e-12 * max(abs(lam).max(), 1.0)
-        idx_c = np.flatnonzero(upper)
-        idx_r = np.flatnonzero(real)
-        idx_r = idx_r[np.argsort(lam[idx_r].real)[::-1]]
+        # LAPACK's real eig returns real eigenvalues with an imaginary part of exactly 0 and
+        # complex ones in conjugate pairs: no threshold, which would mix scales.
+        idx_c = np.flatnonzero(lam.imag > 0)
+        idx_r = np.flatnonzero(lam.imag == 0)
         om, c, ev, shapes = [], [], [], []
         for i in idx_c:
             om.append(abs(lam[i]))
             c.append(-2 * lam[i].real)
             ev.append(lam[i])
             shapes.append(X[:n, i])
-        # Over-damped modes give two real roots each: pair neighbours (slow with the next).
-        for a, b in zip(idx_r[0::2], idx_r[1::2]):
-            la, lb = lam[a].real, lam[b].real
+        # Over-damped modes give two real roots each. Pair the roots whose displacement
+        # shapes are most alike (a mode's two roots share its shape when damping is light
+        # elsewhere), not neighbours in value: the slow roots of two different dampers are
+        # not one mode.
+        for a, b in _pair_by_shape(X[:n, idx_r], system.M):
+            ia, ib = idx_r[a], idx_r[b]
+            la, lb = sorted((lam[ia].real, lam[ib].real), reverse=True)
             om.append(np.sqrt(max(la * lb, 0.0)))
             c.append(-(la + lb))
             ev.append(complex(la))
-            shapes.append(X[:n, a])
-        order = np.argsort(om, kind="stable")
+            shapes.append(X[:n, ia if lam[ia].real == la else ib])
+        order = np.argsort(om, kind="stable")[:self.modes]
         om, c = np.array(om)[order], np.array(c)[order]
-        self._set_from_roots(om, c)
+        self._set_from_roots(om, np.maximum(c, 0.0))
         self.eigenvalues = np.array(ev, dtype=complex)[order]
         Z = np.array(shapes).T[:, order]
         # Scale each complex shape so its largest entry is real and positive.
         k = np.argmax(np.abs(Z), axis=0)
-        self._complex_shapes = Z / (Z[k, np.arange(Z.shape[1])] / np.abs(Z[k, np.arange(Z.shape[1])]))
+        cols = np.arange(Z.shape[1])
+        self._complex_shapes = Z / (Z[k, cols] / np.abs(Z[k, cols]))
         self.state_modes = (lam, X)
 
     @property
@@ -221,7 +561,10 @@ class ModalAnalysis:
     @functools.cached_property
     def M_inv_half(self):
         """``M^-1/2`` (kg^-1/2), the symmetric inverse square root of M."""
-        return np.diag(self._r) if self._r is not None else self._M_inv_half
+        if self._r is None:
+            return self._M_inv_half
+        dense_allowed("M_inv_half", self.n)
+        return np.diag(self._r)
 
     @functools.cached_property
     def K_tilde(self):
@@ -255,11 +598,42 @@ class ModalAnalysis:
     @functools.cached_property
     def Lambda_C(self):
         """``P.T C_tilde P`` (1/s): ``diag(2 zeta omega_n)`` when damping is proportional."""
+        bands = self.system.bands
+        if bands is not None:      # = S^T C S, from the bands of C
+            return self.shapes.T @ _banded_times(bands.c_diag, bands.c_off, self.shapes)
         return self.P.T @ self.C_tilde @ self.P
 
     def __repr__(self):
         return (f"<ModalAnalysis n={self.n} omega_n={np.array2string(self.omega_n, precision=4)} "
                 f"proportional={self.proportional}>")
+
+
+def _banded_times(diag, off, X):
+    """``A X`` for the symmetric tridiagonal A with ``diag`` and ``off``, X of shape (n, b)."""
+    AX = diag[:, None] * X
+    AX[:-1] += off[:, None] * X[1:]
+    AX[1:] += off[:, None] * X[:-1]
+    return AX
+
+
+def _pair_by_shape(X, M):
+    """Pairs (a, b) of columns of X, greedily by largest ``|x_a^H M x_b| / (|x_a| |x_b|)``."""
+    k = X.shape[1]
+    if k == 0:
+        return []
+    Xn = X / np.sqrt(np.abs(np.einsum("ij,ik,kj->j", X.conj(), M, X)))[None, :]
+    G = np.abs(Xn.conj().T @ M @ Xn)
+    np.fill_diagonal(G, -1.0)
+    free = set(range(k))
+    pairs = []
+    for flat in np.argsort(-G, axis=None):
+        a, b = divmod(int(flat), k)
+        if a in free and b in free and a != b:
+            pairs.append((a, b))
+            free -= {a, b}
+            if len(free) < 2:
+                break
+    return pairs
 
 
 def _commutes_banded(system):
@@ -283,6 +657,15 @@ def is_proportional(system):
     Caughey's condition: ``C M^-1 K = K M^-1 C``. Then the undamped mode shapes also
     diagonalise C and the modal equations decouple (report, section 4).
 
+    Parameters
+    ----------
+    system : System
+        The system.
+
+    Returns
+    -------
+    bool
+
     Examples
     --------
     >>> import vibelib as vl
@@ -292,8 +675,7 @@ def is_proportional(system):
     >>> is_proportional(vl.chain(s.masses, s.springs, dampers=[1, 0, 0, 0, 0, 0, 0]))
     False
     """
-    if not isinstance(system, System):
-        raise ValueError("system must be a vibelib System")
+    checks.system("system", system)
     if system.bands is not None:
         return _commutes_banded(system) if system.damped else True
     M, K, C = system.M, system.K, system.C
@@ -309,9 +691,14 @@ def kinetic_energy_fractions(modal):
     ``sum_i m_i phi_ij^2 = 1`` (mass-normalised shapes). The report's Table 1 gives each
     frequency to a single mass; every mode in fact moves every mass, and this says how much.
 
+    Parameters
+    ----------
+    modal : ModalAnalysis
+        The modes (from :func:`modal_analysis`).
+
     Returns
     -------
-    ndarray, shape (n, n)
+    ndarray, shape (n, modes)
         Row i = mass i+1, column j = mode j+1; every column sums to 1 (dimensionless).
 
     Examples
@@ -321,7 +708,12 @@ def kinetic_energy_fractions(modal):
     >>> E.sum(axis=0).round(12).tolist()
     [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
     """
+    if not isinstance(modal, ModalAnalysis):
+        raise TypeError(f"modal must be a ModalAnalysis (from vl.modal_analysis), got "
+                        f"{type(modal).__name__}")
     S = modal.shapes
-    M = modal.system.M
+    bands = modal.system.bands
+    if bands is not None:
+        return S * (bands.m[:, None] * S)
     # For non-diagonal M the symmetric split phi_i (M phi)_i still sums to 1 per mode.
-    return S * (M @ S)
+    return S * (modal.system.M @ S)

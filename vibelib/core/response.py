@@ -14,7 +14,14 @@ Four methods, so that they can be compared (report, section 5):
     The report's ``conv(f, h)*dt``: the exact impulse response sampled on ``t`` convolved with the
     sampled force, a rectangle rule whose error falls like ``dt``.
 ``"ode"``
-    ``scipy.integrate.solve_ivp`` (RK45 at rtol 1e-11; DOP853's dense output was seen 1e-8 off), restarted at every discontinuity.
+    ``scipy.integrate.solve_ivp`` (RK45 at rtol 1e-11, or Radau when the system is stiff;
+    DOP853's dense output was seen 1e-8 off), restarted at every discontinuity.
+
+What every method refuses, and why: outputs past :data:`MAX_RESPONSE_BYTES` (1 GiB), "lsim"
+and "ode" past 1500 degrees of freedom (dense state-space work), "ode" over windows of more
+than about 3000 periods of persisting motion (minutes of integration), and any result that
+overflows. All methods share one validation (an indefinite K or C is refused when the System is
+built) and ignore the part of a force before ``t[0]``.
 """
 
 import dataclasses
@@ -25,17 +32,31 @@ import scipy.linalg
 
 from . import checks
 from . import kernels
-from .excitation import Force, Piece
-from .modal import modal_analysis
+from .excitation import Force, Piece, Samples
+from .modal import modal_analysis, static_deflection
 from .systems import System, state_space
 
-__all__ = ["Response", "response", "METHODS", "load_vectors", "initial_vector"]
+__all__ = ["Response", "response", "METHODS", "MAX_RESPONSE_BYTES", "load_vectors",
+           "initial_vector", "output_masses"]
 
 METHODS = ("modal", "lsim", "convolution", "ode")
 
-# |s1 - s2| below this fraction of |s| counts as a double root (critical damping): the error of
-# either formula is then ~1e-11 relative (rounding ~ eps/x against truncation ~ x^2/24).
+# Where |s1 - s2| T (the mode's own root gap times the elapsed time) is below this, the
+# double-root (critical) formula is used: the error of either formula is then ~1e-11 relative
+# (rounding ~ eps/x of the divided difference against truncation ~ x^2/24). Measured per mode
+# and per time, never against another mode's rate.
 _DOUBLE_ROOT_RTOL = 2e-5
+
+#: The largest response (bytes of x and v together) vibelib computes: past it ``response``
+#: refuses with a message (ask for fewer output times or masses, ``of=``).
+MAX_RESPONSE_BYTES = 2 ** 30
+# method="ode": the most oscillation (radians of the fastest persisting motion) it integrates:
+# about 3000 periods, a minute of RK45 at rtol 1e-11.
+_ODE_MAX_RADIANS = 2e4
+# method="lsim": distinct step lengths whose discretisation is kept at once.
+_LSIM_CACHE = 64
+# "lsim" and "ode" build the dense 2n x 2n state-space matrix (and lsim its exponential).
+_DIRECT_MAX_DOF = 1500
 
 
 @dataclasses.dataclass
@@ -46,20 +67,42 @@ class Response:
     ----------
     t : ndarray, shape (nt,)
         Times (s).
-    x, v : ndarray, shape (n, nt)
-        Displacements (m) and velocities (m/s); ``x[0]`` is mass 1.
+    x, v : ndarray, shape (len(masses), nt)
+        Displacements (m) and velocities (m/s), one row per mass in ``masses`` (all masses
+        unless ``response(..., of=...)`` chose some); ``x[0]`` is then mass 1.
     method : str
+        The method used (see :func:`response`).
     system : System
+        The system.
+    masses : tuple of int or None
+        The 1-based masses of the rows, None for all of them in order.
     """
     t: np.ndarray
     x: np.ndarray
     v: np.ndarray
     method: str
     system: System
+    masses: tuple = None
 
     def of(self, mass):
-        """Displacement history of ``mass`` (1-based, as in the figures)."""
-        return self.x[checks.index("mass", mass, self.system.n)]
+        """Displacement history (m) of one mass.
+
+        Parameters
+        ----------
+        mass : int
+            The mass, numbered from 1 as in the figures; it must be among ``masses``.
+
+        Returns
+        -------
+        ndarray, shape (nt,)
+        """
+        i = checks.index("mass", mass, self.system.n)
+        if self.masses is None:
+            return self.x[i]
+        if mass not in self.masses:
+            raise ValueError(f"mass {mass} was not computed: this response holds masses "
+                             f"{list(self.masses)} (response(..., of=...))")
+        return self.x[self.masses.index(mass)]
 
 
 def load_vectors(system, force, mass):
@@ -100,8 +143,8 @@ def load_vectors(system, force, mass):
         return [(b, force)]
     forces = list(force) if isinstance(force, (list, tuple)) else None
     if forces is None or not all(isinstance(f, Force) for f in forces):
-        raise ValueError("force must be a vibelib Force (vl.rectangular_pulse, ...) or a list "
-                         "of them, one per mass")
+        raise TypeError("force must be a vibelib Force (vl.rectangular_pulse, ...) or a list "
+                        "of them, one per mass")
     if len(forces) != len(idx):
         raise ValueError(f"force lists {len(forces)} forces but mass names {len(idx)} masses")
     out = []
@@ -136,31 +179,78 @@ def initial_vector(name, value, n):
     return value
 
 
+def output_masses(of, n):
+    """0-based rows for ``of`` (None or "all": every mass; an int or a list of ints, from 1).
+
+    Parameters
+    ----------
+    of : None, "all", int or sequence of int
+        The masses whose motion is wanted, numbered from 1.
+    n : int
+        The number of masses.
+
+    Returns
+    -------
+    ndarray of int or None
+        The 0-based indices, or None for all masses.
+    """
+    if of is None or (isinstance(of, str) and checks.choice("of", of, ("all",))):
+        return None
+    items = list(of) if isinstance(of, (list, tuple, np.ndarray)) else [of]
+    if not items:
+        raise ValueError("of must name at least one mass")
+    return np.array([checks.index("of", i, n) for i in items], dtype=int)
+
+
 def response(system, force=None, t=None, mass=1, method="modal", x0=None, v0=None,
-             hold=None):
+             hold=None, *, modes=None, of=None):
     """Response of ``system`` to ``force`` on ``mass``, and/or free vibration from x0, v0.
 
     Parameters
     ----------
     system : System
+        The system (a long chain is fine with ``method="modal"``).
     force : Force or list of Force, optional
         The force history (N). A single Force applied to every mass named in ``mass``, or a list
-        with one Force per mass. None for free vibration.
+        with one Force per mass. None for free vibration. Nothing acts before ``t[0]`` (the
+        system is at rest there unless ``x0``, ``v0`` say otherwise): every method ignores the
+        part of a force before it.
     t : array_like
         Output times (s), strictly increasing. Initial conditions hold at ``t[0]``.
     mass : int, list of int or "all"
         Mass(es) pushed, numbered from 1. "all" is the report's identity B (6.2).
     method : {"modal", "lsim", "convolution", "ode"}
+        See the module notes. "lsim" and "ode" work on the dense state-space form and are
+        refused past 1500 degrees of freedom; "ode" picks a stiff integrator (Radau) for a
+        stiff system and refuses a window holding more than ~3000 periods of motion that does
+        not die out (it would run for minutes): use "modal" or "lsim" there.
     x0, v0 : array_like, optional
         Initial displacements (m) and velocities (m/s) at ``t[0]``.
     hold : {"linear", "zero"}, optional
         How "lsim" and "convolution" hold the force between samples of ``t``. A sampled force
         (:func:`vibelib.sampled`) carries its own hold, which is used by every method; giving a
         different one here is an error. Otherwise "linear" (as MATLAB/Octave ``lsim``).
+    modes : int, optional
+        ``method="modal"`` only, proportional damping: superpose the lowest ``modes`` modes
+        (exactly, as always) and add the static correction of the others,
+        ``(K^+ - sum_(i <= modes) phi_i phi_i^T / omega_i^2) b f(t)`` (the mode-acceleration
+        method): exact for the retained modes, quasi-static for the rest, so accurate when
+        the force changes slowly against the periods of the modes left out. Initial
+        conditions are projected onto the retained modes. The way for long chains: a
+        2000-mass chain with ``modes=200`` takes well under a second, 10^6 masses seconds.
+    of : int, list of int or "all", optional
+        The masses (from 1) whose motion is returned (all by default); for a long chain ask
+        for a few, so that ``x`` stays small.
 
     Returns
     -------
     Response
+
+    Raises
+    ------
+    ValueError
+        Besides bad values: if ``x`` and ``v`` would exceed :data:`MAX_RESPONSE_BYTES`, or the
+        response overflows (no NaN or inf is ever returned).
 
     Examples
     --------
@@ -173,21 +263,45 @@ def response(system, force=None, t=None, mass=1, method="modal", x0=None, v0=Non
     >>> r.x[0].round(12).tolist()
     [0.0, 0.02]
     """
-    if not isinstance(system, System):
-        raise ValueError("system must be a vibelib System (vl.chain or vl.System)")
+    checks.system("system", system)
     checks.choice("method", method, METHODS)
     if hold is not None:
         checks.choice("hold", hold, ("linear", "zero"))
     if t is None:
         raise ValueError("t must be given: the output times (s)")
     t = checks.time_vector(t)
+    rows = output_masses(of, system.n)
+    if modes is not None:
+        modes = checks.whole_number("modes", modes, minimum=1, maximum=system.n)
+        if method != "modal":
+            raise ValueError(f"modes applies to method='modal' only, not {method!r}")
+    n_out = system.n if rows is None else rows.size
+    need = 2 * 8 * n_out * t.size
+    if need > MAX_RESPONSE_BYTES:
+        raise ValueError(f"the response would hold {n_out} masses x {t.size} times "
+                         f"({need / 2 ** 30:.3g} GiB), past the {MAX_RESPONSE_BYTES / 2 ** 30:.3g} "
+                         "GiB bound (vibelib.core.response.MAX_RESPONSE_BYTES): ask for fewer "
+                         "times or masses (of=[...])")
+    if method in ("lsim", "ode") and system.n > _DIRECT_MAX_DOF:
+        raise ValueError(f"method={method!r} works on the dense state-space form and is "
+                         f"limited to {_DIRECT_MAX_DOF} masses (this system has {system.n}); "
+                         "use method='modal'")
     loads = load_vectors(system, force, mass)
     hold = _resolve_hold(loads, hold)
     x0 = initial_vector("x0", x0, system.n)
     v0 = initial_vector("v0", v0, system.n)
-    solver = {"modal": _modal, "lsim": _lsim, "convolution": _convolution, "ode": _ode}[method]
-    x, v = solver(system, loads, t, x0, v0, hold)
-    return Response(t, x, v, method, system)
+    if method == "modal":
+        x, v = _modal(system, loads, t, x0, v0, hold, count=modes, rows=rows)
+    else:
+        solver = {"lsim": _lsim, "convolution": _convolution, "ode": _ode}[method]
+        x, v = solver(system, loads, t, x0, v0, hold)
+        if rows is not None:
+            x, v = x[rows], v[rows]
+    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(v))):
+        raise ValueError("the response overflows (past 1e308): rescale the units of the "
+                         "system or the force")
+    masses = None if rows is None else tuple(int(i) + 1 for i in rows)
+    return Response(t, x, v, method, system, masses)
 
 
 def _resolve_hold(loads, hold):
@@ -204,18 +318,35 @@ def _resolve_hold(loads, hold):
     return hold or "linear"
 
 
+def _mass_product(system):
+    """``x -> M x`` without a dense M for a chain."""
+    bands = system.bands
+    if bands is not None:
+        m = bands.m
+        return lambda x: m * x
+    M = system.M
+    return lambda x: M @ x
+
+
 # --------------------------------------------------------------------------- modal (exact)
 # Systems are read-only, so the modes of one can be kept while it lives (weakly: a system
 # that is dropped takes its modes with it).
 _MODES = weakref.WeakKeyDictionary()
 
 
-def _modes(system):
-    modes = _MODES.get(system)
+def _modes(system, count=None):
+    kept = _MODES.setdefault(system, {})
+    modes = kept.get(count)
     if modes is None:
-        m = modal_analysis(system)
-        modes = _SecondOrderModes(m) if m.proportional else _FirstOrderModes(system, m)
-        _MODES[system] = modes
+        m = modal_analysis(system, modes=count)
+        if m.proportional:
+            modes = _SecondOrderModes(m)
+        elif count is not None and count < system.n:
+            raise ValueError("modes applies to proportional damping only (complex modes need "
+                             "the whole state-space problem); leave modes out")
+        else:
+            modes = _FirstOrderModes(system, m)
+        kept[count] = modes
     return modes
 
 
@@ -225,19 +356,15 @@ class _SecondOrderModes:
     def __init__(self, m):
         s1, s2 = m.roots
         self.S = m.shapes
-        self.M = m.system.M
+        self.mass = _mass_product(m.system)
         self.s1 = s1[:, None]
         self.s2 = s2[:, None]
         self.c = -(s1 + s2).real[:, None]
         self.w2 = (s1 * s2).real[:, None]
-        # Measured against the system's own rate scale, so that a rigid-body mode whose modal
-        # damping is rounding noise (1e-16) counts as the double root at 0 it really is.
-        scale = max(np.abs(s1).max(), np.abs(s2).max())
-        self.double = (np.abs(s1 - s2)[:, None] <= _DOUBLE_ROOT_RTOL * scale)
+        self.gap = np.abs(s1 - s2)[:, None]
         self.sbar = (self.s1 + self.s2) / 2
-        self.d = np.where(self.double, 1.0, self.s1 - self.s2)
+        self.d = np.where(self.gap == 0, 1.0, self.s1 - self.s2)
         self.all_under = bool(np.all(s1.imag > 0))
-        self.any_double = bool(self.double.any())
         self.wd = s1.imag[:, None]
         # A unit modal impulse leaves r = 0, r' = 1.
         self.unit_impulse = np.stack([np.zeros_like(self.c), np.ones_like(self.c)])
@@ -246,7 +373,7 @@ class _SecondOrderModes:
         return self.S.T @ b
 
     def initial(self, x0, v0):
-        return np.stack([self.S.T @ self.M @ x0, self.S.T @ self.M @ v0])[:, :, None]
+        return np.stack([self.S.T @ self.mass(x0), self.S.T @ self.mass(v0)])[:, :, None]
 
     def _h(self, T):
         """Impulse response h(T) and h'(T) of every mode (T broadcast against (N, 1))."""
@@ -276,22 +403,44 @@ class _SecondOrderModes:
         real_force = np.imag(lam) == 0 and not np.any(np.imag(c0)) and not np.any(np.imag(c1))
         if self.all_under and real_force:
             # For a real force the s2 integral is the conjugate of the s1 one.
-            return np.stack([y1.imag / self.wd, (self.s1 * y1).imag / self.wd])
-        y2 = Y(0, self.s2)
-        r = (y1 - y2) / self.d
-        v = (self.s1 * y1 - self.s2 * y2) / self.d
-        if self.any_double:
-            y0 = Y(0, self.sbar)
-            y1b = Y(1, self.sbar)
-            r = np.where(self.double, y1b, r)
-            v = np.where(self.double, y0 + self.sbar * y1b, v)
-        return np.stack([r.real, v.real])
+            r, v = y1.imag / self.wd, (self.s1 * y1).imag / self.wd
+        else:
+            y2 = Y(0, self.s2)
+            r = (y1 - y2) / self.d
+            v = (self.s1 * y1 - self.s2 * y2) / self.d
+        # The divided difference (y1 - y2)/(s1 - s2) loses digits where the roots are close
+        # over the time elapsed; there its limit (the double root at their mean) is exact to
+        # ~1e-11. Only the modes that need it are evaluated again.
+        TT = np.abs(np.asarray(T, dtype=float))
+        close = (self.gap * TT <= _DOUBLE_ROOT_RTOL) & (TT > 0)
+        rows = np.flatnonzero(close.any(axis=tuple(range(1, close.ndim))))
+        if rows.size:
+            sb = self.sbar[rows]
+            shape = close.shape
+            # Complex, so the double-root values fit; the real part is taken below.
+            r = np.broadcast_to(r, shape).astype(complex)
+            v = np.broadcast_to(v, shape).astype(complex)
+            Ts = np.broadcast_to(T, shape)[rows]
+            c0s = np.broadcast_to(c0, shape)[rows]
+            c1s = np.broadcast_to(c1, shape)[rows]
+
+            def Yb(mm):
+                y = c0s * kernels.K(mm, 0, sb, lam, Ts)
+                if linear:
+                    y = y + c1s * kernels.K(mm, 1, sb, lam, Ts)
+                return y
+            y0b, y1b = Yb(0), Yb(1)
+            cl = close[rows]
+            r[rows] = np.where(cl, y1b, r[rows])
+            v[rows] = np.where(cl, y0b + sb * y1b, v[rows])
+        return np.stack([np.real(r), np.real(v)])
 
     def scale(self, state, g):
         return state * g[None, :, None]
 
-    def physical(self, state):
-        return self.S @ state[0], self.S @ state[1]
+    def physical(self, state, rows=None):
+        S = self.S if rows is None else self.S[rows]
+        return S @ state[0], S @ state[1]
 
     def step_matrix(self, h):
         """Per-mode transition [[a, b], [c, d]] over a step h (arrays shape (N, 1))."""
@@ -359,9 +508,10 @@ class _FirstOrderModes:
     def scale(self, state, g):
         return state * g[None, :, None]
 
-    def physical(self, state):
+    def physical(self, state, rows=None):
         z = (self.X @ state[0]).real
-        return z[:self.n], z[self.n:]
+        x, v = z[:self.n], z[self.n:]
+        return (x, v) if rows is None else (x[rows], v[rows])
 
     def recur(self, W, h):
         N, M1 = W.shape[1], W.shape[2]
@@ -432,8 +582,25 @@ def _samples_state(modes, samp, t):
     return st
 
 
-def _modal(system, loads, t, x0, v0, hold):
-    modes = _modes(system)
+def _clip_samples(samp, t0):
+    """The part of a sampled force at t >= t0 (nothing acts before t[0]), as samples."""
+    if samp.t[0] >= t0:
+        return samp
+    keep = samp.t > t0
+    value = samp(np.array([t0]))[0]     # the held (or interpolated) value at t0
+    if not keep.any():
+        return Samples(np.array([t0, t0 + 1.0]), np.array([value, value]), samp.hold)
+    return Samples(np.concatenate([[t0], samp.t[keep]]),
+                   np.concatenate([[value], samp.values[keep]]), samp.hold)
+
+
+def _modal(system, loads, t, x0, v0, hold, count=None, rows=None):
+    modes = _modes(system, count)
+    n_modes = modes.unit_impulse.shape[1]
+    if 64 * n_modes * t.size > MAX_RESPONSE_BYTES:
+        raise ValueError(f"the modal response would hold {n_modes} modes x {t.size} times, past "
+                         "the memory bound (vibelib.core.response.MAX_RESPONSE_BYTES): ask for "
+                         "fewer times, or fewer modes (modes=k)")
     total = 0
     for b, f in loads:
         st = 0
@@ -441,10 +608,7 @@ def _modal(system, loads, t, x0, v0, hold):
             if p.stop > t[0]:
                 st = st + _piece_state(modes, _clip(p, t[0]), t)
         for samp in f.samples:
-            if samp.t[0] < t[0]:
-                raise ValueError("a sampled force must start at or after t[0] (the system is "
-                                 "at rest before t[0])")
-            st = st + _samples_state(modes, samp, t)
+            st = st + _samples_state(modes, _clip_samples(samp, t[0]), t)
         for t0, mag in f.impulses:
             if t0 >= t[0]:
                 after = t >= t0
@@ -453,10 +617,25 @@ def _modal(system, loads, t, x0, v0, hold):
             total = total + modes.scale(st, modes.gain(b))
     if np.any(x0) or np.any(v0):
         total = total + modes.free(modes.initial(x0, v0), t - t[0])
+    n_out = system.n if rows is None else rows.size
     if np.isscalar(total):
-        z = np.zeros((system.n, t.size))
-        return z, z.copy()
-    return modes.physical(total)
+        x, v = np.zeros((n_out, t.size)), np.zeros((n_out, t.size))
+    else:
+        x, v = modes.physical(total, rows)
+    if count is not None and count < system.n and loads:
+        # The static part of the modes left out, for every load (mode acceleration).
+        S, lam = modes.S, modes.w2[:, 0]
+        elastic = lam > 0
+        for b, f in loads:
+            g = static_deflection(system, b) - S[:, elastic] @ ((S[:, elastic].T @ b)
+                                                                / lam[elastic])
+            if rows is not None:
+                g = g[rows]
+            ft = Force(f.pieces, (), f.samples)
+            tt = t
+            x = x + np.outer(g, ft(tt) * (tt >= t[0]))
+            v = v + np.outer(g, ft.derivative(tt))
+    return x, v
 
 
 # --------------------------------------------------------------------------- lsim
@@ -482,6 +661,8 @@ def _lsim(system, loads, t, x0, v0, hold):
     for k in range(t.size - 1):
         key = round(h[k], 12)
         if key not in cache:
+            if len(cache) >= _LSIM_CACHE:
+                cache.clear()    # unevenly spaced times: keep memory bounded
             cache[key] = _discretise(A, B, h[k], hold)
         Ad, B0, B1 = cache[key]
         z[k + 1] = Ad @ z[k] + B0 @ U[k] + B1 @ U[k + 1]
@@ -533,9 +714,15 @@ def _convolution(system, loads, t, x0, v0, hold):
         # Impulse responses of every mass to this load, sampled on t - t[0] (exact).
         hx, hv = _modal(system, [(b, unit)], tau, zero, zero, hold)
         fs = Force(f.pieces, (), f.samples)(t)
-        for i in range(n):
-            x[i] += np.convolve(fs, hx[i])[:t.size] * dt
-            v[i] += np.convolve(fs, hv[i])[:t.size] * dt
+        if t.size > 2000:
+            # np.convolve is O(nt^2) per mass; FFT gives the same sums to rounding.
+            from scipy.signal import fftconvolve
+            x += fftconvolve(fs[None, :], hx, axes=1)[:, :t.size] * dt
+            v += fftconvolve(fs[None, :], hv, axes=1)[:, :t.size] * dt
+        else:
+            for i in range(n):
+                x[i] += np.convolve(fs, hx[i])[:t.size] * dt
+                v[i] += np.convolve(fs, hv[i])[:t.size] * dt
         if f.impulses:
             xi, vi = _modal(system, [(b, Force(impulses=f.impulses))], t, zero, zero, hold)
             x, v = x + xi, v + vi
@@ -546,11 +733,39 @@ def _convolution(system, loads, t, x0, v0, hold):
 
 
 # --------------------------------------------------------------------------- ode
+def _ode_method(A, loads, t):
+    """"RK45", or "Radau" for a stiff system; refuse a window too long to integrate.
+
+    The work of an integrator is set by the motion it must follow: for every eigenvalue
+    ``lam`` of the state-space matrix, ``|Im lam|`` radians per second for as long as the motion
+    lasts (``min(span, 40 / |Re lam|)``), plus the oscillation of the forces. An explicit method
+    must also step at about ``1 / max |lam|``: where that costs far more steps than the motion
+    needs, the system is stiff and the implicit Radau method is used.
+    """
+    span = t[-1] - t[0]
+    lam = np.linalg.eigvals(A)
+    with np.errstate(divide="ignore"):
+        lasts = np.minimum(span, np.where(lam.real < 0, 40.0 / np.abs(lam.real), np.inf))
+    radians = float(np.max(np.abs(lam.imag) * lasts, initial=0.0))
+    for _, f in loads:
+        for p in f.pieces:
+            on = max(0.0, min(p.stop, t[-1]) - max(p.start, t[0]))
+            radians = max(radians, abs(np.imag(p.lam)) * on)
+    if radians > _ODE_MAX_RADIANS:
+        raise ValueError(
+            f"method='ode' would follow about {radians / (2 * np.pi):.3g} periods of motion over "
+            f"t = {t[0]:g}..{t[-1]:g} s (more than {_ODE_MAX_RADIANS / (2 * np.pi):.0f}): it would "
+            "run for minutes. Use method='modal' (exact at any t) or 'lsim', or a shorter t")
+    explicit = span * float(np.max(np.abs(lam), initial=0.0))
+    return "Radau" if explicit > 1e4 and explicit > 20 * max(radians, 1.0) else "RK45"
+
+
 def _ode(system, loads, t, x0, v0, hold):
     import scipy.integrate
     n = system.n
     A, Minv = state_space(system)
     MinvB = [(Minv @ b, f) for b, f in loads]
+    method = _ode_method(A, loads, t)
 
     def rhs(tt, z):
         dz = A @ z
@@ -568,6 +783,7 @@ def _ode(system, loads, t, x0, v0, hold):
     breaks = np.array(sorted(breaks))
     z = np.concatenate([x0, v0]).astype(float)
     out = np.zeros((2 * n, t.size))
+    extra = {"jac": A} if method == "Radau" else {}
     for lo, hi in zip(breaks[:-1], breaks[1:]):
         if lo in kicks:
             z = z.copy()
@@ -575,8 +791,8 @@ def _ode(system, loads, t, x0, v0, hold):
         mask = (t >= lo) & (t <= hi)
         t_eval = np.union1d(t[mask], [hi])
         # Restarting at every break keeps the integrator from stepping across a jump in f.
-        sol = scipy.integrate.solve_ivp(rhs, (lo, hi), z, method="RK45", rtol=1e-11,
-                                        atol=1e-14, t_eval=t_eval)
+        sol = scipy.integrate.solve_ivp(rhs, (lo, hi), z, method=method, rtol=1e-11,
+                                        atol=1e-14, t_eval=t_eval, **extra)
         if not sol.success:
             raise RuntimeError(f"solve_ivp failed: {sol.message}")
         out[:, mask] = sol.y[:, np.searchsorted(t_eval, t[mask])]

@@ -8,10 +8,12 @@ modal analysis of a long chain needs no dense O(N^3) work.
 import collections
 
 import numpy as np
+import scipy.sparse
 
 from . import checks
 
-__all__ = ["System", "Chain", "Bands", "chain", "state_space", "report_system", "report_one_mode_system",
+__all__ = ["System", "Chain", "Bands", "chain", "state_space", "spring_count",
+           "dense_allowed", "MAX_DENSE_BYTES", "SparseMatrices", "report_system", "report_one_mode_system",
            "REPORT_MASSES", "REPORT_SPRINGS", "REPORT_ALPHA", "REPORT_BETA"]
 
 #: The report's Figure 1: masses (kg) and springs (N/m), numbered from the left.
@@ -21,9 +23,73 @@ REPORT_SPRINGS = (200.0, 200.0, 300.0, 300.0, 300.0, 400.0, 400.0)
 REPORT_ALPHA = 0.1
 REPORT_BETA = 0.2
 
+#: The largest dense array (bytes) vibelib builds on request: 1 GiB, an n x n float matrix of
+#: n = 11585. Past it a dense M, K, C (or all n mode shapes) is refused with a message; long
+#: chains keep their bands (``bands``, ``sparse()``) and give their lowest modes
+#: (``modal_analysis(system, modes=k)``).
+MAX_DENSE_BYTES = 2 ** 30
+
 #: The bands of a system whose M is diagonal and K, C tridiagonal (a chain): the masses (kg),
 #: K's diagonal and first off-diagonal (N/m), C's diagonal and first off-diagonal (N s/m).
 Bands = collections.namedtuple("Bands", ["m", "k_diag", "k_off", "c_diag", "c_off"])
+
+#: ``System.sparse()``: M, K and C as scipy.sparse CSR matrices.
+SparseMatrices = collections.namedtuple("SparseMatrices", ["M", "K", "C"])
+
+
+def spring_count(n, left="fixed", right="fixed"):
+    """How many springs (and dampers) a chain of ``n`` masses has (report, Figure 1).
+
+    ``n - 1`` springs between neighbours plus one for each end tied to a wall: ``n + 1`` for
+    the report's fixed-fixed chain, ``n`` for fixed-free, ``n - 1`` for free-free.
+
+    Parameters
+    ----------
+    n : int
+        Number of masses, >= 1.
+    left, right : {"fixed", "free"}
+        The end conditions.
+
+    Returns
+    -------
+    int
+
+    Examples
+    --------
+    >>> spring_count(6), spring_count(6, right="free"), spring_count(1, "free", "free")
+    (7, 6, 0)
+    """
+    n = checks.whole_number("n", n, minimum=1)
+    checks.choice("left", left, ("fixed", "free"))
+    checks.choice("right", right, ("fixed", "free"))
+    return n - 1 + (left == "fixed") + (right == "fixed")
+
+
+def dense_allowed(name, n, copies=1):
+    """Refuse an (n, n) float array past :data:`MAX_DENSE_BYTES` with a message naming it.
+
+    Parameters
+    ----------
+    name : str
+        What would be built (``"K"``, ``"the mode shapes"``), for the message.
+    n : int
+        The size.
+    copies : int
+        How many such arrays the computation holds at once.
+
+    Raises
+    ------
+    ValueError
+        Past the bound, before anything is allocated (the request, not the machine, is at
+        fault, so it is a ValueError, not a MemoryError).
+    """
+    need = 8 * n * n * copies
+    if need > MAX_DENSE_BYTES:
+        raise ValueError(
+            f"{name} would be a dense {n}x{n} array ({need / 2 ** 30:.3g} GiB), past the "
+            f"{MAX_DENSE_BYTES / 2 ** 30:.3g} GiB bound (vibelib.core.systems.MAX_DENSE_BYTES); "
+            "a chain keeps its bands (system.bands, system.sparse()) and gives its lowest modes "
+            "with vl.modal_analysis(system, modes=k)")
 
 
 class System:
@@ -52,6 +118,13 @@ class System:
         The Rayleigh coefficients when the damping was built as ``alpha M + beta K`` by
         :func:`vibelib.rayleigh` (1/s and s), else None.
 
+    Raises
+    ------
+    ValueError
+        If M is not positive definite, or K or C has a negative eigenvalue (an indefinite K
+        would make every method integrate an exponential growth: it is refused here, once,
+        for all of them).
+
     Examples
     --------
     A single-degree-of-freedom oscillator, 2 kg on 50 N/m:
@@ -76,20 +149,57 @@ class System:
                 raise ValueError("M must be positive definite (every mass positive)") from None
         elif np.any(self.bands.m <= 0):
             raise ValueError("M must be positive definite: every diagonal mass must be > 0")
+        b = self.bands
+        if b is not None:     # tridiagonal: O(n^2) eigenvalues instead of a dense problem
+            if not _semidefinite_tridiagonal(b.k_diag, b.k_off, b.m):
+                raise ValueError("K must be positive semidefinite: M^-1 K has a negative "
+                                 "eigenvalue")
+            if self.damped and not _semidefinite_tridiagonal(b.c_diag, b.c_off, b.m):
+                raise ValueError("C must be positive semidefinite: M^-1 C has a negative "
+                                 "eigenvalue")
+        else:
+            _require_semidefinite("K", K, M, "M^-1 K")
+            if np.any(C != 0):
+                _require_semidefinite("C", C, M, "M^-1 C")
 
     def _set(self, M, K, C, alpha=None, beta=None):
         # Read-only, so that analyses kept for this system can never go stale.
         for A in (M, K, C):
             A.setflags(write=False)
-        self.M, self.K, self.C = M, K, C
+        self._M, self._K, self._C = M, K, C
         self.n = M.shape[0]
         self.bands = _bands(M, K, C)
         self.alpha, self.beta = alpha, beta
 
     @property
+    def M(self):
+        """Mass matrix (kg), read-only."""
+        return self._M
+
+    @property
+    def K(self):
+        """Stiffness matrix (N/m), read-only."""
+        return self._K
+
+    @property
+    def C(self):
+        """Damping matrix (N s/m), read-only."""
+        return self._C
+
+    @property
     def damped(self):
         """True when C is not all zeros."""
         return bool(np.any(self.C != 0))
+
+    def sparse(self):
+        """M, K and C as scipy.sparse CSR matrices (kg, N/m, N s/m).
+
+        Returns
+        -------
+        SparseMatrices
+            A namedtuple ``(M, K, C)``.
+        """
+        return SparseMatrices(*(scipy.sparse.csr_array(A) for A in (self.M, self.K, self.C)))
 
     def with_damping(self, C, alpha=None, beta=None):
         """A copy of this system with damping matrix ``C`` (N s/m).
@@ -97,7 +207,7 @@ class System:
         Parameters
         ----------
         C : (n, n) array_like
-            The new damping matrix (N s/m), symmetric.
+            The new damping matrix (N s/m), symmetric positive semidefinite.
         alpha, beta : float, optional
             Record that ``C = alpha M + beta K`` (as :func:`vibelib.rayleigh` does).
 
@@ -113,6 +223,22 @@ class System:
         return f"<System n={self.n} damped={self.damped}>"
 
 
+def _require_semidefinite(name, A, M, what):
+    """ValueError unless ``M^-1/2 A M^-1/2`` has no eigenvalue below -1e-9 of the largest."""
+    w, U = np.linalg.eigh(M)
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        Mi = (U / np.sqrt(w)) @ U.T
+        At = Mi @ A @ Mi
+    if not np.all(np.isfinite(At)):
+        raise ValueError(f"{what} overflows (entries past 1e308): rescale the units of M and "
+                         f"{name}")
+    lam = np.linalg.eigvalsh(0.5 * At + 0.5 * At.T)
+    scale = max(np.abs(lam).max(), 1e-300)
+    if lam[0] < -1e-9 * scale:
+        raise ValueError(f"{name} must be positive semidefinite: {what} has a negative "
+                         f"eigenvalue ({lam[0]:.4g})")
+
+
 def _bands(M, K, C):
     """:class:`Bands` when M is diagonal and K, C tridiagonal, else None."""
     n = M.shape[0]
@@ -125,20 +251,57 @@ def _bands(M, K, C):
                  np.diag(C).copy(), np.diag(C, 1).copy())
 
 
+def _padded(values, left, right):
+    """The springs (or dampers) with zero "springs" at free ends: element i joins masses i-1, i.
+
+    Returns n + 1 values; element 0 ties mass 1 to the left wall, element n mass n to the right.
+    """
+    return np.concatenate([values[:1] if left == "fixed" else [0.0],
+                           values[(left == "fixed"):len(values) - (right == "fixed")],
+                           values[-1:] if right == "fixed" else [0.0]])
+
+
+def _tridiagonal(diag, off):
+    n = diag.size
+    A = np.zeros((n, n))
+    A[np.arange(n), np.arange(n)] = diag
+    A[np.arange(n - 1), np.arange(1, n)] = off
+    A[np.arange(1, n), np.arange(n - 1)] = off
+    return A
+
+
+def _readonly(*arrays):
+    for a in arrays:
+        a.setflags(write=False)
+    return arrays
+
+
 class Chain(System):
     """A chain of masses joined by springs and dampers (the report's Figure 1).
 
-    Built by :func:`chain`; besides ``M``, ``K``, ``C`` it keeps the element values, so that
-    drawings and derivations can name ``m1``, ``k1``, ``c1`` as the report does.
+    Built by :func:`chain` in O(n) time and memory: it keeps the element values and the bands
+    of M, K and C; the dense matrices ``M``, ``K``, ``C`` are built when first read (and
+    refused past :data:`MAX_DENSE_BYTES`), and ``sparse()`` gives scipy.sparse forms. Drawings
+    and derivations can name ``m1``, ``k1``, ``c1`` as the report does.
+
+    Parameters
+    ----------
+    masses, springs, dampers, left, right
+        As for :func:`chain`.
 
     Attributes
     ----------
     masses, springs : ndarray
-        Masses (kg) and spring stiffnesses (N/m), numbered from the left.
+        Masses (kg) and spring stiffnesses (N/m), numbered from the left (read-only).
     dampers : ndarray or None
         Damper coefficients (N s/m), one per spring, or None.
     left, right : {"fixed", "free"}
         End conditions.
+    element_springs : ndarray, shape (n + 1,)
+        The springs with a zero at each free end: element i joins masses i and i+1 (0-based,
+        masses 0 and n+1 being the walls), the form ``K = B^T diag(k) B`` uses.
+    bands : Bands
+        The bands of M, K and C (for a chain of any length, one or two masses included).
     """
 
     def __init__(self, masses, springs, dampers=None, left="fixed", right="fixed"):
@@ -150,7 +313,7 @@ class Chain(System):
             raise ValueError("masses must hold at least one mass")
         if np.any(masses <= 0):
             raise ValueError("masses must all be positive (kg)")
-        n_springs = n - 1 + (left == "fixed") + (right == "fixed")
+        n_springs = spring_count(n, left, right)
         springs = checks.finite_array("springs", springs, ndim=1)
         if springs.size != n_springs:
             raise ValueError(
@@ -165,11 +328,82 @@ class Chain(System):
                                  f"got {dampers.size}")
             if np.any(dampers < 0):
                 raise ValueError("dampers must all be non-negative (N s/m)")
+        _readonly(masses, springs, *(() if dampers is None else (dampers,)))
         self.masses, self.springs, self.dampers = masses, springs, dampers
         self.left, self.right = left, right
-        K = _chain_matrix(springs, n, left, right)
-        C = np.zeros((n, n)) if dampers is None else _chain_matrix(dampers, n, left, right)
-        self._set(np.diag(masses), K, C)
+        k = _padded(springs, left, right)
+        with np.errstate(over="ignore"):
+            kd, ko = k[:-1] + k[1:], -k[1:-1]
+        if not (np.all(np.isfinite(kd))):
+            raise ValueError("springs overflow when added (K's diagonal past 1e308): rescale "
+                             "the units")
+        if dampers is None:
+            cd, co = np.zeros(n), np.zeros(max(n - 1, 0))
+        else:
+            c = _padded(dampers, left, right)
+            with np.errstate(over="ignore"):
+                cd, co = c[:-1] + c[1:], -c[1:-1]
+            if not np.all(np.isfinite(cd)):
+                raise ValueError("dampers overflow when added: rescale the units")
+        self.element_springs = _readonly(k)[0]
+        self._set_bands(masses, kd, ko, cd, co)
+
+    def _set_bands(self, m, kd, ko, cd, co, alpha=None, beta=None):
+        self.n = m.size
+        self._band_arrays = _readonly(m, kd, ko, cd, co)
+        self.bands = Bands(*self._band_arrays)
+        self._dense = {}
+        self.alpha, self.beta = alpha, beta
+
+    def _matrix(self, name, diag, off):
+        A = self._dense.get(name)
+        if A is None:
+            dense_allowed(name, self.n)
+            A = _tridiagonal(diag, off)
+            A.setflags(write=False)
+            self._dense[name] = A
+        return A
+
+    @property
+    def M(self):
+        """Mass matrix (kg), diagonal, built on first use (refused past MAX_DENSE_BYTES)."""
+        m = self._band_arrays[0]
+        return self._matrix("M", m, np.zeros(self.n - 1))
+
+    @property
+    def K(self):
+        """Stiffness matrix (N/m), tridiagonal (2.7), built on first use."""
+        return self._matrix("K", self._band_arrays[1], self._band_arrays[2])
+
+    @property
+    def C(self):
+        """Damping matrix (N s/m), tridiagonal, built on first use."""
+        return self._matrix("C", self._band_arrays[3], self._band_arrays[4])
+
+    @property
+    def damped(self):
+        """True when C is not all zeros."""
+        return bool(np.any(self._band_arrays[3] != 0) or np.any(self._band_arrays[4] != 0))
+
+    def sparse(self):
+        """M, K and C as scipy.sparse CSR matrices, built from the bands in O(n).
+
+        Returns
+        -------
+        SparseMatrices
+            A namedtuple ``(M, K, C)`` (kg, N/m, N s/m).
+
+        Examples
+        --------
+        >>> chain([1.0] * 4, [2.0] * 5).sparse().K.toarray()[0].tolist()
+        [4.0, -2.0, 0.0, 0.0]
+        """
+        m, kd, ko, cd, co = self._band_arrays
+
+        def tri(d, o):
+            return scipy.sparse.diags_array([o, d, o], offsets=[-1, 0, 1], format="csr")
+        return SparseMatrices(scipy.sparse.diags_array(m, format="csr"), tri(kd, ko),
+                              tri(cd, co))
 
     def with_damping(self, C, alpha=None, beta=None):
         """A copy of this chain with damping matrix ``C`` (N s/m); it stays a :class:`Chain`.
@@ -177,7 +411,8 @@ class Chain(System):
         Parameters
         ----------
         C : (n, n) array_like
-            The new damping matrix (N s/m), symmetric. The copy's ``dampers`` are None: a
+            The new damping matrix (N s/m), symmetric positive semidefinite and tridiagonal
+            (a general C is refused: use :class:`System`). The copy's ``dampers`` are None: a
             general C (``alpha M`` among it) is not made of dampers between masses.
         alpha, beta : float, optional
             Record that ``C = alpha M + beta K`` (as :func:`vibelib.rayleigh` does).
@@ -187,8 +422,51 @@ class Chain(System):
         Chain
         """
         C = checks.square_matrix("C", C, self.n)
-        out = Chain(self.masses, self.springs, None, self.left, self.right)
-        out._set(self.M, self.K, C, alpha, beta)
+        if self.n > 1:
+            far = np.abs(np.subtract.outer(np.arange(self.n), np.arange(self.n))) > 1
+            if np.any(C[far] != 0):
+                raise ValueError("C must be tridiagonal for a chain (only neighbours joined by "
+                                 "dampers); for a general C use vl.System(M, K, C)")
+        return self.with_damping_bands(np.diag(C).copy(), np.diag(C, 1).copy(), alpha, beta)
+
+    def with_damping_bands(self, c_diag, c_off, alpha=None, beta=None):
+        """A copy of this chain whose C has diagonal ``c_diag`` and off-diagonal ``c_off``.
+
+        O(n): what :func:`vibelib.rayleigh` uses, so a long chain never forms a dense C.
+
+        Parameters
+        ----------
+        c_diag : (n,) array_like
+            C's diagonal (N s/m).
+        c_off : (n - 1,) array_like
+            C's first off-diagonal (N s/m).
+        alpha, beta : float, optional
+            Record that ``C = alpha M + beta K``.
+
+        Returns
+        -------
+        Chain
+        """
+        cd = checks.finite_array("c_diag", c_diag, ndim=1)
+        co = checks.finite_array("c_off", c_off, ndim=1)
+        if cd.size != self.n or co.size != self.n - 1:
+            raise ValueError(f"c_diag must hold {self.n} values and c_off {self.n - 1}, got "
+                             f"{cd.size} and {co.size}")
+        # Positive semidefinite tridiagonal C: a diagonally dominant C with a non-negative
+        # diagonal is (Rayleigh damping and dampers between masses both are).
+        left = np.concatenate([[0.0], np.abs(co)])
+        right = np.concatenate([np.abs(co), [0.0]])
+        if np.any(cd < 0) or np.any(cd < (left + right) * (1 - 1e-12)):
+            if (8 * self.n * self.n > MAX_DENSE_BYTES
+                    or not _semidefinite_tridiagonal(cd, co, self._band_arrays[0])):
+                raise ValueError("C must be positive semidefinite (a negative damping would "
+                                 "feed energy in)")
+        out = Chain.__new__(Chain)
+        out.masses, out.springs, out.dampers = self.masses, self.springs, None
+        out.left, out.right = self.left, self.right
+        out.element_springs = self.element_springs
+        m, kd, ko = self._band_arrays[:3]
+        out._set_bands(m, kd, ko, *_readonly(cd, co), alpha=alpha, beta=beta)
         return out
 
     def __repr__(self):
@@ -196,21 +474,22 @@ class Chain(System):
                 f"damped={self.damped}>")
 
 
-def _chain_matrix(values, n, left, right):
-    """Assemble the tridiagonal matrix of springs (or dampers) numbered from the left (2.7)."""
-    # Pad with zero-stiffness "springs" at free ends so element i always joins masses i-1 and i.
-    k = np.concatenate([values[:1] if left == "fixed" else [0.0],
-                        values[(left == "fixed"):len(values) - (right == "fixed")],
-                        values[-1:] if right == "fixed" else [0.0]])
-    A = np.diag(k[:-1] + k[1:])
-    off = -k[1:-1]
-    A[np.arange(n - 1), np.arange(1, n)] = off
-    A[np.arange(1, n), np.arange(n - 1)] = off
-    return A
+def _semidefinite_tridiagonal(cd, co, m):
+    import scipy.linalg
+    r = 1 / np.sqrt(m)
+    with np.errstate(over="ignore", invalid="ignore"):
+        d, e = cd * r * r, co * r[:-1] * r[1:]
+    if not (np.all(np.isfinite(d)) and np.all(np.isfinite(e))):
+        raise ValueError("M^-1 K (or M^-1 C) overflows (entries past 1e308): rescale the units")
+    lam = scipy.linalg.eigvalsh_tridiagonal(d, e)
+    return lam[0] >= -1e-9 * max(np.abs(lam).max(), 1e-300)
 
 
 def chain(masses, springs, dampers=None, left="fixed", right="fixed"):
     """Build a chain of masses between walls (report, Figure 1 and equation 2.7).
+
+    O(n) in time and memory, for any n (10^6 masses take well under a second): the dense
+    matrices are built only when read.
 
     Parameters
     ----------
@@ -218,7 +497,8 @@ def chain(masses, springs, dampers=None, left="fixed", right="fixed"):
         The n masses m1..mn (kg), all positive.
     springs : sequence of float
         Stiffnesses k1.. (N/m) numbered from the left: n-1 springs between masses plus one for
-        each fixed end (so n+1 for the report's fixed-fixed chain).
+        each fixed end (so n+1 for the report's fixed-fixed chain; :func:`spring_count`).
+        A zero spring cuts the chain in two.
     dampers : sequence of float, optional
         Damper coefficients c1.. (N s/m), one per spring, or None for no dampers.
     left, right : {"fixed", "free"}
@@ -293,6 +573,7 @@ def state_space(system):
     """
     checks.system("system", system)
     n = system.n
+    dense_allowed("the state-space matrix", 2 * n, copies=2)
     M_inv = np.linalg.inv(system.M)
     A = np.block([[np.zeros((n, n)), np.eye(n)], [-M_inv @ system.K, -M_inv @ system.C]])
     return A, M_inv

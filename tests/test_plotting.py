@@ -62,8 +62,10 @@ def test_style_pairs_distinct_and_okabe_ito():
     assert len({vp.style(i)["marker"] for i in range(8)}) == 8
     many = {(vp.style(i)["color"], str(vp.style(i)["linestyle"])) for i in range(64)}
     assert len(many) == 64
-    with pytest.raises(ValueError, match="i must be >= 0"):
+    with pytest.raises(ValueError, match="i must be at least 0"):
         vp.style(-1)
+    with pytest.raises(TypeError, match="i must be a whole number"):
+        vp.style(1.5)
 
 
 def test_new_figure_size_layout_and_fonts():
@@ -184,7 +186,7 @@ def test_long_chain_and_bad_system():
     ax = vp.draw_system(vl.chain(np.ones(20), np.full(21, 10.0)))
     assert len(by_gid(ax.patches, r"mass\d+")) == 20
     assert ax.figure.get_size_inches()[0] <= 14
-    with pytest.raises(ValueError, match="chain"):
+    with pytest.raises(TypeError, match="chain"):
         vp.draw_system(vl.System([[1.0]], [[2.0]]))
 
 
@@ -218,9 +220,11 @@ def test_plot_mode_shapes_selected_modes():
     lines = by_gid(ax.lines, r"mode\d+")
     assert [ln.get_gid() for ln in lines] == ["mode2", "mode5"]
     np.testing.assert_array_equal(lines[1].get_ydata(), m.shapes[:, 4])
-    for bad in (0, 7, 1.5):
-        with pytest.raises(ValueError, match="modes must be mode numbers from 1 to 6"):
+    for bad in (0, 7):
+        with pytest.raises(ValueError, match="modes must be from 1 to 6"):
             vp.plot_mode_shapes(m, modes=[bad])
+    with pytest.raises(TypeError, match="modes must be a whole number from 1 to 6"):
+        vp.plot_mode_shapes(m, modes=[1.5])
 
 
 def test_plot_time_response_one_line_per_mass():
@@ -239,7 +243,7 @@ def test_plot_time_response_one_line_per_mass():
     assert lines[0].get_color() == vp.style(2)["color"]
     with pytest.raises(ValueError, match="shape"):
         vp.plot_time_response(ax, t, np.zeros((3, 50)))
-    with pytest.raises(ValueError, match="masses must be numbers from 1 to 3"):
+    with pytest.raises(ValueError, match="masses must be from 1 to 3"):
         vp.plot_time_response(ax, t, x, masses=[4])
 
 
@@ -271,7 +275,7 @@ def test_animation_frames_move_boxes_by_the_mode_shape():
     anim = vp.animate_mode(s, m, 2, amplitude=0.2)
     assert np.max(np.abs(anim.displacement_scale * m.shapes[:, 1])) == \
         pytest.approx(0.2 * spring_length)
-    with pytest.raises(ValueError, match="modes must be mode numbers"):
+    with pytest.raises(ValueError, match="modes must be from 1 to 6"):
         vp.animate_mode(s, m, 7)
     del anim
     gc.collect()
@@ -291,3 +295,77 @@ def test_animation_html_deterministic_and_small():
     assert 'checked' in html[0].split('value="reflect"')[1][:80]
     assert len(html[0]) < 150_000
     assert plt.get_fignums() == []                            # the still figure was closed
+
+
+# ---------------------------------------------------------------------------------- still images
+
+def test_show_puts_alt_in_png_metadata_and_closes(monkeypatch):
+    import IPython.display
+
+    shown = []
+    monkeypatch.setattr(IPython.display, "display", lambda *objs, **kw: shown.extend(objs))
+    ax = vp.draw_system(report_chain())
+    vp.show(ax, alt="The report's chain:  six masses\nbetween two walls")
+    image, = shown
+    data, metadata = image._repr_png_()
+    assert metadata == {"alt": "The report's chain: six masses between two walls"}
+    assert data.startswith("iVBOR")                          # base64 of a PNG
+    assert repr(image).startswith("<IPython.core.display.Image object")   # text nbval stores
+    assert plt.get_fignums() == []
+    # no alt: built from what the figure holds
+    vp.show(vp.plot_mode_shapes(modes_of(report_chain())))
+    alt = shown[-1]._repr_png_()[1]["alt"]
+    assert alt.startswith("Figure: mass-normalised amplitude (kg^-1/2) against mass; curves: "
+                          "mode 1: 1.4514 rad/s")
+    with pytest.raises(TypeError, match="alt must be a str"):
+        vp.show(vp.new_figure()[0], alt=["a list"])
+    with pytest.raises(ValueError, match="alt must say"):
+        vp.show(vp.new_figure()[0], alt="")
+    plt.close("all")
+
+
+def test_describe_figure_panels_chain_and_mathtext():
+    fig, axes = vp.new_figure(1, 2, figsize=(8, 3))
+    vp.draw_system(free_fixed_damped(), ax=axes[0])
+    axes[1].plot([0, 1], [0, 1], label=r"$\zeta \geq 1$")
+    axes[1].legend(title="damping")
+    axes[1].set(xlabel=r"$\omega$ (rad/s)", ylabel=r"$\zeta$ (-)")
+    fig.suptitle("Two views")
+    assert vp.describe_figure(fig) == (
+        "Figure: Two views. 2 panels. Panel 1: drawing of a chain of 3 masses joined by springs, "
+        "fixed to a wall at one end. Panel 2: zeta (-) against omega (rad/s); "
+        "damping: zeta >= 1.")
+    empty, _ = vp.new_figure()
+    assert vp.describe_figure(empty) == "Figure: no labelled axes"
+    plt.close("all")
+
+
+def test_figure_png_keeps_the_canvas_and_its_state():
+    fig, ax = vp.new_figure(figsize=(3, 2))
+    ax.plot([0, 1], [1, 0])
+    fig.canvas.draw()
+    canvas, pixels = fig.canvas, np.asarray(fig.canvas.buffer_rgba()).copy()
+    png = vp.figure_png(fig)
+    assert png[:8] == b"\x89PNG\r\n\x1a\n"
+    assert fig.canvas is canvas and not fig.stale
+    assert (np.asarray(canvas.buffer_rgba()) == pixels).all()
+    plt.close(fig)
+
+
+def test_new_figure_is_made_out_of_interactive_mode(monkeypatch):
+    modes = []
+    subplots = plt.subplots
+
+    def spy(*args, **kw):
+        modes.append(plt.isinteractive())
+        return subplots(*args, **kw)
+
+    monkeypatch.setattr(plt, "subplots", spy)
+    plt.ion()
+    try:
+        fig, _ = vp.new_figure()
+        assert plt.isinteractive()                           # the caller's mode is kept
+    finally:
+        plt.ioff()
+    assert modes == [False]                                  # pyplot never shows it itself
+    plt.close(fig)

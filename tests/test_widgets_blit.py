@@ -16,6 +16,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from vibelib.presentation import compat
 from vibelib.widgets import damping_models, excitation, frames, modal, modes, pulses
 from vibelib.widgets.base import LiveFigure, slider
 from vibelib.widgets.blit import Blitter, drawn_children
@@ -312,9 +313,8 @@ def _page_live_figure():
         live.line.set_ydata([0, y])
 
     live = LiveFigure({"y": slider("y", 0.5, 0, 1, 0.1)}, setup=setup, redraw=redraw)
-    live.blitter.close()                                # made for the Agg canvas: replace both
     page_canvas(live.fig)
-    live.blitter = live._make_blitter()                 # as for ipympl: handle_draw, frames
+    live.connect_canvas()                               # as for ipympl: handle_draw, frames
     return live
 
 
@@ -323,7 +323,7 @@ def test_live_figure_on_a_page_canvas_answers_draw_requests_by_blitting():
     live = _page_live_figure()
     try:
         canvas = live.fig.canvas
-        assert live._page_draws and canvas.handle_draw == live._page_draw
+        assert live.page_draws
         canvas.handle_event({"type": "draw"})           # the page asks: first, a full draw
         for y in (0.6, 0.7, 0.8):
             n, frames = len(canvas.events), len(canvas.manager.frames)
@@ -353,8 +353,10 @@ def test_nice_ceiling_is_a_round_number_just_above(x):
 
 def test_nice_ceiling_refuses_non_positive():
     for bad in (0.0, -1.0, float("nan"), float("inf")):
-        with pytest.raises(ValueError, match="x must be a positive finite number"):
+        with pytest.raises(ValueError, match="x must be (greater than 0|finite)"):
             nice_ceiling(bad)
+    with pytest.raises(TypeError, match="x must be a real number"):
+        nice_ceiling("1")
 
 
 _value = st.floats(-1e6, 1e6).filter(lambda x: x == 0 or abs(x) > 1e-6)
@@ -401,13 +403,21 @@ def test_follow_limits_keeps_limits_for_small_moves_and_rescales_for_large():
 
 def test_follow_limits_and_set_limits_refuse_bad_input():
     fig, ax = plt.subplots()
-    with pytest.raises(ValueError, match="lo and hi must be finite"):
+    with pytest.raises(ValueError, match="lo and hi must have lo <= hi"):
         follow_limits(ax, 2.0, 1.0)
+    with pytest.raises(ValueError, match="hi must be finite"):
+        follow_limits(ax, 0.0, float("inf"))
+    with pytest.raises(TypeError, match="lo must be a real number"):
+        follow_limits(ax, "0", 1.0)
+    with pytest.raises(TypeError, match="y limit must be a real number"):
+        set_limits(ax, y=(0.0, None))
+    with pytest.raises(ValueError, match="y must be two limits"):
+        set_limits(ax, y=(0.0, 1.0, 2.0))
     with pytest.raises(ValueError, match="axis must be 'x' or 'y'"):
         follow_limits(ax, 0.0, 1.0, axis="z")
     with pytest.raises(ValueError, match="lo must be >= 0"):
         follow_limits(ax, -1.0, 1.0, from_zero=True)
-    with pytest.raises(ValueError, match="margin must be in"):
+    with pytest.raises(ValueError, match="margin must be at most 0.1"):
         follow_limits(ax, 0.0, 1.0, margin=0.5)
     ax.set_yscale("log")
     with pytest.raises(ValueError, match="linear y axis"):
@@ -445,7 +455,7 @@ def test_encode_png_decodes_to_the_same_pixels(height, width, seed, level):
 def test_encode_png_refuses_other_arrays():
     with pytest.raises(ValueError, match="rgba must be a"):
         frames.encode_png(np.zeros((3, 4, 3), np.uint8))
-    with pytest.raises(ValueError, match="level must be 0 to 9"):
+    with pytest.raises(ValueError, match="level must be at most 9"):
         frames.encode_png(np.zeros((3, 4, 4), np.uint8), level=11)
 
 
@@ -564,3 +574,66 @@ def test_new_size_or_dpi_redraws_in_full_and_keeps_blitting_right():
         assert w.blitter.blits >= 3
     finally:
         w.close()
+
+
+# Declared moving artists (a builder's head start)
+# --------------------------------------------------------------------------------------------
+
+def _titled_live_figure(declare):
+    def setup(live):
+        live.line, = live.ax.plot([0, 1], [0, 0.5], label="x1")
+        live.ax.legend(loc="upper left")
+        live.ax.set_ylim(-1, 1)
+        if declare:
+            live.declare_moving(live.line, live.ax.title)
+
+    def redraw(live, y):
+        live.line.set_ydata([0, y])
+        live.ax.set_title(f"y = {y:.2f} m")
+
+    return LiveFigure({"y": slider("y", 0.5, 0, 1, 0.05, unit="m")}, setup=setup,
+                      redraw=redraw, figsize=(4, 3))
+
+
+def test_declared_artists_blit_from_the_first_move_with_the_same_picture():
+    found, told = _titled_live_figure(False), _titled_live_figure(True)
+    try:
+        assert set(told.blitter.moving) == {told.line, *compat.axes_titles(told.ax)}
+        for live in (found, told):
+            live.sliders["y"].value = 0.6
+        assert found.blitter.blits == 0 and found.blitter.full_draws == 2   # found at move 1
+        assert told.blitter.blits == 1 and told.blitter.full_draws == 1     # already known
+        for y in (0.7, 0.3):
+            told.sliders["y"].value = y
+            assert_same_picture(told.fig)
+        assert told.blitter.blits == 3
+        # the legend is drawn over the line's reach: drawn after it, so animated too
+        assert told.ax.get_legend() in told.blitter.animated
+    finally:
+        found.close()
+        told.close()
+
+
+def test_an_undeclared_mover_is_still_found_and_a_stranger_refused():
+    def setup(live):
+        live.line, = live.ax.plot([0, 1], [0, 0.5])
+        live.dot, = live.ax.plot([0.5], [0.0], "o", zorder=1.5)   # drawn before the line
+        live.declare_moving(live.line)                  # the dot is forgotten
+
+    def redraw(live, y):
+        live.line.set_ydata([0, y])
+        live.dot.set_ydata([y / 2])
+
+    live = LiveFigure({"y": slider("y", 0.5, 0, 1, 0.05)}, setup=setup, redraw=redraw,
+                      figsize=(4, 3))
+    try:
+        for y in (0.6, 0.7, 0.8):
+            live.sliders["y"].value = y
+            assert_same_picture(live.fig)
+        assert live.dot in live.blitter.moving and live.blitter.blits >= 2
+        other, ax = plt.subplots()
+        with pytest.raises(ValueError, match="children of this figure's Axes"):
+            live.blitter.declare(ax.plot([0], [0]))
+        plt.close(other)
+    finally:
+        live.close()

@@ -11,6 +11,12 @@ sliders is moved back and forth between two nearby values.
   (FloatSlider) slider, where nearby values should only move artists; whole-number sliders
   (which mode, which mass, how many masses) may change axes or the whole drawing, and are
   reported without a target, as are the other sliders.
+* ``declared / found``: the blitter's automatic discovery of the moving artists against the
+  same artists declared by the builder (``LiveFigure.declare_moving``): the first moves of a
+  fresh widget (discovery makes the first one a full draw), and the later moves. Reported
+  without a target (``/work/notes/widgets.md`` reads them).
+
+    ./suite bench widgets
 """
 
 import importlib
@@ -120,3 +126,74 @@ def run():
                          med <= target))
         obj.close() if hasattr(obj, "close") else None
     return rows
+
+
+# --------------------------------------------------------------------------------------------
+# The blitter's discovery of moving artists against artists declared by the builder
+# --------------------------------------------------------------------------------------------
+
+FIRST_MOVES = 6
+
+
+def _path(fig, artist):
+    return fig.axes.index(artist.axes), artist.axes.get_children().index(artist)
+
+
+def _timed_moves(obj, w, pair):
+    times = []
+    for i in range(FIRST_MOVES):
+        t0 = time.perf_counter()
+        w.value = pair[(i + 1) % 2]
+        times.append(1e3 * (time.perf_counter() - t0))
+    return times
+
+
+def _first_moves(fn, key, declared=None):
+    """The first moves of a fresh widget: ms per move, full draws, and the moving artists."""
+    obj = fn()
+    try:
+        if declared is not None:            # as a builder would in setup(), then its first draw
+            obj.declare_moving(*[obj.fig.axes[i].get_children()[j] for i, j in declared])
+            obj.update()
+        w = obj.sliders[key]
+        full = obj.blitter.full_draws
+        times = _timed_moves(obj, w, _moves(w))
+        return (times, obj.blitter.full_draws - full,
+                [_path(obj.fig, a) for a in obj.blitter.moving])
+    finally:
+        obj.close()
+
+
+def discovery_rows():
+    """Per builder (first continuous slider): the first moves with the blitter's own discovery,
+    then with the artists it found declared up front, as a builder could declare them."""
+    rows = []
+    for modname, name, fn in _builders():
+        try:
+            probe = fn()
+        except Exception:
+            continue
+        if not isinstance(probe, LiveFigure) or probe.blitter is None:
+            probe.close() if hasattr(probe, "close") else None
+            continue
+        key = next((k for k, w in probe.sliders.items()
+                    if isinstance(w, ipywidgets.FloatSlider)), None)
+        probe.close()
+        if key is None:
+            continue
+        auto, auto_full, found = _first_moves(fn, key)
+        told, told_full, _ = _first_moves(fn, key, declared=found)
+        rows.append((f"{modname}.{name}: {key} first {FIRST_MOVES} moves, declared / found "
+                     f"({sum(told):.0f} / {sum(auto):.0f} ms; full draws {told_full} / "
+                     f"{auto_full})", sum(told) / sum(auto), "x", "(none)", True))
+        steady = float(np.median(told[2:]) / np.median(auto[2:]))
+        rows.append((f"{modname}.{name}: {key} later moves, declared / found", steady, "x",
+                     "(none)", True))
+    return rows
+
+
+_run_callbacks = run
+
+
+def run():
+    return _run_callbacks() + discovery_rows()

@@ -13,7 +13,11 @@ Functions
 ---------
 style(i)                      colour, line style and marker of series ``i``
 use_style(scale=1.0)          set the suite's rcParams (``scale`` > 1 enlarges fonts for lectures)
-new_figure(...)               a figure with the suite's defaults
+new_figure(...)               a figure with the suite's defaults, made under ``plt.ioff()``
+show(fig, alt=...)            a finished figure as a PNG output with alt text in its metadata
+describe_figure(fig)          default alt text, from titles, axis labels and legends
+figure_png(fig)               the figure as PNG bytes (a live canvas keeps its pixels)
+legend_outside(ax)            a legend to the right of the axes
 draw_system(system, ...)      the chain drawing of the report's Figure 1
 plot_mode_shapes(modal, ...)  mode shapes against mass number (the report's Figures 3-9)
 plot_time_response(ax, t, x)  one displacement-against-time line per mass
@@ -33,10 +37,13 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import FancyArrowPatch, Rectangle
 from matplotlib.ticker import MaxNLocator
 
+from ..core import checks
+from . import compat
+
 __all__ = ["COLORS", "LINESTYLES", "MARKERS", "style", "use_style", "new_figure",
            "draw_system", "plot_mode_shapes", "plot_time_response", "animate_mode",
-           "animation_html", "legend_outside", "show", "TIME_LABEL", "DISPLACEMENT_LABEL",
-           "SHAPE_LABEL"]
+           "animation_html", "legend_outside", "show", "figure_png", "describe_figure",
+           "alt_text", "TIME_LABEL", "DISPLACEMENT_LABEL", "SHAPE_LABEL"]
 
 #: Okabe-Ito colour-blind-safe palette, ordered so that the first colours contrast most on white
 #: (the palette's yellow comes last: it is faint on white and is used only for an eighth series).
@@ -75,12 +82,19 @@ def style(i):
     Colours cycle through :data:`COLORS`; the line style advances one extra step after every
     full colour cycle, so ``(color, linestyle)`` pairs stay distinct for the first 64 series.
 
+    Parameters
+    ----------
+    i : int
+        Series number, from 0.
+
+    Returns
+    -------
+    dict
+
     >>> style(0)["color"], style(1)["linestyle"]
     ('#0072B2', '--')
     """
-    i = int(i)
-    if i < 0:
-        raise ValueError(f"style index i must be >= 0, got {i}")
+    i = checks.whole_number("i", i, minimum=0)
     nc = len(COLORS)
     return dict(color=COLORS[i % nc],
                 linestyle=LINESTYLES[(i + i // nc) % len(LINESTYLES)],
@@ -95,11 +109,14 @@ def use_style(scale=1.0):
 
     Called by :func:`new_figure` the first time; call it yourself with ``scale=1.3`` (say) before
     a lecture to enlarge every font for projection. It changes ``matplotlib.rcParams``.
+
+    Parameters
+    ----------
+    scale : float
+        Factor on every font size (1: 11 pt text), > 0.
     """
     global _style_scale
-    scale = float(scale)
-    if not np.isfinite(scale) or scale <= 0:
-        raise ValueError(f"scale must be a positive number, got {scale}")
+    scale = checks.real_number("scale", scale, minimum=0.0, strict=True)
     from cycler import cycler
     base = 11.0 * scale
     mpl.rcParams.update({
@@ -150,18 +167,147 @@ def new_figure(nrows=1, ncols=1, figsize=(7, 4), **kw):
     fig, axes
         ``axes`` is one Axes for a 1x1 grid, else an array (as ``plt.subplots`` returns).
 
-    Under ``%matplotlib widget`` create figures for live widgets inside ``with plt.ioff():`` so
-    they are displayed once, by the widget panel.
+    The figure is made under ``plt.ioff()``: no backend shows it by itself (under
+    ``%matplotlib widget`` a figure made in interactive mode appears at the end of the cell).
+    It is shown once, by :func:`show` (a still image with alt text) or by the panel of a live
+    figure (:class:`vibelib.widgets.LiveFigure`). This is the one helper for that: use it
+    rather than ``with plt.ioff(): plt.subplots(...)``.
     """
     if _style_scale is None:
         use_style()
     kw.setdefault("layout", "constrained")
-    fig, axes = plt.subplots(nrows, ncols, figsize=tuple(figsize), **kw)
+    with plt.ioff():                 # shown once, by show() or a widget panel, never by pyplot
+        fig, axes = plt.subplots(nrows, ncols, figsize=tuple(figsize), **kw)
     _tidy_canvas(fig)
     return fig, axes
 
 
-def show(fig, dpi=100):
+_TEX_WORDS = {"geq": ">=", "ge": ">=", "leq": "<=", "le": "<=", "cdot": "*", "times": "x",
+              "approx": "about", "infty": "infinity", "mathrm": "", "rm": "", "left": "",
+              "right": "", "quad": "", ",": ""}
+
+
+def _plain(text):
+    """Mathtext as plain words for alt text.
+
+    >>> _plain(r"$\\zeta(\\omega) = \\alpha/(2\\omega) + \\beta\\omega/2$, kg$^{-1/2}$")
+    'zeta(omega) = alpha/(2 omega) + beta omega/2, kg^-1/2'
+    """
+    text = re.sub(r"\\([A-Za-z]+|,)(?=([A-Za-z0-9]?))",
+                  lambda m: " " + _TEX_WORDS.get(m.group(1), m.group(1))
+                  + (" " if m.group(2) else ""), str(text))
+    text = re.sub(r"[${}]", "", text)
+    text = " ".join(text.split())
+    text = re.sub(r"\s*([/^_])\s*", r"\1", text)           # a/b, kg^-1/2, x_1
+    text = re.sub(r"\s+([),;:.])", r"\1", text)
+    return re.sub(r"([(])\s+", r"\1", text)
+
+
+def _join(words, limit=6):
+    """``a, b and c``; beyond ``limit`` items, ``a, b, ... and 4 more``."""
+    words = [w for w in words if w]
+    if len(words) > limit:
+        words = words[:limit - 1] + [f"{len(words) - limit + 1} more"]
+    if len(words) <= 1:
+        return "".join(words)
+    return ", ".join(words[:-1]) + " and " + words[-1]
+
+
+def _describe_axes(ax):
+    """One panel in words: its title, what it plots against what, its legend entries."""
+    gids = [p.get_gid() or "" for p in ax.patches]
+    masses = sum(1 for g in gids if re.fullmatch(r"mass[0-9]+", g))
+    titles = [_plain(ax.get_title(loc)) for loc in ("left", "center", "right")]
+    title = " ".join(t for t in titles if t)
+    parts = []
+    if masses:
+        walls = sum(1 for g in gids if g.startswith("wall-"))
+        ends = {0: "free at both ends", 1: "fixed to a wall at one end"}.get(
+            walls, "between two walls")
+        parts.append(f"drawing of a chain of {masses} masses joined by springs, {ends}")
+    elif ax.axison:
+        x, y = _plain(ax.get_xlabel()), _plain(ax.get_ylabel())
+        if x and y:
+            parts.append(f"{y} against {x}")
+        elif x or y:
+            parts.append(f"axis {x or y}")
+        if ax.images:
+            parts.append("colour map")
+    legend = ax.get_legend()
+    if legend is not None:
+        entries = [_plain(t.get_text()) for t in legend.get_texts()]
+        if entries:
+            head = _plain(legend.get_title().get_text())
+            parts.append(f"{head or 'curves'}: {_join(entries)}")
+    text = "; ".join(parts)
+    return f"{title}: {text}" if title and text else (title or text)
+
+
+def describe_figure(fig):
+    """Alt text for a figure, built from its titles, axis labels and legends.
+
+    The default alt text of :func:`show` and of live figures, so that no figure is ever
+    without one; a caller that knows what the figure shows (the lesson it makes) says so
+    better, with ``alt=``.
+
+    Parameters
+    ----------
+    fig : Figure, or an Axes of it
+
+    Returns
+    -------
+    str
+        For example ``"Figure: mass-normalised amplitude (kg^-1/2) against mass; curves:
+        mode 1: 1.4514 rad/s, ..."``; a chain drawing reads "drawing of a chain of 6 masses...".
+
+    >>> fig, ax = new_figure(figsize=(4, 3))
+    >>> _ = ax.plot([0, 1], [0, 1], label="x1"); _ = ax.legend()
+    >>> _ = ax.set(title="Free vibration", xlabel=TIME_LABEL, ylabel=DISPLACEMENT_LABEL)
+    >>> describe_figure(fig)
+    'Figure: Free vibration: displacement x (m) against time t (s); curves: x1'
+    >>> plt.close(fig)
+    """
+    fig = getattr(fig, "figure", fig)
+    suptitle = _plain(fig.get_suptitle()) if hasattr(fig, "get_suptitle") else ""
+    panels = [_describe_axes(ax) for ax in fig.axes if ax.get_visible()]
+    panels = [p for p in panels if p] or ["no labelled axes"]
+    head = f"Figure: {suptitle}. " if suptitle else "Figure: "
+    if len(panels) == 1:
+        return head + panels[0]
+    return head + f"{len(panels)} panels. " + " ".join(
+        f"Panel {i}: {p}." for i, p in enumerate(panels, 1))
+
+
+def figure_png(fig, dpi=100):
+    """The figure as PNG bytes, rendered on a fresh Agg canvas.
+
+    A live figure's own canvas (ipympl) keeps its pixels and its blitting background: the
+    image is drawn on a separate canvas, animated artists included.
+
+    Parameters
+    ----------
+    fig : Figure, or an Axes of it
+    dpi : float
+        Resolution of the image (100: 1 inch of figure = 100 pixels).
+
+    Returns
+    -------
+    bytes
+    """
+    import io
+
+    fig = getattr(fig, "figure", fig)
+    stale = fig.stale
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi, backend="agg")
+    if fig.stale != stale:
+        # Saving sets the face colour and puts it back, which marks the figure changed: a
+        # live figure would then redraw in full although its canvas is up to date.
+        fig.stale = stale
+    return buf.getvalue()
+
+
+def show(fig, alt=None, dpi=100):
     """Show a finished (static) figure as a PNG image in the notebook, and close it.
 
     The one way notebooks show a figure that no slider changes: the same picture in
@@ -169,25 +315,71 @@ def show(fig, dpi=100):
     static figure would otherwise become a live canvas), and no figure left open. Live figures
     are shown by their widget (:class:`vibelib.widgets.LiveFigure`).
 
+    The image carries alt text in the output's metadata (``{"image/png": {"alt": ...}}``),
+    where nbconvert, nbviewer and the static site read it; the text output stays
+    ``<IPython.core.display.Image object>``, as nbval has it stored.
+
     Parameters
     ----------
     fig : Figure, or an Axes of it
+    alt : str, optional
+        What the figure shows, in one or two sentences, for readers who cannot see it
+        (screen readers, a page whose images did not load). Default:
+        :func:`describe_figure` (titles, axis labels and legends).
     dpi : float
         Resolution of the image.
     """
-    import io
-
     from IPython.display import Image, display
 
     fig = getattr(fig, "figure", fig)
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=dpi)
+    alt = alt_text(fig, alt)
+    data = figure_png(fig, dpi=dpi)
     plt.close(fig)
-    display(Image(data=buf.getvalue(), format="png"))
+    display(Image(data=data, format="png", alt=alt))
+
+
+def alt_text(fig, alt=None):
+    """The alt text of ``fig``: ``alt`` on one line, or :func:`describe_figure`'s when None.
+
+    Parameters
+    ----------
+    fig : Figure, or an Axes of it
+    alt : str, optional
+        What the figure shows; a TypeError if not a str, a ValueError if blank.
+
+    Returns
+    -------
+    str
+
+    >>> alt_text(None, "  The first mode:   all masses move together ")
+    'The first mode: all masses move together'
+    """
+    if alt is None:
+        return describe_figure(fig)
+    if not isinstance(alt, str):
+        raise TypeError(f"alt must be a str saying what the figure shows, got "
+                        f"{type(alt).__name__}")
+    alt = " ".join(alt.split())
+    if not alt:
+        raise ValueError("alt must say what the figure shows, got an empty text")
+    return alt
 
 
 def legend_outside(ax, handles=None, labels=None, title=None):
-    """A legend to the right of the axes (constrained layout makes room for it)."""
+    """A legend to the right of the axes (constrained layout makes room for it).
+
+    Parameters
+    ----------
+    ax : Axes
+    handles, labels : sequences, optional
+        The entries; default: the labelled artists of ``ax``.
+    title : str, optional
+        Title of the legend.
+
+    Returns
+    -------
+    matplotlib.legend.Legend
+    """
     if handles is None:
         handles, labels = ax.get_legend_handles_labels()
     ncols = 1 if len(handles) <= 12 else 2
@@ -237,7 +429,7 @@ class _ChainDrawing:
     def __init__(self, system, ax, show_labels=True, size_figure=False, inch_per_unit=0.45):
         for attr in ("masses", "springs", "left", "right"):
             if not hasattr(system, attr):
-                raise ValueError("draw_system needs a chain built by vibelib.chain(...) "
+                raise TypeError("draw_system needs a chain built by vibelib.chain(...) "
                                  f"(it has masses, springs and end conditions); got {system!r}")
         self.system, self.ax = system, ax
         masses = np.asarray(system.masses, dtype=float)
@@ -484,10 +676,7 @@ def _mode_numbers(modes, n_modes):
         modes = [modes]
     out = []
     for j in modes:
-        if isinstance(j, bool) or int(j) != j or not 1 <= int(j) <= n_modes:
-            raise ValueError(f"modes must be mode numbers from 1 to {n_modes} "
-                             f"(1 is the lowest frequency), got {j!r}")
-        out.append(int(j))
+        out.append(checks.index("modes", j, n_modes, what="mode") + 1)
     return out
 
 
@@ -572,10 +761,8 @@ def plot_time_response(ax, t, x, labels=None, masses=None, ylabel=DISPLACEMENT_L
             raise ValueError(f"x must have shape (n, len(t)) = (n, {t.size}); "
                              f"got {np.shape(x)}")
     n = x.shape[0]
-    masses = list(range(1, n + 1)) if masses is None else [int(i) for i in masses]
-    for i in masses:
-        if not 1 <= i <= n:
-            raise ValueError(f"masses must be numbers from 1 to {n}, got {i}")
+    masses = (list(range(1, n + 1)) if masses is None
+              else [checks.index("masses", i, n) + 1 for i in masses])
     if labels is None:
         labels = [f"x{i}" for i in masses]
     elif len(labels) != len(masses):
@@ -637,9 +824,7 @@ def animate_mode(system, modal, mode, frames=40, amplitude=None, figsize=None,
     shapes = np.asarray(modal.shapes, dtype=float)
     omega = np.asarray(modal.omega_n, dtype=float)
     j = _mode_numbers([mode], omega.size)[0]
-    frames = int(frames)
-    if frames < 2:
-        raise ValueError(f"frames must be at least 2, got {frames}")
+    frames = checks.whole_number("frames", frames, minimum=2)
     phi = shapes[:, j - 1]
     if phi.size != len(system.masses):
         raise ValueError("modal does not belong to system: its shapes have "
@@ -659,9 +844,7 @@ def animate_mode(system, modal, mode, frames=40, amplitude=None, figsize=None,
             limits.append(0.3 * _SPRING_L / peak_rel)
         scale = min(limits) if limits else 0.0
     else:
-        amplitude = float(amplitude)
-        if not np.isfinite(amplitude) or amplitude < 0:
-            raise ValueError(f"amplitude must be a non-negative fraction, got {amplitude}")
+        amplitude = checks.real_number("amplitude", amplitude, minimum=0.0)
         scale = amplitude * _SPRING_L / peak if peak > 0 else 0.0
 
     with plt.ioff():
@@ -710,14 +893,15 @@ def animation_html(anim, dpi=60, close=True):
         as a still image.
     """
     player = anim
+    fig = compat.animation_figure(anim)
     frames = getattr(anim, "frame_count", None)
-    if getattr(anim, "show_frame", None) is not None and frames and frames % 2 == 0:
+    if (fig is not None and getattr(anim, "show_frame", None) is not None and frames
+            and frames % 2 == 0):
         # A mode moves as cos(omega t): frame k equals frame frames-k, so store half a period
         # and let the player run it forwards and backwards ("reflect"): same motion, half size.
-        player = _animation.FuncAnimation(anim._fig, anim.show_frame,
-                                          frames=range(frames // 2 + 1),
-                                          interval=getattr(anim, "_interval", 50), blit=False, repeat=True,
-                                          cache_frame_data=False)
+        player = _animation.FuncAnimation(fig, anim.show_frame, frames=range(frames // 2 + 1),
+                                          interval=compat.animation_interval(anim),
+                                          blit=False, repeat=True, cache_frame_data=False)
         mode = "reflect"
     else:
         mode = None
@@ -725,18 +909,14 @@ def animation_html(anim, dpi=60, close=True):
         html = player.to_jshtml(default_mode=mode)
     if player is not anim:
         anim.show_frame(0)
-        anim._draw_was_started = True     # rendered through its stand-in: no "deleted" warning
-        try:
-            player._stop()                # the stand-in never runs live
-        except Exception:
-            pass
+        compat.retire_animation(anim, player)   # rendered through its stand-in, never live
     found = re.search(r'id="_anim_img([0-9a-f]+)"', html)
     if found:
         old = found.group(1)
         digest = hashlib.sha1(html.replace(old, "").encode()).hexdigest()[:12]
         html = html.replace(old, f"{digest}n{next(_html_count)}")
-    if close:
-        plt.close(anim._fig)
+    if close and fig is not None:
+        plt.close(fig)
     try:
         from IPython.display import HTML
     except ImportError:      # pragma: no cover - IPython ships with every Jupyter install
@@ -744,4 +924,3 @@ def animation_html(anim, dpi=60, close=True):
     return HTML(html)
 
 
-_legend_outside = legend_outside   # the name other modules were first written against

@@ -52,6 +52,13 @@ class Table:
         return "0." + "0" * self.digits if s.strip("-0.") == "" else s
 
     def rows(self):
+        """The headings and the rows of formatted cells.
+
+        Returns
+        -------
+        heads : list of str
+        rows : list of list of str
+        """
         heads = list(self.columns)
         n = len(next(iter(self.columns.values()))) if heads else 0
         return heads, [[self._cell(self.columns[h][i]) for h in heads] for i in range(n)]
@@ -79,6 +86,18 @@ def modal_table(modal, digits=4, title=None):
     """The report's Table 2, with correct units: omega_n, zeta, 2 zeta omega_n, omega_d.
 
     Modes with zeta >= 1 are labelled (critically damped or over-damped: no oscillation).
+
+    Parameters
+    ----------
+    modal : ModalAnalysis
+        From :func:`vibelib.modal_analysis`.
+    digits : int
+        Decimals shown.
+    title : str, optional
+
+    Returns
+    -------
+    Table
     """
     kind = []
     for z in modal.zeta:

@@ -5,8 +5,8 @@ module here (imported by name, e.g. ``from vibelib.widgets import damping``), so
 package imports only the base names below.
 """
 
-from .base import (LiveFigure, clear_message, int_slider, message_widget, panel, safe_update,
-                   show_message, slider)
+from .base import (LiveFigure, clear_message, describe_error, int_slider, message_widget, panel,
+                   safe_update, show_message, show_note, slider)
 
-__all__ = ["LiveFigure", "clear_message", "int_slider", "message_widget", "panel",
-           "safe_update", "show_message", "slider"]
+__all__ = ["LiveFigure", "clear_message", "describe_error", "int_slider", "message_widget",
+           "panel", "safe_update", "show_message", "show_note", "slider"]

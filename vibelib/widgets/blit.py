@@ -16,6 +16,10 @@ a few milliseconds. It finds the moving artists itself, from matplotlib's ``stal
    labels and legend included) meets no other Axes and no figure-level artist; otherwise the
    figure is drawn in full.
 
+A builder may also declare its moving artists up front (:meth:`Blitter.declare`, through
+``LiveFigure.declare_moving``): then the first move blits too; what it leaves out is still
+found as in step 2 (``./suite bench widgets`` compares the two).
+
 The picture is the one a full draw gives, pixel for pixel (``tests/test_widgets_blit.py``
 compares them after every move): an artist drawn after a moving one, on pixels the moving one
 may reach (its clip box, a title's row), is animated too and drawn after it, so drawing the
@@ -43,6 +47,8 @@ from matplotlib.axes import Axes
 from matplotlib.colors import to_rgba
 from matplotlib.transforms import Bbox
 
+from ..presentation import compat
+
 __all__ = ["Blitter", "drawn_children"]
 
 #: A file to which every draw appends a line (blit or full, its time, why full): set the
@@ -55,6 +61,14 @@ def drawn_children(ax):
 
     As ``matplotlib.axes.Axes.draw`` chooses them: every child but the patch (no spines without
     a frame, no Axis objects with the axis off), sorted by zorder with a stable sort.
+
+    Parameters
+    ----------
+    ax : Axes
+
+    Returns
+    -------
+    list of Artist
     """
     children = [c for c in ax.get_children() if c is not ax.patch]
     if not (ax.axison and ax.get_frame_on()):
@@ -112,8 +126,7 @@ def _reach(artist, ax, renderer, moving=True):
     clipbox = artist.get_clip_box() if artist.get_clip_on() else None
     if clipbox is not None:
         return Bbox(clipbox.get_points()).padded(_PAD)
-    titles = (ax.title, getattr(ax, "_left_title", None), getattr(ax, "_right_title", None))
-    if any(artist is t for t in titles):
+    if any(artist is t for t in compat.axes_titles(ax)):
         # its row over its Axes (and as far as the text now runs): from below the baseline
         # to two lines above it, whatever the text
         fig = artist.get_figure(root=True)
@@ -168,7 +181,8 @@ class Blitter:
         How many of each :meth:`draw` has done (tests and benchmarks read them): blits (only
         the moving artists), redraws of the changed Axes alone, full draws.
     animated : list of Artist
-        The artists this blitter has marked animated.
+        The artists this blitter has marked animated: those that move (:attr:`moving`) and
+        those drawn over them.
     """
 
     def __init__(self, fig):
@@ -189,11 +203,22 @@ class Blitter:
         self._moving = set()            # animated because they changed (not for their order)
         self._blocked = set()           # Axes drawn in full whatever moves
         self._limits = {}               # Axes -> limits at the last full draw (for the log)
+        self._to_order = set()          # Axes with declared artists, not yet ordered
         self._cid = fig.canvas.mpl_connect("draw_event", self._on_draw)
 
     # -- state -------------------------------------------------------------------------------
+    @property
+    def moving(self):
+        """The artists animated because they moved (found, or declared), not for their order.
+
+        Returns
+        -------
+        list of Artist
+        """
+        return [a for a in self.animated if a in self._moving]
+
     def _renderer(self):
-        return getattr(self.fig.canvas, "renderer", None)
+        return compat.current_renderer(self.fig.canvas)
 
     def _same_size(self):
         """Whether the figure still has the pixel size of the kept background.
@@ -202,7 +227,7 @@ class Blitter:
         canvas keeps its old renderer until the next full draw.
         """
         renderer = self._renderer()
-        size = tuple(int(v) for v in self.fig.bbox.size)
+        size = tuple(round(v) for v in self.fig.bbox.size)
         return (renderer is not None and self._size == size
                 and (renderer.width, renderer.height) == size)
 
@@ -235,6 +260,8 @@ class Blitter:
             if self._redraw_changed_axes():
                 self._log("axes", start, why)
                 return
+        if self._to_order:
+            self._order_declared()
         self.full_draws += 1
         canvas.draw()                        # _on_draw keeps the background, draws the rest
         self._log("full", start, why)
@@ -333,10 +360,10 @@ class Blitter:
         renderer = event.renderer
         if (event.canvas is not self.fig.canvas or renderer is not self._renderer()
                 or event.canvas.is_saving()
-                or "open_group" in vars(renderer)):    # a layout pass (drawing disabled)
+                or compat.is_layout_pass(renderer)):   # drawing disabled: nothing drawn
             return
         self.background = event.canvas.copy_from_bbox(self.fig.bbox)
-        self._size = (renderer.width, renderer.height)
+        self._size = (round(renderer.width), round(renderer.height))
         self._extents = {ax: ax.get_tightbbox(renderer) for ax in self._rescaling
                          if ax.get_visible() and ax in self.fig.axes}
         if _LOG:
@@ -361,36 +388,82 @@ class Blitter:
             ax.stale = False
         self.fig.stale = False
 
+    def declare(self, artists):
+        """Declare artists that the sliders move: animated from now on, no discovery needed.
+
+        A head start (``./suite bench widgets`` measures it against discovery): the first
+        move after the first draw blits too, instead of a full draw that finds what moved.
+        What else moves is still found as usual, so a missing artist costs time, never a
+        wrong picture.
+
+        Parameters
+        ----------
+        artists : iterable of Artist
+            Children of this figure's Axes (lines, texts, patches, collections...).
+        """
+        artists = list(artists)
+        for artist in artists:
+            ax = getattr(artist, "axes", None)
+            if ax is None or ax not in self.fig.axes or artist not in ax.get_children():
+                raise ValueError(f"artists must be children of this figure's Axes, got "
+                                 f"{artist!r}")
+        for artist in list(artists):
+            titles = compat.axes_titles(artist.axes)
+            if any(artist is t for t in titles):     # set_title touches all three
+                artists += [t for t in titles if t not in artists]
+        for artist in artists:
+            if not artist.get_animated():
+                self._animate(artist)
+                self._moving.add(artist)
+            self._to_order.add(artist.axes)
+        self.invalidate()
+
     def _learn(self):
         """Mark animated the children that changed in stale Axes, and what must draw over them."""
         renderer = self.fig.canvas.get_renderer()
         for ax in self.fig.axes:
             if ax in self._blocked or not ax.stale:
                 continue
-            drawn = drawn_children(ax)
-            moved = [a for a in drawn if not a.get_animated() and _learnable(a) and _changed(a)]
+            moved = [a for a in drawn_children(ax)
+                     if not a.get_animated() and _learnable(a) and _changed(a)]
             if not moved:
                 continue
             for artist in moved:
                 self._animate(artist)
             self._moving.update(moved)
-            # An artist drawn after a moving one, on pixels it may paint, must be drawn after
-            # it on every move too; one that overlaps none of them can stay in the background.
-            reach = []
-            for artist in drawn:
-                if artist.get_animated():
-                    reach.append(self._reach(artist, ax, renderer))
-                elif reach and _overlaps(artist, reach, renderer):
-                    if _blocks_blitting(artist):
-                        self._block(ax, drawn)
-                        break
-                    self._animate(artist)
-                    self._reaches[artist] = _reach(artist, ax, renderer, moving=False)
-                    reach.append(self._reaches[artist])
+            self._order(ax, renderer)
         quiet = [ax for ax in self.fig.axes if not ax.stale]
         self._block_overlapped(renderer)
         for ax in quiet:                # measuring extents re-placed titles: nothing changed
             ax.stale = False
+
+    def _order(self, ax, renderer):
+        """Animate what ``ax`` draws after its moving artists, on pixels they may paint.
+
+        Such an artist must be drawn after them on every move too; one that overlaps none of
+        them can stay in the background. Axes where that cannot be done are blocked.
+        """
+        drawn = drawn_children(ax)
+        reach = []
+        for artist in drawn:
+            if artist.get_animated():
+                reach.append(self._reach(artist, ax, renderer))
+            elif reach and _overlaps(artist, reach, renderer):
+                if _blocks_blitting(artist):
+                    self._block(ax, drawn)
+                    break
+                self._animate(artist)
+                self._reaches[artist] = _reach(artist, ax, renderer, moving=False)
+                reach.append(self._reaches[artist])
+
+    def _order_declared(self):
+        """Before a full draw: order what was declared (:meth:`declare`) in its Axes."""
+        renderer = self.fig.canvas.get_renderer()
+        for ax in self._to_order:
+            if ax not in self._blocked and ax in self.fig.axes:
+                self._order(ax, renderer)
+        self._to_order.clear()
+        self._block_overlapped(renderer)
 
     def _block_overlapped(self, renderer):
         """Axes whose moving artists may paint where a later Axes (or figure text) draws.

@@ -19,11 +19,12 @@ import zlib
 
 import numpy as np
 
+from ..core import checks
+from ..presentation import compat
+
 __all__ = ["encode_png", "diff_frame", "install"]
 
 _SIGNATURE = b"\x89PNG\r\n\x1a\n"
-_PROTOCOL = ("_png_is_old", "_force_full", "_last_buff", "set_image_mode", "get_renderer",
-             "get_diff_image")
 
 
 def _chunk(kind, body):
@@ -40,6 +41,10 @@ def encode_png(rgba, level=1):
     level : int
         zlib compression level, 0 (none) to 9 (smallest).
 
+    Returns
+    -------
+    bytes
+
     >>> import io, PIL.Image
     >>> img = np.zeros((2, 3, 4), np.uint8); img[1, 2] = (213, 94, 0, 255)
     >>> back = np.asarray(PIL.Image.open(io.BytesIO(encode_png(img))))
@@ -50,46 +55,61 @@ def encode_png(rgba, level=1):
     if rgba.ndim != 3 or rgba.shape[2] != 4 or rgba.dtype != np.uint8:
         raise ValueError(f"rgba must be a (height, width, 4) uint8 array, got "
                          f"{rgba.shape} {rgba.dtype}")
-    if not 0 <= int(level) <= 9:
-        raise ValueError(f"level must be 0 to 9, got {level}")
+    level = checks.whole_number("level", level, minimum=0, maximum=9)
     height, width = rgba.shape[:2]
     rows = np.empty((height, 1 + 4 * width), np.uint8)
     rows[:, 0] = 0                                # filter type 0 (none) on every row
     rows[:, 1:] = rgba.reshape(height, 4 * width)
     header = struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)     # 8-bit RGBA
     return b"".join([_SIGNATURE, _chunk(b"IHDR", header),
-                     _chunk(b"IDAT", zlib.compress(rows, int(level))), _chunk(b"IEND", b"")])
+                     _chunk(b"IDAT", zlib.compress(rows, level)), _chunk(b"IEND", b"")])
 
 
 def diff_frame(canvas):
     """The next frame of a webagg canvas (PNG bytes), or None when nothing new was drawn.
 
-    A full frame when the page asked for one (``_force_full``), the size changed, or a pixel
-    is not opaque (a diff cannot say "now transparent"); else only the changed pixels.
+    A full frame when the page asked for one, the size changed, or a pixel is not opaque (a
+    diff cannot say "now transparent"); else only the changed pixels. The canvas's frame
+    state is read and written through :func:`vibelib.presentation.compat.frame_state`.
+
+    Parameters
+    ----------
+    canvas : webagg canvas (ipympl's)
+        A ValueError if it has no frame protocol.
+
+    Returns
+    -------
+    bytes or None
     """
-    if not canvas._png_is_old:
+    state = compat.frame_state(canvas)
+    if state is None:
+        raise ValueError(f"canvas: {type(canvas).__name__} has no webagg frame protocol")
+    if not state.due:
         return None
     pixels = np.asarray(canvas.get_renderer().buffer_rgba())
     words = pixels.view(np.uint32).reshape(pixels.shape[:2])    # one compare per pixel
-    last = canvas._last_buff
-    if canvas._force_full or last.shape != words.shape or not (pixels[..., 3] == 255).all():
-        canvas.set_image_mode("full")
+    last = state.last
+    if state.force_full or last.shape != words.shape or not (pixels[..., 3] == 255).all():
+        state.set_mode("full")
         frame = words
     else:
-        canvas.set_image_mode("diff")
+        state.set_mode("diff")
         frame = np.where(words != last, words, 0)
-    canvas._last_buff = words.copy()
-    canvas._force_full = False
-    canvas._png_is_old = False
+    state.sent(words.copy())
     return encode_png(frame.view(np.uint8).reshape(*frame.shape, 4))
 
 
 def install(canvas):
     """Make ``canvas`` (ipympl's, or any webagg canvas) encode its frames with :func:`diff_frame`.
 
-    Returns True when installed; False, changing nothing, for a canvas without that protocol.
+    Parameters
+    ----------
+    canvas : FigureCanvas
+
+    Returns
+    -------
+    bool
+        True when installed; False, changing nothing, for a canvas without that protocol
+        (matplotlib's own encoder then sends the frames).
     """
-    if not all(hasattr(canvas, name) for name in _PROTOCOL):
-        return False
-    canvas.get_diff_image = lambda: diff_frame(canvas)
-    return True
+    return compat.replace_frame_encoder(canvas, diff_frame)

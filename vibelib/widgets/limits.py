@@ -9,31 +9,47 @@ read from the back of a lecture room. So:
 * :func:`follow_limits` keeps the current limits while the data fit in them and fill at least
   half of them, and otherwise picks new ones with round ends (steps of 1, 1.2, 1.5, 2, 2.5, 3,
   4, 5, 6, 8 x 10^k), so a small move seldom rescales and a large one always does.
+
+:func:`nice_ceiling` is the suite's one round-number rule (axis limits here, slider ranges
+and axis tops in the widget builders).
 """
 
 import math
 
 import numpy as np
 
+from ..core import checks
+
 __all__ = ["set_limits", "follow_limits", "nice_ceiling"]
 
 _NICE = (1.0, 1.2, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0)
 
 
+def _tidy(v):
+    return float(f"{v:.12g}")                               # 0.08, not 0.08000000000000002
+
+
 def nice_ceiling(x):
     """The smallest round number >= ``x`` > 0 (1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6, 8 x 10^k).
+
+    Parameters
+    ----------
+    x : float
+        Positive and finite.
+
+    Returns
+    -------
+    float
 
     >>> nice_ceiling(0.0731), nice_ceiling(3.0), nice_ceiling(417.0)
     (0.08, 3.0, 500.0)
     """
-    x = float(x)
-    if not (np.isfinite(x) and x > 0):
-        raise ValueError(f"x must be a positive finite number, got {x}")
+    x = checks.real_number("x", x, minimum=0.0, strict=True)
     e = math.floor(math.log10(x))
     scale = 10.0 ** e
     m = x / scale
     v = next(v for v in _NICE if v >= m * (1 - 1e-12))     # 1 <= m < 10: always one
-    return float(f"{v * scale:.12g}")                         # 0.08, not 0.08000000000000002
+    return _tidy(v * scale)
 
 
 def _axis_methods(ax, axis):
@@ -45,14 +61,25 @@ def _axis_methods(ax, axis):
 def set_limits(ax, x=None, y=None):
     """Set ``ax``'s x and/or y limits, each only if it differs from the current one.
 
-    Returns True when a limit changed.
+    Parameters
+    ----------
+    ax : Axes
+    x, y : (float, float), optional
+        New limits; None leaves that axis alone.
+
+    Returns
+    -------
+    bool
+        True when a limit changed.
     """
     changed = False
     for axis, lim in (("x", x), ("y", y)):
         if lim is None:
             continue
         get, put = _axis_methods(ax, axis)
-        lim = (float(lim[0]), float(lim[1]))
+        lim = tuple(checks.real_number(f"{axis} limit", v) for v in lim)
+        if len(lim) != 2:
+            raise ValueError(f"{axis} must be two limits (low, high), got {len(lim)} numbers")
         if tuple(get()) != lim:
             put(*lim)
             changed = True
@@ -90,15 +117,13 @@ def follow_limits(ax, lo, hi, axis="y", margin=0.05, fill=0.5, from_zero=False):
     get, put = _axis_methods(ax, axis)
     if getattr(ax, f"get_{axis}scale")() != "linear":
         raise ValueError(f"follow_limits needs a linear {axis} axis")
-    lo, hi = float(lo), float(hi)
-    if not (np.isfinite(lo) and np.isfinite(hi) and lo <= hi):
-        raise ValueError(f"lo and hi must be finite with lo <= hi, got {lo}, {hi}")
+    lo, hi = checks.real_number("lo", lo), checks.real_number("hi", hi)
+    if lo > hi:
+        raise ValueError(f"lo and hi must have lo <= hi, got {lo}, {hi}")
     if from_zero and lo < 0:
         raise ValueError(f"lo must be >= 0 for an axis from zero, got {lo}")
-    if not 0 <= margin <= 0.1:
-        raise ValueError(f"margin must be in [0, 0.1], got {margin}")
-    if not 0 <= fill <= 0.5:
-        raise ValueError(f"fill must be in [0, 0.5], got {fill}")
+    margin = checks.real_number("margin", margin, minimum=0.0, maximum=0.1)
+    fill = checks.real_number("fill", fill, minimum=0.0, maximum=0.5)
     span = hi - lo
     if span == 0:
         span = abs(hi) or 1.0
@@ -118,6 +143,6 @@ def follow_limits(ax, lo, hi, axis="y", margin=0.05, fill=0.5, from_zero=False):
     else:
         step = nice_ceiling((need_hi - need_lo) / 5.0)
         new = (math.floor(need_lo / step) * step, math.ceil(need_hi / step) * step)
-        new = tuple(float(f"{v:.12g}") for v in new)
+        new = tuple(_tidy(v) for v in new)
     put(*new)
     return True

@@ -1,0 +1,141 @@
+"""vibelib.presentation.compat: the matplotlib/ipympl internals live figures rely on.
+
+These tests fail loudly when a new matplotlib or ipympl changes an internal that compat uses:
+then fix compat.py (and only it), check the figures in a browser (tests/browser), and update
+``compat.TESTED`` and ``environment.txt`` together. They also check the fallbacks: a canvas
+without the internals gets plain ``draw_idle()`` and matplotlib's own frames.
+"""
+
+import pathlib
+import re
+
+import matplotlib
+
+matplotlib.use("Agg", force=True)
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+from vibelib.presentation import compat  # noqa: E402
+from vibelib.widgets import LiveFigure, frames, slider  # noqa: E402
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+
+# ipympl's manager makes its toolbar the way traitlets deprecates; nothing of ours.
+pytestmark = pytest.mark.filterwarnings("ignore:Passing unrecognized arguments:DeprecationWarning")
+
+
+def test_every_internal_is_there_in_the_installed_versions():
+    from ipympl.backend_nbagg import Canvas
+    problems = compat.check(page_canvas=Canvas)
+    assert problems == [], (
+        f"matplotlib/ipympl internals changed ({compat.versions()}, compat checked with "
+        f"{compat.TESTED}): fix vibelib/presentation/compat.py: " + "; ".join(problems))
+
+
+def test_installed_versions_are_the_tested_and_pinned_ones():
+    pins = dict(re.findall(r"^([A-Za-z0-9_.-]+)==(\S+)", (ROOT / "environment.txt").read_text(),
+                           re.M))
+    for name, tested in compat.TESTED.items():
+        assert pins.get(name) == tested, (
+            f"environment.txt pins {name}=={pins.get(name)}, compat was checked with {tested}: "
+            "run tests/test_compat.py and tests/browser, then update compat.TESTED")
+        assert compat.versions()[name] == tested, (
+            f"{name} {compat.versions()[name]} is installed, compat was checked with {tested}")
+
+
+def _ipympl_canvas(fig):
+    from ipympl.backend_nbagg import Canvas, FigureManager
+    canvas = Canvas(fig)
+    FigureManager(canvas, 1)
+    canvas.manager.refresh_all = lambda: None       # no page: frames stay due until asked for
+    return canvas
+
+
+def test_ipympl_draw_requests_and_frames_go_through_compat():
+    fig = Figure(figsize=(2, 1.5))
+    canvas = _ipympl_canvas(fig)
+    ax = fig.add_subplot()
+    line, = ax.plot([0, 1], [0, 1])
+    asked = []
+    assert compat.is_page_canvas(canvas)
+    assert compat.route_page_draws(canvas, lambda: asked.append("draw"))
+    canvas.handle_event({"type": "draw"})                  # the page asks for the figure
+    assert asked == ["draw"]
+    assert frames.install(canvas)
+    canvas.draw()
+    state = compat.frame_state(canvas)
+    assert state is not None and state.due                 # drawn: a frame is due
+    frame = canvas.get_diff_image()                        # ours: a full first frame
+    assert frame[:8] == b"\x89PNG\r\n\x1a\n" and not state.due
+    assert state.last.shape == (150, 200)                  # one uint32 per pixel
+    assert canvas.get_diff_image() is None                 # nothing new drawn
+    line.set_ydata([1, 0])
+    canvas.draw()
+    assert state.due and not state.force_full
+    assert canvas.get_diff_image() is not None
+    plt.close(fig)
+
+
+def test_titles_layout_pass_renderer_and_animation():
+    fig = Figure(figsize=(2, 1.5))
+    canvas = FigureCanvasAgg(fig)
+    ax = fig.add_subplot()
+    left, right = ax.set_title("l", loc="left"), ax.set_title("r", loc="right")
+    assert compat.axes_titles(ax) == (ax.title, left, right)
+    assert compat.current_renderer(canvas) is None         # never made one
+    layout = []
+    canvas.mpl_connect("draw_event", lambda e: layout.append(compat.is_layout_pass(e.renderer)))
+    fig.draw_without_rendering()
+    canvas.draw()
+    assert layout == [True, False]
+    assert compat.current_renderer(canvas) is canvas.get_renderer()
+    from matplotlib.animation import FuncAnimation
+    with plt.ioff():
+        afig = plt.figure()
+    anim = FuncAnimation(afig, lambda k: [], frames=3, interval=25, cache_frame_data=False)
+    assert compat.animation_figure(anim) is afig and compat.animation_interval(anim) == 25.0
+    compat.retire_animation(anim, anim)                    # no warning, no timer left
+    plt.close(afig)
+
+
+class _NoRouteCanvas(FigureCanvasAgg):
+    """A page canvas (it sends events) whose draw requests cannot be routed."""
+    draw_idles = 0
+
+    def send_event(self, event_type, **kwargs):
+        pass
+
+    def draw_idle(self, *args, **kwargs):
+        _NoRouteCanvas.draw_idles += 1
+
+
+def test_missing_internals_fall_back_to_plain_draw_idle():
+    def setup(live):
+        live.line, = live.ax.plot([0, 1], [0, 0])
+
+    def redraw(live, y):
+        live.line.set_ydata([0, y])
+
+    live = LiveFigure({"y": slider("y", 0.5, 0, 1, 0.1)}, setup=setup, redraw=redraw)
+    try:
+        _NoRouteCanvas(live.fig)
+        assert compat.route_page_draws(live.fig.canvas, lambda: None) is False
+        assert compat.frame_state(live.fig.canvas) is None
+        assert frames.install(live.fig.canvas) is False
+        live.connect_canvas()
+        assert live.blitter is None and not live.page_draws
+        before = _NoRouteCanvas.draw_idles
+        live.sliders["y"].value = 0.8
+        assert _NoRouteCanvas.draw_idles == before + 1     # the plain way
+        np.testing.assert_array_equal(live.line.get_ydata(), [0, 0.8])
+    finally:
+        live.close()
+
+
+def test_frames_refuse_a_canvas_without_the_protocol():
+    with pytest.raises(ValueError, match="no webagg frame protocol"):
+        frames.diff_frame(FigureCanvasAgg(Figure()))

@@ -725,3 +725,21 @@ def test_modal_free_vibration_of_a_free_chain_with_a_damped_rigid_body_mode():
     fv0 = mf.modal_free_vibration(vl.chain([1.0, 2.0], [3.0], left="free", right="free"), t,
                                   x0, v0)
     np.testing.assert_allclose(fv0.x, expm_free(M, K, np.zeros((2, 2)), x0, t, v0), atol=1e-13)
+
+
+def test_exercises_accept_rounded_and_whole_float_answers_review2():
+    # Review (issue 11): three significant figures of zeta_3 are a right answer, mode numbers
+    # typed as 4.0 are mode numbers, and a zeta given in per cent gets its own hint.
+    w, _ = eig_reference()
+    hand = 0.3 / (2 * w[2]) + 0.05 * w[2] / 2
+    assert bool(ex.check_1(round(hand, 3))) and bool(ex.check_1(f"{hand:.3g}"))
+    zeta = 0.05 / w + 0.2 * w                       # alpha = 0.1 1/s, beta = 0.4 s
+    over = [i + 1 for i in range(6) if zeta[i] >= 1]
+    assert bool(ex.check_2([float(i) for i in over])) and bool(ex.check_2(np.array(over)))
+    assert not ex.check_2([over[0] + 0.5]) and not ex.check_2([True])
+    t, x = ex.decay_record()
+    peaks = np.nonzero((x[1:-1] > x[:-2]) & (x[1:-1] >= x[2:]))[0] + 1
+    delta = np.log(x[peaks[0]] / x[peaks[1]])
+    zeta_pc = 100 * delta / np.sqrt(4 * np.pi ** 2 + delta ** 2)
+    fb = ex.check_4(zeta_pc)
+    assert not fb and "percentage" in fb.reason and f"{zeta_pc / 100:.3f}" not in fb.reason

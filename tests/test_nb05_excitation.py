@@ -641,3 +641,27 @@ def test_forces_on_the_walls_against_the_reactions_of_the_full_model():
     H = vl.frequency.receptance(report_damped(), w0, mass=1)[:, 0]
     assert abs(200 * (1 + 1j * w0 * 0.2) * H[0] - reaction_left) < 1e-12
     assert abs(400 * (1 + 1j * w0 * 0.2) * H[5] - reaction_right) < 1e-12
+
+
+def test_exercises_read_units_and_hint_slips_review2():
+    # Review (issue 11): answers with their unit are read, Hz is not rad/s, a complex X and a
+    # percentage get their own hint, and no message shows the answer.
+    s = vl.rayleigh(vl.report_system(), 0.1, 0.2)
+    X = np.linalg.solve(s.K - 9.0 * s.M + 3j * s.C, np.eye(6)[0])[0]      # independent solve
+    amp = abs(X)
+    for form in (f"{amp:.5f} m", f"{amp * 1e3:.3f} mm", f"{amp * 1e3:.3f}mm",
+                 f"{amp * 1e2:.4f} cm"):
+        assert bool(ex.check_3(form)), form
+    for slip, word in ((X, "complex amplitude"), (f"{amp:.5f} kg", "not a unit"),
+                       (amp * 1e3, "millimetres")):
+        fb = ex.check_3(slip)
+        assert not fb and word in fb.reason and f"{amp:.4f}" not in fb.reason, (slip, fb)
+    assert bool(ex.check_1("3.4 rad/s")) and bool(ex.check_1("3.4 1/s"))
+    fb = ex.check_1("3.4 Hz")
+    assert not fb and "Hz" in fb.reason
+    w, mag = ex.frf_record()
+    band = np.flatnonzero(mag >= mag.max() / np.sqrt(2))
+    zeta = (w[band[-1]] - w[band[0]]) / (2 * w[np.argmax(mag)])
+    assert bool(ex.check_4(zeta))
+    fb = ex.check_4(100 * zeta)
+    assert not fb and "percentage" in fb.reason

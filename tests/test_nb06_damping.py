@@ -624,3 +624,40 @@ def test_notebook_discrete_dampers_numbers():
     om = np.sqrt(om)
     np.testing.assert_allclose(np.diag(V.T @ C @ V) / (2 * om),
                                [0.0335, 0.0493, 0.0573, 0.0700, 0.0758, 0.1375], atol=5e-5)
+
+
+def test_exercise_2_and_5_units_and_percentages_review2():
+    # Review (issue 11): the rest position may be typed with its unit (m, mm, cm) and a bare
+    # number in mm gets a unit hint; a zeta in per cent gets its own hint. Independent: the
+    # turning points of Coulomb friction fall by 2 mu m g / k per half cycle.
+    p = ex.EX2
+    band = p["mu"] * p["m"] * p["g"] / p["k"]
+    x, loss = p["x0"], 2 * band
+    while abs(x) > band:
+        x = -np.sign(x) * (abs(x) - loss)
+    for form in (f"{x:.5f} m", f"{1e3 * x:.3f} mm", f"{1e2 * x:.4f} cm", f"{x:.5f}"):
+        assert bool(ex.check_2(form)), form
+    fb = ex.check_2(1e3 * x)
+    assert not fb and "millimetres" in fb.reason
+    fb = ex.check_2(f"{x:.5f} s")
+    assert not fb and "not a unit" in fb.reason
+    t, xr = ex.decay_record()
+    peaks = np.flatnonzero((xr[1:-1] > xr[:-2]) & (xr[1:-1] >= xr[2:])) + 1
+    delta = np.log(xr[peaks[0]] / xr[peaks[-1]]) / (peaks.size - 1)
+    zeta = delta / np.sqrt(4 * np.pi ** 2 + delta ** 2)
+    assert bool(ex.check_5(zeta))
+    fb = ex.check_5(100 * zeta)
+    assert not fb and "percentage" in fb.reason and f"{zeta:.3f}" not in fb.reason
+    fb = ex.check_4("15 Hz")
+    assert not fb and "Hz" in fb.reason
+
+
+def test_exercise_1_pair_with_units_review2():
+    # Independent: equal zeta at modes 2 and 4 from the two linear equations of section 7.1.
+    w = np.sqrt(scipy.linalg.eigh(vl.report_system().K, vl.report_system().M, eigvals_only=True))
+    A = np.array([[1 / (2 * w[1]), w[1] / 2], [1 / (2 * w[3]), w[3] / 2]])
+    alpha, beta = np.linalg.solve(A, [0.04, 0.04])
+    assert bool(ex.check_1((f"{alpha:.4f} 1/s", f"{beta:.5f} s")))
+    assert bool(ex.check_1((alpha, f"{1e3 * beta:.3f} ms")))
+    fb = ex.check_1((alpha, f"{beta:.5f} 1/s"))
+    assert not fb and "not a unit of beta" in fb.reason

@@ -155,3 +155,21 @@ def test_feedback_renders_without_the_answer():
     fb = ex.check_1(-14.1421)
     assert "Not yet" in repr(fb) and "Not yet" in fb._repr_html_()
     assert "7.07" not in fb._repr_html_()
+
+
+def test_exercises_read_units_signs_and_typographic_minus_review2():
+    # Review (issue 11). Independent: K[2,1] = -k2 = -200 N/m over sqrt(m2 m1), m1 = 40 kg;
+    # the static deflection of mass 6 is (K^-1)[6,6] of the report's K.
+    k21 = -200.0 / np.sqrt(20.0 * 40.0)
+    for form in (f"\u2212{abs(k21):.3f}", f"{k21:.3f} 1/s^2", f"{k21:.3f} s^-2"):
+        assert bool(ex.check_1(form)), form
+    assert not ex.check_1(f"{k21:.3f} Hz^2")
+    K = np.diag([400.0, 500, 600, 600, 700, 800]) - np.diag([200.0, 300, 300, 300, 400], 1) \
+        - np.diag([200.0, 300, 300, 300, 400], -1)
+    x6 = np.linalg.inv(K)[5, 5]
+    for form in (f"{x6:.6f} m", f"{1e3 * x6:.4f} mm", x6):
+        assert bool(ex.check_2(form)), form
+    fb = ex.check_2(-x6)
+    assert not fb and "sign" in fb.reason
+    fb = ex.check_2(np.linalg.inv(K)[0, 0])
+    assert not fb and "mass one" in fb.reason and f"{x6:.5f}" not in fb.reason

@@ -23,6 +23,7 @@ from ..core.modal import modal_analysis
 from ..core.response import response
 from ..core.systems import REPORT_ALPHA, REPORT_BETA, System, report_system
 from ._feedback import close_to, read_number, right, wrong
+from .ex06_damping import read_with_unit
 
 __all__ = ["check_1", "check_2", "check_3", "check_4", "decay_record", "EXERCISE_1_ALPHA",
            "EXERCISE_1_BETA", "EXERCISE_2_ALPHA", "EXERCISE_2_BETA", "EXERCISE_3_BETA"]
@@ -44,7 +45,8 @@ def check_1(zeta_3):
 
     The natural frequencies do not change with Rayleigh damping, and
     ``2 zeta_i omega_i = alpha + beta omega_i^2`` (report, section 4), so
-    ``zeta_3 = alpha / (2 omega_3) + beta omega_3 / 2``. Accepted to within 0.1 %.
+    ``zeta_3 = alpha / (2 omega_3) + beta omega_3 / 2``. Accepted to within 0.5 % (three
+    significant figures are enough).
 
     Parameters
     ----------
@@ -65,7 +67,7 @@ def check_1(zeta_3):
         return fb
     m = _modes(EXERCISE_1_ALPHA, EXERCISE_1_BETA)
     expected = m.zeta[2]
-    if np.isclose(x, expected, rtol=1e-3):
+    if np.isclose(x, expected, rtol=5e-3):
         return right("zeta_3 = alpha/(2 omega_3) + beta omega_3/2: the natural frequencies are "
                      "the undamped ones, whatever alpha and beta are")
     # Common slips, recognised without saying the value.
@@ -86,7 +88,7 @@ def check_1(zeta_3):
                      "entry")
     if x < 0:
         return wrong("a damping ratio of a damped mode is positive")
-    return close_to(x, expected, rtol=1e-3, what="zeta_3")
+    return close_to(x, expected, rtol=5e-3, what="zeta_3")
 
 
 def check_2(modes):
@@ -120,7 +122,10 @@ def check_2(modes):
                      "only one")
     chosen = set()
     for k in modes:
-        if isinstance(k, bool) or not isinstance(k, (numbers.Integral, np.integer)):
+        # 4.0 is mode 4 too; 4.5 and True are not mode numbers.
+        whole_float = isinstance(k, (float, np.floating)) and float(k).is_integer()
+        if isinstance(k, (bool, np.bool_)) or not (
+                isinstance(k, (numbers.Integral, np.integer)) or whole_float):
             return wrong("mode numbers are whole numbers (mode one has the lowest frequency)")
         if not 1 <= int(k) <= 6:
             return wrong("the chain has six modes, numbered from one (lowest frequency) to six")
@@ -150,8 +155,8 @@ def check_3(alpha):
 
     Parameters
     ----------
-    alpha : float
-        The student's alpha (1/s).
+    alpha : float or str
+        The student's alpha, a number in 1/s or a text with its unit (``"2.5 1/s"``).
 
     Returns
     -------
@@ -160,7 +165,7 @@ def check_3(alpha):
     >>> check_3(None)
     Not yet: no answer yet: put your value of alpha (a number in 1/s) in place of None
     """
-    x, fb = read_number(alpha, "alpha", "1/s")
+    x, fb = read_with_unit(alpha, "alpha", "1/s", (0, 0, -1))
     if fb is not None:
         return fb
     w1 = _modes(0.0, 0.0).omega_n[0]
@@ -234,6 +239,9 @@ def check_4(zeta):
     for n in (3, 4, 5):
         if np.isclose(x, n * expected, rtol=0.03):
             return wrong("your decrement spans several periods: divide it by their number")
+    if np.isclose(x / 100, expected, rtol=0.03):
+        return wrong("that looks like a percentage: give zeta as a plain number (a fraction "
+                     "of critical damping, not per cent)")
     if x <= 0 or x >= 1:
         return wrong("the record oscillates while it decays, so 0 < zeta < 1")
     return close_to(x, expected, rtol=0.03, what="zeta")

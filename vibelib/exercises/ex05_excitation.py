@@ -23,6 +23,7 @@ from ..core.systems import REPORT_ALPHA, REPORT_BETA, System, report_system
 from . import units
 from ._feedback import close_to, quote, read_number, right, wrong
 from .units import UnitError
+from .ex06_damping import read_with_unit
 
 __all__ = ["check_1", "check_2", "check_3", "check_4", "frf_record", "parse_unit", "UnitError",
            "EXERCISE_1_T_MAX", "EXERCISE_3_OMEGA", "MAX_UNIT_LENGTH"]
@@ -56,8 +57,8 @@ def check_1(omega):
 
     Parameters
     ----------
-    omega : float
-        The student's forcing frequency (rad/s).
+    omega : float or str
+        The student's forcing frequency, a number in rad/s or a text with its unit.
 
     Returns
     -------
@@ -68,7 +69,7 @@ def check_1(omega):
     >>> bool(check_1(50.0))
     False
     """
-    x, fb = read_number(omega, "omega", "rad/s")
+    x, fb = read_with_unit(omega, "omega", "rad/s", (0, 0, -1))
     if fb is not None:
         return fb
     if not 0.5 <= x <= 50.0:
@@ -181,8 +182,9 @@ def check_3(amplitude):
 
     Parameters
     ----------
-    amplitude : float
-        The student's amplitude (m).
+    amplitude : float or str
+        The student's amplitude, a number in m or a text with its unit (``"2 mm"``,
+        ``"0.002 m"``).
 
     Returns
     -------
@@ -191,7 +193,10 @@ def check_3(amplitude):
     >>> check_3(None)
     Not yet: no answer yet: put your value of the amplitude (a number in m) in place of None
     """
-    x, fb = read_number(amplitude, "the amplitude", "m")
+    if isinstance(amplitude, (complex, np.complexfloating)):
+        return wrong("that is the complex amplitude X_1 (its modulus and its phase): the "
+                     "amplitude asked for is its modulus, abs(X_1), in m")
+    x, fb = read_with_unit(amplitude, "the amplitude", "m", (0, 1, 0))
     if fb is not None:
         return fb
     s = _report()
@@ -269,6 +274,9 @@ def check_4(zeta):
                      "apart, where |H| is its peak over sqrt(2)")
     if np.isclose(x, 1 / (2 * expected), rtol=0.03):
         return wrong("that is the quality factor Q; zeta is 1 / (2 Q)")
+    if np.isclose(x / 100, expected, rtol=0.03):
+        return wrong("that looks like a percentage: give zeta as a plain number (a fraction "
+                     "of critical damping, not per cent)")
     if x <= 0 or x >= 1:
         return wrong("the curve has a peak, so 0 < zeta < 1/sqrt(2)")
     return close_to(x, expected, rtol=0.03, what="zeta")

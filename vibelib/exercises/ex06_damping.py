@@ -29,10 +29,10 @@ from ..core.modal import is_proportional, modal_analysis
 from ..core.systems import chain, report_system
 from ..topics import friction
 from . import units
-from ._feedback import as_number, close_to, quote, read_number, right, wrong
+from ._feedback import close_to, quote, read_number, right, wrong
 
 __all__ = ["check_1", "check_2", "check_3", "check_4", "check_5", "decay_record", "EX1_ZETA",
-           "EX1_MODES", "EX2", "EX4"]
+           "EX1_MODES", "EX2", "EX4", "read_with_unit"]
 
 #: Exercise 1: the target damping ratio and the two modes (1-based).
 EX1_ZETA = 0.04
@@ -53,7 +53,7 @@ def check_1(answer):
     Parameters
     ----------
     answer : (float, float)
-        alpha (1/s) and beta (s).
+        alpha (1/s) and beta (s); each may be a text with its unit (``"0.1 1/s"``).
 
     Returns
     -------
@@ -61,9 +61,12 @@ def check_1(answer):
     """
     if answer is None or isinstance(answer, str) or np.ndim(answer) != 1 or len(answer) != 2:
         return wrong("give your answer as a pair (alpha, beta): alpha in 1/s, beta in s")
-    alpha, beta = as_number(answer[0]), as_number(answer[1])
-    if alpha is None or beta is None:
-        return wrong("alpha and beta must both be finite numbers")
+    alpha, bad = read_with_unit(answer[0], "alpha", "1/s", (0, 0, -1))
+    if bad is not None:
+        return bad
+    beta, bad = read_with_unit(answer[1], "beta", "s", (0, 0, 1))
+    if bad is not None:
+        return bad
     omega_all = modal_analysis(report_system()).omega_n
     omega = omega_all[[i - 1 for i in EX1_MODES]]
     w1, w2 = omega
@@ -107,14 +110,15 @@ def check_2(answer):
 
     Parameters
     ----------
-    answer : float
-        Where the mass comes to rest (m).
+    answer : float or str
+        Where the mass comes to rest: a number in m, or a text with its unit
+        (``"-0.01 m"``, ``"-10 mm"``).
 
     Returns
     -------
     Feedback
     """
-    x, feedback = read_number(answer, "the rest position", "m, with its sign")
+    x, feedback = read_with_unit(answer, "the rest position", "m, with its sign", (0, 1, 0))
     if feedback is not None:
         return feedback
     p = EX2
@@ -128,6 +132,9 @@ def check_2(answer):
     if abs(x + x_rest) <= tol:
         return wrong("right distance from the centre, wrong side: count the half cycles, each "
                      "one ends on the other side")
+    if abs(x / 1000 - x_rest) <= tol:
+        return wrong("that looks like millimetres: give the rest position in m (or write the "
+                     "unit, as in \"-10 mm\")")
     if abs(abs(x) - (abs(x_rest) + d2)) <= tol:
         return wrong("that is a turning point, but there the spring force still beats static "
                      "friction: the mass moves on for another half cycle")
@@ -189,7 +196,7 @@ def check_4(answer):
     -------
     Feedback
     """
-    c, feedback = _with_unit(answer, "the dashpot", "N s/m", (1, 0, -1))
+    c, feedback = read_with_unit(answer, "the dashpot", "N s/m", (1, 0, -1))
     if feedback is not None:
         return feedback
     m, k = EX4["m"], EX4["k"]
@@ -219,18 +226,54 @@ def check_4(answer):
                  "exert with c x' for long waves")
 
 
+# Scaled units the parser refuses as ambiguous ("mm" could be m m) or does not know, which
+# students type for lengths and times: unit text -> (factor to SI, SI dimensions).
+_SCALED = {"mm": (1e-3, (0, 1, 0)), "cm": (1e-2, (0, 1, 0)), "ms": (1e-3, (0, 0, 1))}
+
 # A number, then (optionally) its unit: "15", "15 N s/m", "1.5e1 kg/s".
 _VALUE_UNIT = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$",
                          re.DOTALL)
 
 
-def _with_unit(answer, what, unit, dims):
+def read_with_unit(answer, what, unit, dims):
     """A number, or a text "number unit" whose unit has the SI dimensions ``dims`` (kg, m, s).
 
-    Returns ``(value, None)``, or ``(None, Feedback)`` saying what is wrong with it.
+    The one reading of "a value with its unit" for the exercise checks (notebooks 03, 05, 06):
+    the unit is read by :func:`vibelib.exercises.units.parse_unit`, so every SI form of the
+    unit is accepted (and mm, cm, ms, which it does not read); a plain number is read by
+    ``read_number`` as given in ``unit``.
+
+    Parameters
+    ----------
+    answer : object
+        What the student put in place of None: a number, or a text such as ``"15 kg/s"``.
+    what : str
+        How the quantity is named in the messages ("the dashpot").
+    unit : str
+        The unit the answer is asked in, for the messages ("N s/m").
+    dims : tuple of int
+        The powers (kg, m, s) of that unit, e.g. ``(1, 0, -1)`` for N s/m.
+
+    Returns
+    -------
+    (float, None) or (None, Feedback)
+
+    Examples
+    --------
+    >>> read_with_unit("2.5 1/s", "alpha", "1/s", (0, 0, -1))
+    (2.5, None)
+    >>> read_with_unit("2.5 kg", "alpha", "1/s", (0, 0, -1))[1]
+    Not yet: 'kg' is not a unit of alpha, which is in 1/s
     """
     if isinstance(answer, str) and len(answer) <= units.MAX_LENGTH + 30:
         match = _VALUE_UNIT.match(answer)
+        if match and match.group(2) in _SCALED:
+            factor, got = _SCALED[match.group(2)]
+            if tuple(got) != tuple(dims):
+                return None, wrong(f"{quote(match.group(2))} is not a unit of {what}, which "
+                                   f"is in {unit}")
+            x, feedback = read_number(match.group(1), what, unit)
+            return (None, feedback) if feedback is not None else (factor * x, None)
         if match and match.group(2):
             try:
                 got = units.parse_unit(match.group(2))
@@ -239,6 +282,11 @@ def _with_unit(answer, what, unit, dims):
                                    f"in {unit}")
             except (ValueError, ArithmeticError, RecursionError):
                 return None, wrong(f"I could not read that unit; give {what} in {unit}")
+            if re.search(r"hz|hertz", match.group(2), re.IGNORECASE) and \
+                    not re.search(r"hz", unit, re.IGNORECASE):
+                # Hz has the dimension 1/s, but 1 Hz is 2 pi rad/s: never the same number.
+                return None, wrong(f"Hz counts cycles per second; give {what} in {unit} "
+                                   f"(1 Hz is 2 pi rad/s)")
             if tuple(got) != tuple(dims):
                 return None, wrong(f"{quote(match.group(2))} is not a unit of {what}, which "
                                    f"is in {unit}")
@@ -302,5 +350,8 @@ def check_5(answer):
             return wrong(hint)
     if z <= 0:
         return wrong("the peaks fall, so zeta is positive")
+    if abs(z / 100 - zeta) <= 0.03 * zeta:
+        return wrong("that looks like a percentage: give zeta as a plain number (a fraction "
+                     "of critical damping, not per cent)")
     return wrong("take the ratio of two peaks N periods apart, delta = ln(x_k / "
                  "x_(k+N)) / N, then zeta from delta = 2 pi zeta / sqrt(1 - zeta^2)")

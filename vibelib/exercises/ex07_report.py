@@ -14,6 +14,7 @@ from ..core.modal import modal_analysis
 from ..core.systems import REPORT_ALPHA, REPORT_MASSES, REPORT_SPRINGS, report_system
 from ..topics.report import K_TILDE
 from ._feedback import read_number, right, wrong
+from .ex06_damping import read_with_unit
 
 __all__ = ["check_1", "check_2", "check_3", "M1_EXERCISE", "ALPHA_3", "BETA_3"]
 
@@ -30,9 +31,17 @@ def _expected_1():
     return _K21 / np.sqrt(_MASSES[1] * M1_EXERCISE)
 
 
-def _number(answer, what, unit):
-    """The answer as a float, or the Feedback saying what to give instead."""
-    return read_number(answer, what, unit)
+def _number(answer, what, unit, dims=None):
+    """The answer as a float, or the Feedback saying what to give instead.
+
+    A text may use the typographic minus (copied from a page) and, when ``dims`` (the SI
+    powers of kg, m, s) is given, carry its unit ("-7 1/s^2", "2 mm").
+    """
+    if isinstance(answer, str):
+        answer = answer.replace("\u2212", "-")
+    if dims is None:
+        return read_number(answer, what, unit)
+    return read_with_unit(answer, what, unit, dims)
 
 
 def _near(a, b, rtol=1e-3):
@@ -46,15 +55,16 @@ def check_1(answer):
 
     Parameters
     ----------
-    answer : float
-        The entry (1/s^2); a numeric string is accepted too. Right within 0.1 %.
+    answer : float or str
+        The entry (1/s^2); a numeric string is accepted too (also with the minus sign
+        "\u2212" or a unit, "-7 1/s^2"). Right within 0.1 %.
 
     Returns
     -------
     Feedback
     """
     x, bad = _number(answer, "the mass-normalised entry in row two, column one",
-                     "one over seconds squared")
+                     "one over seconds squared", (0, 0, -2))
     if bad is not None:
         return bad
     e = _expected_1()
@@ -99,14 +109,15 @@ def check_2(answer):
 
     Parameters
     ----------
-    answer : float
-        The deflection (m); a numeric string is accepted too. Right within 0.1 %.
+    answer : float or str
+        The deflection (m); a numeric string is accepted too, or a text with its unit
+        ("2 mm"). Right within 0.1 %.
 
     Returns
     -------
     Feedback
     """
-    x, bad = _number(answer, "the deflection", "metres")
+    x, bad = _number(answer, "the deflection", "metres", (0, 1, 0))
     if bad is not None:
         return bad
     e = _expected_2()
@@ -124,6 +135,11 @@ def check_2(answer):
     if _near(x, 1 / _MASSES[-1] / 50.6474) or _near(x, 1 / _MASSES[-1] / 2.1067):
         return wrong("that is the report's one-mode model with one over the mass; sum over all "
                      "six modes with the weights S squared")
+    if x <= 0:
+        return wrong("check the sign: a steady push on mass six moves it the way it is pushed")
+    if _near(x, np.linalg.inv(report_system().K)[0, 0]):
+        return wrong("that is the flexibility at mass one; the force and the deflection asked "
+                     "for are both at mass six (row and column six)")
     if abs(x) < abs(e):
         return wrong("too small: sum the contributions of all the modes")
     return wrong("too large: each mode's weight is S squared over omega squared")

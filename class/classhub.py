@@ -1,0 +1,242 @@
+"""The pieces of ``./suite hub`` that are code, not settings: the roster, the authenticator,
+the spawner. ``jupyterhub_config.py`` beside this file wires them up.
+
+Roster file (``--roster=FILE``): one student per line, ``#`` starts a comment, blank lines are
+ignored; a line ``name instructor`` marks an instructor (a JupyterHub admin). Names are
+lower-case letters, digits, ``_`` and ``-``, starting with a letter, at most 20 characters
+(they become Unix user names, see :class:`StudentSpawner`)::
+
+    # EM 301, autumn term
+    ada instructor
+    alice
+    bob
+
+Isolation: every student is a separate Unix user (``vib-<name>`` by default; the prefix keeps a
+roster name such as ``root`` or ``daemon`` from ever mapping onto a system account), with a home
+of mode 0700, and the single-user server and its kernels run under that user id. Unix
+permissions are the isolation the kernel itself enforces on every file access (a kernel may run
+any code, so isolation inside one user id would be none). The hub must run as root to switch
+user ids; ``useradd`` creates the user at the first start.
+
+Memory limit: when cgroup v2 is writable (``/sys/fs/cgroup``), each student's server and kernels
+run in their own cgroup ``vibelib-hub/<user>`` with ``memory.max`` = ``Spawner.mem_limit``
+(swap off), so a runaway kernel is killed by the kernel's OOM killer without touching anybody
+else. Where cgroup v2 cannot be written (cgroup v1, a container without delegation) the limit is
+not enforced and the hub log says so once per start.
+"""
+
+import os
+import pathlib
+import pwd
+import re
+import shutil
+import subprocess
+
+from firstuseauthenticator import FirstUseAuthenticator
+from jupyterhub.spawner import LocalProcessSpawner, set_user_setuid
+from traitlets import Unicode
+
+NAME = re.compile(r"[a-z][a-z0-9_-]{0,19}")
+ROLES = ("student", "instructor")
+
+
+def read_roster(path):
+    """Students and instructors of a roster file.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The roster: one ``name`` or ``name instructor`` per line; ``#`` comments.
+
+    Returns
+    -------
+    (set of str, set of str)
+        Every name allowed to log in, and the instructors among them (admins).
+    """
+    allowed, instructors = set(), set()
+    text = pathlib.Path(path).read_text(encoding="utf-8")
+    for number, line in enumerate(text.splitlines(), start=1):
+        words = line.split("#", 1)[0].split()
+        if not words:
+            continue
+        name, role = words[0], (words[1] if len(words) > 1 else "student")
+        if len(words) > 2 or role not in ROLES:
+            raise ValueError(f"roster {path}, line {number}: expected 'name' or "
+                             f"'name instructor', got {line.strip()!r}")
+        if not NAME.fullmatch(name):
+            raise ValueError(f"roster {path}, line {number}: name {name!r} must be lower-case "
+                             "letters, digits, '_' or '-', start with a letter and have at "
+                             "most 20 characters")
+        if name in allowed:
+            raise ValueError(f"roster {path}, line {number}: {name!r} is listed twice")
+        allowed.add(name)
+        if role == "instructor":
+            instructors.add(name)
+    if not allowed:
+        raise ValueError(f"roster {path} names nobody")
+    return allowed, instructors
+
+
+def closed_parent(path):
+    """The first directory above ``path`` (as given, then with symlinks resolved) that other
+    users cannot enter (no execute bit for others), or None when an unprivileged user can
+    reach it.
+
+    Parameters
+    ----------
+    path : str or path-like
+        A file, e.g. the students' python.
+
+    Returns
+    -------
+    pathlib.Path or None
+    """
+    given = pathlib.Path(os.path.abspath(path))
+    for place in (given, pathlib.Path(os.path.realpath(path))):
+        for parent in reversed(place.parents):
+            if not os.stat(parent).st_mode & 0o001:
+                return parent
+    return None
+
+
+class RosterFirstUseAuthenticator(FirstUseAuthenticator):
+    """FirstUseAuthenticator that refuses a name off the roster before it touches the password
+    store (the parent would store a password for any name, then the hub refuses the login)."""
+
+    async def authenticate(self, handler, data):
+        name = self.normalize_username(data.get("username", ""))
+        if name not in self.allowed_users:
+            return None
+        return await super().authenticate(handler, data)
+
+
+def _write(path, text):
+    with open(path, "w") as f:
+        f.write(text)
+
+
+class StudentSpawner(LocalProcessSpawner):
+    """Each student's server as their own Unix user, with their own copy of the notebooks.
+
+    At every start: the Unix user ``user_prefix + name`` is created when missing (home under
+    ``home_base``, mode 0700, no login shell); ``notebooks/`` is copied into the home on the
+    first start only (later starts keep the student's edits); the server and its kernels run as
+    that user, in a memory cgroup when one can be made.
+    """
+
+    user_prefix = Unicode("vib-", help="Prefix of the Unix user of each hub user.").tag(config=True)
+    home_base = Unicode("/home", help="Where the students' homes are made.").tag(config=True)
+    notebooks_source = Unicode("", help="The notebooks each student gets a copy of.").tag(config=True)
+    cgroup_base = Unicode("/sys/fs/cgroup/vibelib-hub",
+                          help="cgroup v2 directory of the students' memory cgroups.").tag(config=True)
+
+    @property
+    def system_user(self):
+        return self.user_prefix + self.user.name
+
+    @property
+    def home(self):
+        return pathlib.Path(self.home_base) / self.system_user
+
+    def ensure_user(self):
+        """Create the Unix user and home when missing; copy the notebooks at the first start."""
+        name = self.system_user
+        try:
+            pwd.getpwnam(name)
+        except KeyError:
+            self.home.parent.mkdir(parents=True, exist_ok=True)
+            subprocess.run(["useradd", "--home-dir", str(self.home), "--no-create-home",
+                            "--shell", "/usr/sbin/nologin", "--user-group", "--no-log-init",
+                            "--comment", f"vibelib hub student {self.user.name}", name],
+                           check=True, capture_output=True)
+        entry = pwd.getpwnam(name)
+        self.home.mkdir(mode=0o700, exist_ok=True)
+        os.chown(self.home, entry.pw_uid, entry.pw_gid)
+        os.chmod(self.home, 0o700)
+        target = self.home / "notebooks"
+        if self.notebooks_source and not target.exists():
+            shutil.copytree(self.notebooks_source, target,
+                            ignore=shutil.ignore_patterns(".ipynb_checkpoints"))
+            for path in [target, *target.rglob("*")]:
+                os.chown(path, entry.pw_uid, entry.pw_gid, follow_symlinks=False)
+        return entry
+
+    def _cgroup(self):
+        """The student's cgroup v2 directory with memory.max set, or None (and why)."""
+        if not self.mem_limit:
+            return None, "no mem_limit configured"
+        root = pathlib.Path(self.cgroup_base).parent
+        if not (root / "cgroup.controllers").exists():
+            return None, f"{root} is not a cgroup v2 hierarchy"
+        try:
+            if "memory" not in (root / "cgroup.subtree_control").read_text().split():
+                _write(root / "cgroup.subtree_control", "+memory")
+            base = pathlib.Path(self.cgroup_base)
+            base.mkdir(exist_ok=True)
+            if "memory" not in (base / "cgroup.subtree_control").read_text().split():
+                _write(base / "cgroup.subtree_control", "+memory")
+            group = base / self.system_user
+            group.mkdir(exist_ok=True)
+            _write(group / "memory.max", str(int(self.mem_limit)))
+            if (group / "memory.swap.max").exists():
+                _write(group / "memory.swap.max", "0")
+            return group, ""
+        except OSError as error:
+            return None, f"cgroup v2 not writable here ({error})"
+
+    def make_preexec_fn(self, name):
+        # ``name`` is the hub user's; the process runs as the student's Unix user.
+        setuid = set_user_setuid(self.system_user)
+        procs = None if self.cgroup is None else str(self.cgroup / "cgroup.procs")
+
+        def preexec():
+            if procs:                       # join the cgroup while still root, then drop
+                _write(procs, "0")
+            setuid()
+        return preexec
+
+    def user_env(self, env):
+        entry = pwd.getpwnam(self.system_user)
+        env.update(USER=entry.pw_name, HOME=entry.pw_dir, SHELL="/bin/sh")
+        return env
+
+    def check_reachable(self):
+        """Refuse (RuntimeError) when the server's interpreter lies in a directory that other
+        users cannot enter (a pyenv under /root): the student's server could not start."""
+        closed = closed_parent(self.cmd[0])
+        if closed is not None:
+            raise RuntimeError(
+                f"{self.cmd[0]} ({os.path.realpath(self.cmd[0])}) is inside {closed}, which "
+                "other users cannot enter: make the suite's .venv from a system python "
+                "(rm -rf .venv; PYTHON=/usr/bin/python3 ./suite lab)")
+
+    async def start(self):
+        self.check_reachable()
+        self.ensure_user()
+        self.cgroup, why = self._cgroup()
+        if self.cgroup is None:
+            self.log.warning("memory limit for %s not enforced: %s", self.system_user, why)
+        else:
+            self.log.info("memory limit for %s: %d bytes (%s)", self.system_user,
+                          self.mem_limit, self.cgroup)
+        return await super().start()
+
+    async def stop(self, now=False):
+        await super().stop(now=now)
+        group = pathlib.Path(self.cgroup_base) / self.system_user
+        try:
+            group.rmdir()                   # empty once every process of the student is gone
+        except OSError:
+            pass
+
+    cgroup = None
+
+
+if __name__ == "__main__":
+    # python3 class/classhub.py ROSTER: the roster as the Helm values' Authenticator block.
+    import sys
+    names, admins = read_roster(sys.argv[1])
+    print("hub:\n  config:\n    Authenticator:\n      allowed_users:")
+    print("\n".join(f"        - {n}" for n in sorted(names)))
+    print("      admin_users:")
+    print("\n".join(f"        - {n}" for n in sorted(admins)))

@@ -1,0 +1,31 @@
+"""Voila configuration of ``./suite voila`` (lecture mode), loaded through
+``--Voila.config_file_paths=class``.
+
+Warm kernel pool: each notebook is run ahead of its visitors by ``VIBELIB_VOILA_POOL`` kernels
+(default 2 for one notebook, 1 per notebook for the tree), so opening a page takes a kernel that
+has already executed every cell and only the page itself (assets, widget views, first figure
+images) remains to be done. The pool is refilled ``VIBELIB_VOILA_FILL_DELAY`` seconds after a
+kernel is taken (default 20 s): refilling means executing the whole notebook again, which on a
+2-core machine would otherwise compete with the page being opened for the CPU. Kernels of closed
+or idle pages are culled after ``VIBELIB_VOILA_IDLE_TIMEOUT`` seconds (default 900); kernels
+waiting in the pool are never culled (voila exempts them).
+"""
+
+import os
+import pathlib
+import sys
+
+c = get_config()  # noqa: F821  (traitlets gives config files this function)
+env = os.environ.get
+
+single = len(sys.argv) > 1 and any(a.endswith(".ipynb") for a in sys.argv[1:])
+pool = int(env("VIBELIB_VOILA_POOL", "2" if single else "1"))
+c.VoilaConfiguration.preheat_kernel = pool > 0
+c.VoilaConfiguration.default_pool_size = max(pool, 0)
+c.VoilaKernelManager.fill_delay = float(env("VIBELIB_VOILA_FILL_DELAY", "20"))
+idle = int(env("VIBELIB_VOILA_IDLE_TIMEOUT", "900"))
+c.MappingKernelManager.cull_idle_timeout = idle
+c.MappingKernelManager.cull_interval = max(min(idle // 4, 60), 5)
+c.MappingKernelManager.cull_connected = False
+# The notebooks' widgets are the page: no traceback is ever shown to the audience.
+c.VoilaConfiguration.show_tracebacks = False

@@ -1,0 +1,242 @@
+"""Page open to live sliders in lecture mode (issue 15), cold and from a warm kernel pool.
+
+    .venv/bin/python tests/benchmarks/run.py page_open
+    .venv/bin/python tests/benchmarks/bench_page_open.py [NOTEBOOK ...]    # some only
+    .venv/bin/python tests/benchmarks/bench_page_open.py --sizing          # memory, CPU
+
+For each widget notebook (found as the browser tests find them), ``./suite voila NOTEBOOK`` is
+started twice on a free port of 127.0.0.1: with ``--pool=0`` (cold: every page starts a kernel
+and runs the notebook) and with ``--pool=N`` (warm: N kernels have run it before the page is
+opened; the benchmark waits for the log line saying the pool is full). Each open is a new
+browser context (no cache), closed before the next. Measured on the page's own clock, from the
+start of navigation:
+
+* ``first byte``: the server began sending the page (cold: after the kernel started);
+* ``html``: the whole page received (cold: every cell executed);
+* ``assets``: the load event (scripts, styles, fonts);
+* ``widgets``: the first slider on the page (the widget views rendered);
+* ``live``: every live panel has its sliders and its figure drawn by the kernel -- the figure
+  of the benchmark (issue target: median 2 s, at most 3 s, warm).
+
+``VIBELIB_BENCH_OPENS`` (default 3) opens per notebook and mode; ``VIBELIB_BENCH_POOL`` the
+warm pool size (default the number of opens, so that every warm open finds a kernel that has run
+the notebook and no refill competes with it).
+"""
+
+import os
+import pathlib
+import signal
+import statistics
+import subprocess
+import sys
+import time
+import urllib.request
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "browser"))
+import browserkit as bk  # noqa: E402
+
+TARGET_S, LIMIT_S = 2.0, 3.0
+
+_TIMES_JS = r"""
+(n) => {
+  const t = performance.getEntriesByType('navigation')[0];
+  const figures = Array.from(document.querySelectorAll('.jupyter-matplotlib-canvas-div canvas'))
+      .filter(c => window.__vl.isFigure(c));
+  const drawn = figures.filter(c => window.__vl.draws.some(d => d.canvas === c));
+  const panels = new Set();
+  for (const s of document.querySelectorAll('.widget-slider'))
+    if (s.querySelector('.noUi-handle')) { const c = window.__vl.figureOf(s); if (c) panels.add(c); }
+  const vl = window.__vl;
+  if (!vl.firstSlider && document.querySelector('.widget-slider .noUi-handle'))
+    vl.firstSlider = performance.now();
+  if (!vl.live && panels.size >= n && figures.length && drawn.length === figures.length)
+    vl.live = Math.max(...drawn.map(c => vl.draws.find(d => d.canvas === c).t));
+  return {firstByte: t.responseStart, html: t.responseEnd, assets: t.loadEventEnd || null,
+          widgets: vl.firstSlider || null, live: vl.live || null};
+}
+"""
+
+
+class SuiteVoila:
+    """``./suite voila NOTEBOOK --pool=N`` on a free port; :meth:`stop` ends it and its kernels."""
+
+    def __init__(self, notebook, pool, timeout=600):
+        self.port = bk.free_port()
+        self.base = f"http://127.0.0.1:{self.port}"
+        self.log_path = pathlib.Path(f"/tmp/vibelib-bench-voila-{self.port}.log")
+        self._log = open(self.log_path, "wb")
+        env = dict(os.environ, VIBELIB_VOILA_FILL_DELAY="30")
+        self.proc = subprocess.Popen(
+            [str(bk.REPO / "suite"), "voila", str(notebook), f"--pool={pool}", "--no-browser",
+             f"--port={self.port}", "--Voila.ip=127.0.0.1", "--Voila.port_retries=0"],
+            cwd=str(bk.REPO), env=env, stdout=self._log, stderr=subprocess.STDOUT,
+            stdin=subprocess.DEVNULL, start_new_session=True)
+        deadline = time.monotonic() + timeout
+        while True:
+            text = self.log_path.read_text(errors="replace")
+            served = "Voila is running at" in text or "Voilà is running at" in text
+            if served and (pool == 0 or "is filled with" in text):
+                break
+            if self.proc.poll() is not None or time.monotonic() > deadline:
+                self.stop()
+                raise RuntimeError(f"voila did not get ready:\n{text[-3000:]}")
+            time.sleep(0.5)
+        # "filled" means the pool's kernels started running the notebook; wait until every one
+        # of them has finished (its CPU quiet for 2 s), as before a lecture.
+        import psutil
+        quiet = 0
+        while pool and quiet < 4:
+            kernels = _kernels(self.proc.pid)
+            busy = len(kernels) < pool or any(k.cpu_percent(0.5) > 10.0 for k in kernels)
+            quiet = 0 if busy else quiet + 1
+            if time.monotonic() > deadline:
+                self.stop()
+                raise RuntimeError("the pool's kernels did not finish running the notebook")
+        del psutil
+
+    def stop(self):
+        if self.proc.poll() is None:
+            self.proc.send_signal(signal.SIGTERM)
+            try:
+                self.proc.wait(30)
+            except subprocess.TimeoutExpired:
+                pass
+        try:
+            os.killpg(self.proc.pid, signal.SIGKILL)
+        except (ProcessLookupError, PermissionError):
+            pass
+        self._log.close()
+        self.log_path.unlink(missing_ok=True)
+
+
+def open_once(browser, server, n_panels):
+    """One page open: the phases (s from navigation start), the page closed after."""
+    page = bk.new_page(browser)
+    try:
+        page.goto(server.base + "/", wait_until="commit", timeout=120_000)
+        page.wait_for_function(f"(n) => ({_TIMES_JS})(n).live !== null", arg=n_panels,
+                               timeout=180_000, polling=20)
+        times = page.evaluate(_TIMES_JS, n_panels)
+    finally:
+        bk.close_page(page, unload=True)
+    return {k: (v / 1000.0 if v else float("nan")) for k, v in times.items()}
+
+
+def measure(notebooks=None, opens=None, pool=None):
+    """{(notebook, mode): [phase dicts]} for every widget notebook, cold and warm."""
+    from playwright.sync_api import sync_playwright
+    opens = int(os.environ.get("VIBELIB_BENCH_OPENS", opens or 3))
+    pool = int(os.environ.get("VIBELIB_BENCH_POOL", pool or opens))
+    directory = bk.notebook_dir()
+    notebooks = notebooks or bk.widget_notebooks(directory)
+    out = {}
+    with sync_playwright() as pw:
+        browser = bk.launch_chromium(pw)
+        try:
+            for name in notebooks:
+                path = directory / name
+                n_panels = len(bk.widget_cells(path))
+                for mode, size in (("cold", 0), ("warm", pool)):
+                    server = SuiteVoila(path, size)
+                    try:
+                        runs = [open_once(browser, server, n_panels) for _ in range(opens)]
+                    finally:
+                        server.stop()
+                    out[(name, mode)] = runs
+                    print(f"  {name} {mode}: " + ", ".join(
+                        f"{k} {statistics.median(r[k] for r in runs):.2f}"
+                        for k in runs[0]), flush=True)
+        finally:
+            browser.close()
+    return out
+
+
+def run(notebooks=None):
+    rows = []
+    for (name, mode), runs in measure(notebooks).items():
+        live = statistics.median(r["live"] for r in runs)
+        target = f"<= {LIMIT_S:g} s" if mode == "warm" else "(report)"
+        ok = live <= LIMIT_S if mode == "warm" else True
+        rows.append((f"{name.removesuffix('.ipynb')} {mode}: open to live sliders", live, "s",
+                     target, ok))
+    return rows
+
+
+
+
+# --------------------------------------------------------------------------------------------
+# Sizing: memory and CPU per student (README "For a class")
+# --------------------------------------------------------------------------------------------
+
+def _memory(proc):
+    """(PSS, RSS) in MiB of a psutil process: PSS shares the common library pages fairly."""
+    info = proc.memory_full_info()
+    return getattr(info, "pss", info.rss) / 2**20, info.rss / 2**20
+
+
+def _kernels(pid):
+    import psutil
+    return [p for p in psutil.Process(pid).children(recursive=True)
+            if "ipykernel" in " ".join(p.cmdline())]
+
+
+def sizing(notebook="04_pulse_responses.ipynb", drags=20):
+    """Memory of an idle kernel, of a JupyterLab server, of a kernel that has run ``notebook``
+    (and after ``drags`` slider drags), and the kernel CPU time per drag. Returns a dict."""
+    import tempfile
+    import jupyter_client
+    import psutil
+    from playwright.sync_api import sync_playwright
+    out = {}
+    km = jupyter_client.KernelManager(kernel_name="python3")
+    km.start_kernel()
+    try:
+        client = km.client()
+        client.start_channels()
+        client.wait_for_ready(timeout=120)
+        time.sleep(1.0)
+        out["idle kernel"] = _memory(psutil.Process(km.provisioner.process.pid))
+        client.stop_channels()
+    finally:
+        km.shutdown_kernel(now=True)
+    lab = bk.Server("lab", pathlib.Path(tempfile.mkdtemp(prefix="vibelib-sizing-")))
+    try:
+        time.sleep(2.0)
+        out["JupyterLab server (no kernel)"] = _memory(psutil.Process(lab.proc.pid))
+    finally:
+        lab.stop()
+    path = bk.notebook_dir() / notebook
+    server = SuiteVoila(path, 0)
+    try:
+        with sync_playwright() as pw:
+            browser = bk.launch_chromium(pw)
+            page = bk.new_page(browser)
+            page.goto(server.base + "/", wait_until="commit", timeout=120_000)
+            bk.wait_voila_ready(page, len(bk.widget_cells(path)))
+            kernel = _kernels(server.proc.pid)[0]
+            out[f"kernel, {notebook} run"] = _memory(kernel)
+            slider = bk.live_sliders(page)[0]
+            cpu0, t0 = sum(kernel.cpu_times()[:2]), time.monotonic()
+            direction = slider.direction()
+            for i in range(drags):
+                slider.settle(slider.drag(direction if i % 2 == 0 else -direction))
+            cpu1, t1 = sum(kernel.cpu_times()[:2]), time.monotonic()
+            out[f"kernel, after {drags} drags"] = _memory(kernel)
+            out["kernel CPU per drag (s)"] = (cpu1 - cpu0) / drags
+            out["wall time per drag, settled (s)"] = (t1 - t0) / drags
+            bk.close_page(page, unload=True)
+            browser.close()
+    finally:
+        server.stop()
+    out["load average (1 min) at the end"] = os.getloadavg()[0]
+    return out
+
+
+if __name__ == "__main__":
+    if sys.argv[1:] == ["--sizing"]:
+        for key, value in sizing().items():
+            print(f"  {key:40s} {value}")
+    else:
+        for row in run(sys.argv[1:] or None):
+            print(f"  {row[0]:58s} {row[1]:10.3g} {row[2]:5s} target {row[3]:10s} "
+                  f"{'ok' if row[4] else 'MISSED'}")

@@ -1,0 +1,165 @@
+"""The class-serving configuration, offline (issue 15): the roster format, the hub's settings,
+the Voila pool settings, and the Zero to JupyterHub image definition and Helm values.
+
+No server is started here (tests/browser/test_hub.py and test_voila_pool.py do that).
+"""
+
+import pathlib
+import re
+import runpy
+import sys
+
+import pytest
+import yaml
+
+REPO = pathlib.Path(__file__).resolve().parents[1]
+CLASS = REPO / "class"
+sys.path.insert(0, str(CLASS))
+import classhub  # noqa: E402
+
+
+def _roster(tmp_path, text):
+    path = tmp_path / "roster.txt"
+    path.write_text(text)
+    return path
+
+
+def test_roster_names_instructors_and_comments(tmp_path):
+    path = _roster(tmp_path, "# class\nada instructor  # teaches\n\nalice\nbob_2\n")
+    assert classhub.read_roster(path) == ({"ada", "alice", "bob_2"}, {"ada"})
+
+
+@pytest.mark.parametrize("text, words", [
+    ("alice\nalice\n", "twice"),
+    ("Alice\n", "lower-case"),
+    ("root;rm\n", "lower-case"),
+    ("alice admin\n", "name instructor"),
+    ("alice instructor extra\n", "name instructor"),
+    ("# nobody\n", "names nobody"),
+    ("a" * 21 + "\n", "20 characters"),
+])
+def test_roster_refuses_bad_lines(tmp_path, text, words):
+    with pytest.raises(ValueError, match=words):
+        classhub.read_roster(_roster(tmp_path, text))
+
+
+class _Config(dict):
+    """Enough of traitlets' Config for a config file: c.Section.key = value."""
+
+    def __getattr__(self, name):
+        return self.setdefault(name, _Config())
+
+    def __setattr__(self, name, value):
+        self[name] = value
+
+
+def _load(path, env, monkeypatch, argv=None):
+    for k, v in env.items():
+        monkeypatch.setenv(k, v)
+    if argv is not None:
+        monkeypatch.setattr(sys, "argv", argv)
+    c = _Config()
+    runpy.run_path(str(path), init_globals={"get_config": lambda: c})
+    return c
+
+
+def test_hub_config(tmp_path, monkeypatch):
+    roster = _roster(tmp_path, "ada instructor\nalice\nbob\n")
+    c = _load(CLASS / "jupyterhub_config.py",
+              {"VIBELIB_HUB_ROSTER": str(roster), "VIBELIB_HUB_STATE": str(tmp_path / "s")},
+              monkeypatch)
+    assert c.JupyterHub.ip == "127.0.0.1" and c.JupyterHub.hub_ip == "127.0.0.1"
+    assert c.JupyterHub.port == 8000
+    assert c.Authenticator.allowed_users == {"ada", "alice", "bob"}
+    assert c.Authenticator.admin_users == {"ada"}
+    assert c.JupyterHub.authenticator_class is classhub.RosterFirstUseAuthenticator
+    assert c.JupyterHub.spawner_class is classhub.StudentSpawner
+    assert (tmp_path / "s").stat().st_mode & 0o077 == 0        # passwords and secrets: 0700
+    assert str(tmp_path / "s") in c.FirstUseAuthenticator.dbm_path
+    assert c.ConfigurableHTTPProxy.command[0].startswith(str(CLASS / "node_modules"))
+    assert c.Spawner.mem_limit == "1G"
+    assert c.Spawner.cmd[1:] == ["-m", "jupyterhub.singleuser"]
+    culler = c.JupyterHub.services[0]
+    assert "jupyterhub_idle_culler" in culler["command"] and "--timeout=3600" in culler["command"]
+    assert any("cull_idle_timeout" in a for a in c.Spawner.args)
+
+
+def test_closed_parent(tmp_path):
+    closed = tmp_path / "closed"
+    (closed / "bin").mkdir(parents=True)
+    closed.chmod(0o700)
+    found = classhub.closed_parent(closed / "bin" / "python")
+    assert found is not None and closed.is_relative_to(found)
+    assert classhub.closed_parent("/usr/bin/env") is None
+
+
+def test_voila_pool_config(monkeypatch):
+    c = _load(CLASS / "voila.py", {"VIBELIB_VOILA_POOL": "3"}, monkeypatch, ["voila", "x.ipynb"])
+    assert c.VoilaConfiguration.preheat_kernel is True
+    assert c.VoilaConfiguration.default_pool_size == 3
+    assert c.MappingKernelManager.cull_idle_timeout > 0
+    monkeypatch.delenv("VIBELIB_VOILA_POOL")
+    c = _load(CLASS / "voila.py", {}, monkeypatch, ["voila", "notebooks"])
+    assert c.VoilaConfiguration.default_pool_size == 1
+    c = _load(CLASS / "voila.py", {"VIBELIB_VOILA_POOL": "0"}, monkeypatch, ["voila"])
+    assert c.VoilaConfiguration.preheat_kernel is False
+
+
+def test_lab_overrides_turn_the_news_question_off():
+    import json
+    data = json.loads((CLASS / "lab-overrides.json").read_text())
+    assert data["@jupyterlab/apputils-extension:notification"]["fetchNews"] == "false"
+
+
+def _pins(text):
+    return [line.strip() for line in text.splitlines()
+            if line.strip() and not line.lstrip().startswith("#")]
+
+
+def test_image_installs_the_pinned_environment():
+    docker = (CLASS / "z2jh" / "Dockerfile").read_text()
+    assert re.search(r"^FROM python:3\.11", docker, re.M), "the suite's Python (3.11)"
+    assert re.search(r"COPY environment\.txt", docker)
+    assert re.search(r"pip install .*-r environment\.txt", docker)
+    # No other package is installed beside environment.txt's pins.
+    installs = re.findall(r"pip install ([^\n\\&]*)", docker)
+    assert installs and all(i.split()[-1] == "environment.txt" for i in installs), installs
+    pins = _pins((REPO / "environment.txt").read_text())
+    assert all("==" in p or p == "-e ." for p in pins), pins
+    assert "jupyterhub==6.1.1" in pins
+    assert "COPY notebooks" in docker and "overrides.json" in docker
+
+
+def _keys(tree, prefix=""):
+    for key, value in tree.items():
+        path = f"{prefix}{key}"
+        yield path
+        if isinstance(value, dict):
+            yield from _keys(value, path + ".")
+
+
+def test_helm_values_use_only_documented_keys():
+    documented = set(_pins((CLASS / "z2jh" / "documented-keys.txt").read_text()))
+    values = yaml.safe_load((CLASS / "z2jh" / "values.yaml").read_text())
+    open_ = {d[:-2] for d in documented if d.endswith(".*")}
+    unknown = []
+    for path in _keys(values):
+        parents = [path.rsplit(".", n)[0] for n in range(1, path.count(".") + 1)]
+        if path not in documented and not any(p in open_ for p in parents):
+            unknown.append(path)
+    assert not unknown, f"keys the chart does not document: {unknown}"
+
+
+def test_helm_values_roster_limits_culling():
+    values = yaml.safe_load((CLASS / "z2jh" / "values.yaml").read_text())
+    hub = values["hub"]["config"]
+    assert hub["JupyterHub"]["authenticator_class"].endswith("FirstUseAuthenticator")
+    assert hub["Authenticator"]["allowed_users"] and hub["Authenticator"]["admin_users"]
+    mem = values["singleuser"]["memory"]
+    def size(v):
+        number, unit = re.fullmatch(r"(\d+)([MG])", v).groups()
+        return int(number) * (1024 if unit == "G" else 1)
+    assert 0 < size(mem["guarantee"]) <= size(mem["limit"])
+    assert values["cull"]["enabled"] is True and values["cull"]["timeout"] > 0
+    hook = " ".join(values["singleuser"]["lifecycleHooks"]["postStart"]["exec"]["command"])
+    assert "notebooks" in hook and "[ -e" in hook          # copied at the first start only

@@ -102,6 +102,11 @@ def rayleigh_zeta(omega, alpha, beta):
     return z
 
 
+#: The natural frequencies (rad/s) that fit_rayleigh accepts: far beyond any physical chain, and
+#: inside the range where 1/(2 omega) and omega/2 both stay finite.
+OMEGA_RANGE = (1e-100, 1e100)
+
+
 def fit_rayleigh(omega, zeta):
     """Choose alpha and beta so that modes at ``omega`` get damping ratios ``zeta`` (7.1).
 
@@ -144,6 +149,10 @@ def fit_rayleigh(omega, zeta):
         raise ValueError(f"zeta must have one value per frequency ({omega.size}), got {zeta.size}")
     if np.any(omega <= 0):
         raise ValueError("omega must be positive (rad/s)")
+    # 1/(2 omega) and omega/2 must both be representable, with room for the solve.
+    if np.any(omega < OMEGA_RANGE[0]) or np.any(omega > OMEGA_RANGE[1]):
+        raise ValueError(f"omega must be between {OMEGA_RANGE[0]:g} and {OMEGA_RANGE[1]:g} "
+                         f"rad/s; rescale the units")
     if np.unique(omega).size != omega.size:
         raise ValueError("omega must be distinct frequencies")
     if np.any(zeta < 0):
@@ -154,6 +163,9 @@ def fit_rayleigh(omega, zeta):
         alpha, beta = np.linalg.solve(A, zeta)
     else:
         (alpha, beta), *_ = np.linalg.lstsq(A * weights[:, None], zeta * weights, rcond=None)
+    if not (np.isfinite(alpha) and np.isfinite(beta)):
+        raise ValueError("zeta and omega give an alpha or beta that overflows; rescale the "
+                         "units")
     tol = 1e-12 * max(abs(alpha), abs(beta), 1.0)
     if alpha < -tol or beta < -tol:
         # Short: widgets show this message under their sliders.

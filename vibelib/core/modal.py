@@ -642,13 +642,22 @@ def _commutes_banded(system):
     The commutator is antisymmetric and pentadiagonal, so its two upper bands say it all.
     """
     m, k0, k1, c0, c1 = system.bands
+    # The test is bilinear in C and K and linear in M^-1: scale each to a largest entry of 1
+    # first, so that it is relative whatever the units (1e-320 N s/m dampers do not underflow
+    # into "proportional").
+    sc = max(np.abs(c0).max(initial=0.0), np.abs(c1).max(initial=0.0))
+    sk = max(np.abs(k0).max(initial=0.0), np.abs(k1).max(initial=0.0))
+    if sc == 0 or sk == 0:
+        return True
+    c0, c1, k0, k1 = c0 / sc, c1 / sc, k0 / sk, k1 / sk
     d = 1.0 / m
+    d = d / d.max()
     band1 = (c0[:-1] * d[:-1] * k1 + c1 * d[1:] * k0[1:]
              - k0[:-1] * d[:-1] * c1 - k1 * d[1:] * c0[1:])
     band2 = c1[:-1] * d[1:-1] * k1[1:] - k1[:-1] * d[1:-1] * c1[1:]
     worst = max(np.abs(band1).max(initial=0.0), np.abs(band2).max(initial=0.0))
-    ref = np.abs(k0).max() * np.abs(c0).max() * d.max()
-    return bool(worst <= PROPORTIONAL_RTOL * max(ref, 1e-300))
+    ref = np.abs(k0).max() * np.abs(c0).max()
+    return bool(worst <= PROPORTIONAL_RTOL * ref)
 
 
 def is_proportional(system):
@@ -679,9 +688,14 @@ def is_proportional(system):
     if system.bands is not None:
         return _commutes_banded(system) if system.damped else True
     M, K, C = system.M, system.K, system.C
+    sc, sk = np.abs(C).max(), np.abs(K).max()
+    if sc == 0 or sk == 0:
+        return True
+    # Relative whatever the units: C, K and M scaled to a largest entry of 1 (see above).
+    M, K, C = M / np.abs(M).max(), K / sk, C / sc
     D = C @ np.linalg.solve(M, K) - K @ np.linalg.solve(M, C)
-    ref = np.abs(C).max() * np.abs(K).max() / np.abs(np.linalg.eigvalsh(M)).min()
-    return bool(np.abs(D).max() <= PROPORTIONAL_RTOL * max(ref, 1e-300))
+    ref = 1.0 / np.abs(np.linalg.eigvalsh(M)).min()
+    return bool(np.abs(D).max() <= PROPORTIONAL_RTOL * ref)
 
 
 def kinetic_energy_fractions(modal):

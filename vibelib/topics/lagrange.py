@@ -31,6 +31,7 @@ import numpy as np
 import sympy as sp
 
 from ..core import checks
+from ..core.systems import spring_count
 
 __all__ = ["t", "Symbols", "Derivation", "symbols", "chain_energies", "equations_of_motion",
            "matrices", "numeric_matrices", "report_potential_energy", "report_dissipation",
@@ -85,8 +86,8 @@ def _expr(name, value):
 
 
 def _n_elements(n, left, right):
-    # n-1 springs between neighbours plus one to each wall, as in vibelib.chain.
-    return n - 1 + (left == "fixed") + (right == "fixed")
+    # n-1 springs between neighbours plus one to each wall: the one rule of vibelib.chain.
+    return spring_count(n, left, right)
 
 
 def symbols(n, left="fixed", right="fixed"):

@@ -27,6 +27,7 @@ import ipywidgets as widgets
 import sympy as sp
 
 from ..core import checks
+from ..core.systems import spring_count
 from ..topics import lagrange as _lagrange
 from ..presentation.lagrange import draw_symbolic_chain
 from .base import LiveFigure, int_slider
@@ -113,7 +114,7 @@ def _note_html(note):
 
 def _alt(n, left, right):
     """Alt text of the drawing now shown (the still image stored beside the live explorer)."""
-    ne = n - 1 + (left == "fixed") + (right == "fixed")
+    ne = spring_count(n, left, right)
     walls = {("fixed", "fixed"): "between two walls", ("fixed", "free"): "tied to a wall at "
              "the left only", ("free", "fixed"): "tied to a wall at the right only",
              ("free", "free"): "with no wall at either end"}[(left, right)]

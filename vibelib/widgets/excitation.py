@@ -384,15 +384,6 @@ class SteadyStateExplorer(LiveFigure):
             return f"play: sped up {speed:.1f}x"
         return f"play: slowed {1 / speed:.1f}x"
 
-    @property
-    def widget(self):
-        """The panel, with the :attr:`play` button first among the controls."""
-        box = super().widget
-        controls = box.children[0]
-        if self.play not in controls.children:
-            controls.children = (self.play,) + tuple(controls.children)
-        return box
-
 
 def steady_state_explorer(omega=2.0, damping=0.05, load="mass 1 (B = e1)", alt=None):
     """The forcing-frequency explorer: sliders omega (0.3-15 rad/s), damping, load, time.
@@ -430,4 +421,5 @@ def steady_state_explorer(omega=2.0, damping=0.05, load="mass 1 (B = e1)", alt=N
                           interval=SteadyStateExplorer.interval, repeat=True,
                           description="play")
     w.link = widgets.jslink((w.play, "value"), (sliders["frame"], "value"))
+    w.add_controls(w.play, first=True)      # the play button first among the controls
     return w

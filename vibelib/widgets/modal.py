@@ -101,6 +101,7 @@ class RayleighExplorer(LiveFigure):
                    "mass": int_slider("mass", mass, 1, n),
                    "x0": slider("x0", x0, -0.02, 0.02, 0.001, unit="m")}
         super().__init__(sliders, nrows=1, ncols=2, figsize=(11, 4.2))
+        self.add_above_figure(self.table)       # Table 2 between the message and the figure
 
     def setup(self):
         """Create the zeta(omega) panel and the free-vibration panel (once)."""
@@ -198,15 +199,6 @@ class RayleighExplorer(LiveFigure):
             show_message(self.message, "alpha = beta = 0: no damping (every zeta = 0), so the "
                                        "free vibration never dies out")
         return ok
-
-    @property
-    def widget(self):
-        """The panel: sliders, message, Table 2 (HTML) and the figure, built on first use."""
-        box = super().widget
-        if self.table not in box.children:
-            controls, *rest = box.children
-            box.children = (controls, *rest[:-1], self.table, rest[-1])
-        return box
 
 
 def rayleigh_explorer(system=None, alpha=REPORT_ALPHA, beta=REPORT_BETA, mass=1, x0=0.01,

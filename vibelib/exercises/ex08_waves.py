@@ -157,6 +157,9 @@ def check_3(answer):
     if ok_lo and close_to(hi, top, rtol=_RTOL):
         return wrong("the upper number is the top of the optical branch; the gap ends where "
                      "the optical branch begins (kappa a = pi/2)")
+    if (close_to(lo, e_lo / (2 * np.pi), rtol=_RTOL)
+            and close_to(hi, e_hi / (2 * np.pi), rtol=_RTOL)):
+        return wrong("those look like frequencies in Hz: the exercise asks for rad/s")
     half = np.sqrt(p["k"] / p["m_heavy"]), np.sqrt(p["k"] / p["m_light"])
     if close_to(lo, half[0], rtol=_RTOL) or close_to(hi, half[1], rtol=_RTOL):
         return wrong("at kappa a = pi/2 the light masses stand still while the heavy ones "

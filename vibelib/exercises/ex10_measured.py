@@ -51,7 +51,8 @@ def check_1(answer):
              (good / np.sqrt(2), "G is the one-sided PSD: it already holds both signs of f"),
              (good * np.sqrt(2 * np.pi), "G is per hertz: integrate over f, or divide by "
               "2 pi when you integrate over omega"),
-             (good / np.sqrt(2 * np.pi), "G is per hertz: integrate over f (df = d omega / 2 pi)"))
+             (good / np.sqrt(2 * np.pi), "G is per hertz: integrate over f (df = d omega / 2 pi)"),
+             (good * 1e3, "that looks like millimetres: the answer is asked in metres"))
     for value, hint in slips:
         if close_to(x, value, rtol=_RTOL):
             return wrong(hint)
@@ -79,6 +80,8 @@ def check_2(answer):
         return right("Miles: sqrt((pi/2) f_n Q W), with f_n in Hz")
     if close_to(a, good ** 2, rtol=_RTOL):
         return wrong("that is the mean square (g^2): take its square root")
+    if close_to(a, good * 9.80665, rtol=_RTOL):
+        return wrong("that looks like m/s^2: the answer is asked in g")
     if close_to(a, good * np.sqrt(2 * np.pi), rtol=_RTOL):
         return wrong("f_n goes into Miles' equation in Hz (W is per hertz), not rad/s")
     if close_to(a, np.sqrt(np.pi / 2 * p["f_n"] * p["W"] / (2 * p["Q"])), rtol=_RTOL):

@@ -15,6 +15,7 @@ so that ``pytest --doctest-modules`` can import this module on a machine without
 """
 
 import ast
+import contextlib
 import importlib
 import json
 import os
@@ -770,3 +771,41 @@ _MESSAGE_BODY = r"""
   const sel = '.vibelib-message, .widget-html span[style*="font-weight:bold"]';
   return Array.from(p.querySelectorAll(sel)).map(e => e.innerText.trim()).join(' ').trim();
 """
+
+
+# --------------------------------------------------------------------------- one notebook's page
+
+
+@contextlib.contextmanager
+def voila_page(browser, voila_server, path):
+    """A Voila page of the notebook at ``path``, loaded and drawn; closed on exit.
+
+    The page carries ``vl_skip`` (cells tagged raises-exception) and ``vl_panels`` (how many
+    live panels the notebook shows), as the per-notebook browser tests read them.
+    """
+    if not path.exists():
+        import pytest
+        pytest.skip(f"{path.name} is not in {path.parent}")
+    page = new_page(browser)
+    page.vl_skip = raises_exception_cells(path)
+    page.vl_panels = len(widget_cells(path))
+    try:
+        page.goto(voila_server.url(f"/voila/render/{path.name}"), wait_until="commit")
+        wait_voila_ready(page, page.vl_panels, page.vl_skip)
+        yield page
+    finally:
+        close_page(page, unload=True)
+
+
+def assert_clean(page, when):
+    """Fail, saying ``when``, if the page shows a traceback, an error or a widget console error."""
+    problems = page_problems(page, page.vl_skip) + widget_console_errors(page)
+    assert not problems, f"{when}: " + "; ".join(problems)
+
+
+def sliders_by_label(page, labels):
+    """The page's live sliders by the first line of their label; every one of ``labels`` must be there."""
+    found = {s.label.split("\n")[0].strip(): s for s in live_sliders(page)}
+    missing = [label for label in labels if label not in found]
+    assert not missing, f"sliders {missing} not found; the page has {sorted(found)}"
+    return found

@@ -18,30 +18,16 @@ LABELS = ("noise", "averages")
 
 @pytest.fixture(scope="module")
 def page10(browser, voila_server, notebook_dir):
-    path = notebook_dir / NOTEBOOK
-    if not path.exists():
-        pytest.skip(f"{NOTEBOOK} is not in {notebook_dir}")
-    page = bk.new_page(browser)
-    page.vl_skip = bk.raises_exception_cells(path)
-    page.vl_panels = len(bk.widget_cells(path))
-    try:
-        page.goto(voila_server.url(f"/voila/render/{NOTEBOOK}"), wait_until="commit")
-        bk.wait_voila_ready(page, page.vl_panels, page.vl_skip)
+    with bk.voila_page(browser, voila_server, notebook_dir / NOTEBOOK) as page:
         yield page
-    finally:
-        bk.close_page(page, unload=True)
 
 
 def _clean(page, when):
-    problems = bk.page_problems(page, page.vl_skip) + bk.widget_console_errors(page)
-    assert not problems, f"{when}: " + "; ".join(problems)
+    bk.assert_clean(page, when)
 
 
 def _sliders(page):
-    found = {s.label.split("\n")[0].strip(): s for s in bk.live_sliders(page)}
-    missing = [label for label in LABELS if label not in found]
-    assert not missing, f"sliders {missing} not found; the page has {sorted(found)}"
-    return found
+    return bk.sliders_by_label(page, LABELS)
 
 
 def test_nb10_panel_renders(page10):

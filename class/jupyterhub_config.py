@@ -32,7 +32,7 @@ import sys
 HERE = pathlib.Path(__file__).resolve().parent
 REPO = HERE.parent
 VENV_BIN = pathlib.Path(sys.executable).parent
-sys.path.insert(0, str(HERE))
+sys.path.append(str(HERE))   # appended: class/voila.py must not shadow the voila package
 
 import classhub  # noqa: E402
 

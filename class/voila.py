@@ -4,11 +4,18 @@
 Warm kernel pool: each notebook is run ahead of its visitors by ``VIBELIB_VOILA_POOL`` kernels
 (default 2 for one notebook, 1 per notebook for the tree), so opening a page takes a kernel that
 has already executed every cell and only the page itself (assets, widget views, first figure
-images) remains to be done. The pool is refilled ``VIBELIB_VOILA_FILL_DELAY`` seconds after a
-kernel is taken (default 20 s): refilling means executing the whole notebook again, which on a
-2-core machine would otherwise compete with the page being opened for the CPU. Kernels of closed
+images) remains to be done; a visitor who finds no such kernel gets one of their own at once,
+never a refill still waiting out its delay (``class/voila_pool.py``). The pool is refilled
+``VIBELIB_VOILA_FILL_DELAY`` seconds after a kernel is taken (default 20 s): refilling means
+executing the whole notebook again, which on a 2-core machine would otherwise compete with the
+page being opened for the CPU. Kernels of closed
 or idle pages are culled after ``VIBELIB_VOILA_IDLE_TIMEOUT`` seconds (default 900); kernels
 waiting in the pool are never culled (voila exempts them).
+
+Equations are typeset on the server (``class/voila_math.py``), not in the visitor's browser;
+``VIBELIB_VOILA_SERVER_MATH=0`` leaves them to the browser (the benchmark compares the two).
+The page asks no other site for anything: Voila's lab template links Font Awesome from a CDN,
+which Voila's own styles already bundle, so ``class/jupyter/voila/templates/vibelib`` drops them.
 """
 
 import os
@@ -29,3 +36,19 @@ c.MappingKernelManager.cull_interval = max(min(idle // 4, 60), 5)
 c.MappingKernelManager.cull_connected = False
 # The notebooks' widgets are the page: no traceback is ever shown to the audience.
 c.VoilaConfiguration.show_tracebacks = False
+
+HERE = pathlib.Path(__file__).resolve().parent
+# class/ is not a package: its modules are found from here (appended: this file, voila.py,
+# must not shadow the voila package)
+sys.path.append(str(HERE))
+import voila_pool  # noqa: E402
+voila_pool.install()               # a visitor never queues behind a refill (voila_pool.py)
+
+# The page template (class/jupyter/voila/templates/vibelib): Voila finds templates on JUPYTER_PATH.
+os.environ["JUPYTER_PATH"] = os.pathsep.join(
+    p for p in (str(HERE / "jupyter"), env("JUPYTER_PATH", "")) if p)
+c.VoilaConfiguration.template = "vibelib"
+
+if env("VIBELIB_VOILA_SERVER_MATH", "1") != "0":
+    import voila_math  # noqa: E402
+    c.VoilaExporter.markdown_renderer_class = voila_math.MathRenderer

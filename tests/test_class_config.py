@@ -4,6 +4,7 @@ the Voila pool settings, and the Zero to JupyterHub image definition and Helm va
 No server is started here (tests/browser/test_hub.py and test_voila_pool.py do that).
 """
 
+import os
 import pathlib
 import re
 import runpy
@@ -14,7 +15,7 @@ import yaml
 
 REPO = pathlib.Path(__file__).resolve().parents[1]
 CLASS = REPO / "class"
-sys.path.insert(0, str(CLASS))
+sys.path.append(str(CLASS))    # appended: class/voila.py must not shadow the voila package
 import classhub  # noqa: E402
 
 
@@ -54,6 +55,8 @@ class _Config(dict):
 
 
 def _load(path, env, monkeypatch, argv=None):
+    # class/voila.py puts its template directory on JUPYTER_PATH: restored after the test.
+    monkeypatch.setenv("JUPYTER_PATH", os.environ.get("JUPYTER_PATH", ""))
     for k, v in env.items():
         monkeypatch.setenv(k, v)
     if argv is not None:
@@ -103,6 +106,19 @@ def test_voila_pool_config(monkeypatch):
     assert c.VoilaConfiguration.default_pool_size == 1
     c = _load(CLASS / "voila.py", {"VIBELIB_VOILA_POOL": "0"}, monkeypatch, ["voila"])
     assert c.VoilaConfiguration.preheat_kernel is False
+
+
+def test_voila_page_template_and_server_math(monkeypatch):
+    """The lecture page: the vibelib template (found through JUPYTER_PATH) and equations typeset on
+    the server, unless VIBELIB_VOILA_SERVER_MATH=0."""
+    c = _load(CLASS / "voila.py", {}, monkeypatch, ["voila", "x.ipynb"])
+    assert c.VoilaConfiguration.template == "vibelib"
+    template = CLASS / "jupyter" / "voila" / "templates" / "vibelib"
+    assert str(template.parents[2]) in os.environ["JUPYTER_PATH"].split(os.pathsep)
+    assert (template / "index.html.j2").exists()
+    assert c.VoilaExporter.markdown_renderer_class.__name__ == "MathRenderer"
+    c = _load(CLASS / "voila.py", {"VIBELIB_VOILA_SERVER_MATH": "0"}, monkeypatch, ["voila"])
+    assert "markdown_renderer_class" not in c.VoilaExporter
 
 
 def test_lab_overrides_turn_the_news_question_off():
@@ -163,3 +179,51 @@ def test_helm_values_roster_limits_culling():
     assert values["cull"]["enabled"] is True and values["cull"]["timeout"] > 0
     hook = " ".join(values["singleuser"]["lifecycleHooks"]["postStart"]["exec"]["command"])
     assert "notebooks" in hook and "[ -e" in hook          # copied at the first start only
+
+
+def test_voila_pool_hands_out_the_readiest_kernel():
+    """class/voila_pool.py: warm before running before waiting; a pool whose entries all still
+    wait out their fill delay counts as empty (Voila then starts the visitor's own kernel)."""
+    import asyncio
+    import voila_pool
+
+    async def scenario():
+        loop = asyncio.get_running_loop()
+
+        def entry(kind):
+            f = loop.create_future()
+            if kind != "waiting":
+                run = loop.create_future()
+                if kind == "warm":
+                    run.set_result(None)
+                f.set_result({"task": run})
+            return f
+        waiting, running, warm = entry("waiting"), entry("running"), entry("warm")
+        assert [voila_pool.state(e) for e in (waiting, running, warm)] == \
+            ["waiting", "running", "warm"]
+        assert voila_pool.ready_first([waiting, running, warm]) == [warm, running, waiting]
+        assert voila_pool.ready_count([waiting, running, warm]) == 2
+        assert voila_pool.ready_count([waiting, entry("waiting")]) == 0
+        failed = loop.create_future()
+        failed.set_exception(RuntimeError("kernel died"))
+        assert voila_pool.state(failed) == "waiting"
+        for e in (waiting, running):
+            e.cancel()
+    asyncio.run(scenario())
+
+
+def test_voila_pool_install_wraps_voilas_factory(monkeypatch):
+    import voila.app
+    import voila_pool
+    monkeypatch.setattr(voila.app, "voila_kernel_manager_factory",
+                        voila.app.voila_kernel_manager_factory)
+    voila_pool.install()
+    voila_pool.install()                                  # idempotent
+    factory = voila.app.voila_kernel_manager_factory
+    assert factory.ready_first
+    from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager
+    pooled = factory(AsyncMappingKernelManager, True, 2)
+    assert pooled.__name__.startswith("ReadyFirst")
+    assert "ready_count" in pooled.get_pool_size.__code__.co_names
+    plain = factory(AsyncMappingKernelManager, False, 0)
+    assert not plain.__name__.startswith("ReadyFirst")

@@ -36,6 +36,8 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "browser"))
 import browserkit as bk  # noqa: E402
 
 TARGET_S, LIMIT_S = 2.0, 3.0
+#: What class/voila_pool.py logs when a pool kernel has run the whole notebook.
+WARM_LOG = "is warm: it ran the notebook in"
 
 _TIMES_JS = r"""
 (n) => {
@@ -60,39 +62,30 @@ _TIMES_JS = r"""
 class SuiteVoila:
     """``./suite voila NOTEBOOK --pool=N`` on a free port; :meth:`stop` ends it and its kernels."""
 
-    def __init__(self, notebook, pool, timeout=600):
+    def __init__(self, notebook, pool, timeout=600, env=None):
         self.port = bk.free_port()
         self.base = f"http://127.0.0.1:{self.port}"
         self.log_path = pathlib.Path(f"/tmp/vibelib-bench-voila-{self.port}.log")
         self._log = open(self.log_path, "wb")
-        env = dict(os.environ, VIBELIB_VOILA_FILL_DELAY="30")
+        # The pool holds a kernel for every open: no refill (a whole notebook run) competes with one.
+        env = dict(os.environ, VIBELIB_VOILA_FILL_DELAY="3600", **(env or {}))
         self.proc = subprocess.Popen(
             [str(bk.REPO / "suite"), "voila", str(notebook), f"--pool={pool}", "--no-browser",
              f"--port={self.port}", "--Voila.ip=127.0.0.1", "--Voila.port_retries=0"],
             cwd=str(bk.REPO), env=env, stdout=self._log, stderr=subprocess.STDOUT,
             stdin=subprocess.DEVNULL, start_new_session=True)
+        # Ready when the server is up and (warm) every pool kernel has run the whole notebook,
+        # as class/voila_pool.py logs it: as before a lecture.
         deadline = time.monotonic() + timeout
         while True:
             text = self.log_path.read_text(errors="replace")
             served = "Voila is running at" in text or "Voilà is running at" in text
-            if served and (pool == 0 or "is filled with" in text):
+            if served and text.count(WARM_LOG) >= pool:
                 break
             if self.proc.poll() is not None or time.monotonic() > deadline:
                 self.stop()
                 raise RuntimeError(f"voila did not get ready:\n{text[-3000:]}")
             time.sleep(0.5)
-        # "filled" means the pool's kernels started running the notebook; wait until every one
-        # of them has finished (its CPU quiet for 2 s), as before a lecture.
-        import psutil
-        quiet = 0
-        while pool and quiet < 4:
-            kernels = _kernels(self.proc.pid)
-            busy = len(kernels) < pool or any(k.cpu_percent(0.5) > 10.0 for k in kernels)
-            quiet = 0 if busy else quiet + 1
-            if time.monotonic() > deadline:
-                self.stop()
-                raise RuntimeError("the pool's kernels did not finish running the notebook")
-        del psutil
 
     def stop(self):
         if self.proc.poll() is None:

@@ -40,7 +40,7 @@ import browserkit as bk
 pytestmark = pytest.mark.browser
 
 REPO = bk.REPO
-sys.path.insert(0, str(REPO / "class"))
+sys.path.append(str(REPO / "class"))   # appended: class/voila.py must not shadow voila
 import classhub  # noqa: E402
 
 STUDENTS = ("ann", "ben")

@@ -4,6 +4,10 @@ The pool's kernel has run the notebook before the page is opened; the page takes
 log says "Using pre-heated kernel") and shows live sliders with every figure drawn, without
 running the notebook again. The time from navigation to live sliders is printed; it is asserted
 only loosely (CI machines are noisy): ``./suite bench page_open`` measures it properly.
+
+The pool is never refilled during these tests (bench_page_open.SuiteVoila sets a fill delay of an
+hour), so once its kernel is taken, a visitor must get a kernel of their own at once
+(class/voila_pool.py) rather than wait for the refill.
 """
 
 import pathlib
@@ -36,7 +40,52 @@ def test_page_opens_from_the_warm_pool(browser, warm_voila, notebook_dir):
     times = bpo.open_once(browser, warm_voila, n_panels)
     print(f"\n{NOTEBOOK} from the warm pool: " +
           ", ".join(f"{k} {v:.2f} s" for k, v in times.items()))
-    assert "Using pre-heated kernel" in warm_voila.log_path.read_text(errors="replace")
+    log = warm_voila.log_path.read_text(errors="replace")
+    assert "Using pre-heated kernel" in log and bpo.WARM_LOG in log
     # The notebook ran before the page was opened: the whole page arrives at once.
     assert times["html"] < 5.0, times
     assert times["live"] < 30.0, times
+
+
+def test_lecture_page_asks_no_other_site_and_arrives_typeset(browser, warm_voila, notebook_dir):
+    """The page's equations come typeset from the server (SVG with MathML), none is typeset in
+    the browser, and every request the page makes goes to the suite's own server."""
+    n_panels = len(bk.widget_cells(notebook_dir / NOTEBOOK))
+    page = bk.new_page(browser)
+    requests = []
+    page.on("request", lambda r: requests.append(r.url))
+    try:
+        page.goto(warm_voila.base + "/", wait_until="commit", timeout=120_000)
+        page.wait_for_function(f"(n) => ({bpo._TIMES_JS})(n).live !== null", arg=n_panels,
+                               timeout=180_000, polling=50)
+        math = page.evaluate("""() => ({
+            svg: document.querySelectorAll('mjx-container[jax="SVG"] > svg').length,
+            mathml: document.querySelectorAll('mjx-container[jax="SVG"] mjx-assistive-mml math').length,
+            browser: document.querySelectorAll('mjx-container[jax="CHTML"]').length,
+            tex: (document.getElementById('rendered_cells') || document.body).innerText
+                    .split('$$').length - 1})""")
+    finally:
+        bk.close_page(page, unload=True)
+    assert math["svg"] >= 50 and math["mathml"] == math["svg"], math
+    assert math["browser"] == 0 and math["tex"] == 0, math
+    elsewhere = [u for u in requests
+                 if not u.startswith((warm_voila.base, "data:", "blob:", "about:"))]
+    assert not elsewhere, elsewhere
+
+
+def test_a_visitor_past_the_pool_gets_their_own_kernel_at_once(browser, warm_voila, notebook_dir):
+    """Open pages until the pool's one kernel is taken, then once more: that page is rendered by
+    a kernel started for it (Voila's own pool would hand it the refill, which here waits an
+    hour), and it goes live."""
+    n_panels = len(bk.widget_cells(notebook_dir / NOTEBOOK))
+    log = warm_voila.log_path
+    for _ in range(2):
+        if "Using pre-heated kernel" in log.read_text(errors="replace"):
+            break
+        bpo.open_once(browser, warm_voila, n_panels)
+    started = log.read_text(errors="replace").count("Kernel started")
+    times = bpo.open_once(browser, warm_voila, n_panels)
+    print(f"\n{NOTEBOOK} past the pool (a kernel of its own): " +
+          ", ".join(f"{k} {v:.2f} s" for k, v in times.items()))
+    assert log.read_text(errors="replace").count("Kernel started") == started + 1
+    assert times["live"] < 150.0, times

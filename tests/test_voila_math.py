@@ -1,0 +1,136 @@
+"""Equations typeset on the server for ``./suite voila`` (class/voila_math.py, class/tex2svg.js).
+
+Every equation of every notebook must typeset with MathJax on the server (an error here would be
+a broken equation on a lecture slide, or a page left to typeset in the browser). The output is
+checked against what the TeX means (MathML structure), not against itself.
+
+Needs node and MathJax in class/node_modules (installed here with ``npm ci`` when missing, as
+``./suite voila`` does); skipped without npm, except under ``CI=true``.
+"""
+
+import os
+import pathlib
+import re
+import shutil
+import subprocess
+import sys
+
+import nbformat
+import pytest
+
+REPO = pathlib.Path(__file__).resolve().parents[1]
+CLASS = REPO / "class"
+NOTEBOOKS = sorted((REPO / "notebooks").glob("*.ipynb"))
+
+voila_exporter = pytest.importorskip("voila.exporter")
+from nbconvert.filters.markdown_mistune import MarkdownWithMath  # noqa: E402
+
+sys.path.append(str(CLASS))    # appended: class/voila.py must not shadow the voila package
+import voila_math  # noqa: E402
+
+
+def _unavailable(why):
+    if os.environ.get("CI") == "true":
+        pytest.fail(why)
+    pytest.skip(why)
+
+
+@pytest.fixture(scope="module")
+def typesetter():
+    if shutil.which("node") is None or shutil.which("npm") is None:
+        _unavailable("node and npm are needed to typeset on the server")
+    if not (voila_math.MATHJAX / "package.json").exists():
+        subprocess.run(["npm", "ci", "--no-audit", "--no-fund", "--loglevel=error"],
+                       cwd=CLASS, check=True, timeout=600)
+    t = voila_math.Tex2Svg()
+    yield t
+    t.close()
+
+
+class _Contents:
+    """The one contents-manager call Voila's renderer makes (for images): no file exists."""
+
+    def file_exists(self, path):
+        return False
+
+
+def _render(markdown, typesetter, monkeypatch):
+    monkeypatch.setattr(voila_math, "TYPESETTER", typesetter)
+    renderer = voila_math.MathRenderer(escape=False, contents_manager=_Contents())
+    return MarkdownWithMath(renderer=renderer).render(markdown)
+
+
+def _markdown_cells(path):
+    nb = nbformat.read(path, as_version=4)
+    return [c.source for c in nb.cells if c.cell_type == "markdown"]
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
+def test_every_equation_of_the_notebook_typesets_on_the_server(path, typesetter, monkeypatch):
+    for source in _markdown_cells(path):
+        html = _render(source, typesetter, monkeypatch)
+        # No TeX is left for the browser: every $...$, $$...$$ and environment became SVG.
+        text = re.sub(r"<(code|pre)>.*?</\1>", "", html, flags=re.S)
+        assert "$$" not in text and not re.search(r"(?<!\\)\$[^$]+\$", text), source[:300]
+        assert "\\begin{" not in text, source[:300]
+    assert not typesetter.errors, f"{path.name}: MathJax refused {typesetter.errors}"
+
+
+def test_output_is_svg_with_the_equations_mathml_for_screen_readers(typesetter):
+    html = typesetter.convert(r"\omega_n = \sqrt{k/m}", False)
+    assert html.startswith("<mjx-container") and 'jax="SVG"' in html
+    svg = re.search(r"<svg[^>]*>", html).group(0)
+    assert 'aria-hidden="true"' in svg and 'role="img"' in svg   # read once, as MathML
+    mml = re.search(r"<mjx-assistive-mml[^>]*>(.*)</mjx-assistive-mml>", html, re.S)
+    assert mml and "clip:rect(1px,1px,1px,1px)" in mml.group(0)   # hidden, still read
+    math = re.sub(r"\s+", "", mml.group(1))
+    # omega sub n, equals, square root of k over m: what the TeX means, in MathML.
+    assert re.search(r"<msub><mi>(ω|&#x3C9;)</mi><mi>n</mi></msub>", math), math
+    assert re.search(r"<mo>=</mo><msqrt><mi>k</mi>.*<mi>m</mi></msqrt>", math), math
+    block = typesetter.convert(r"\mathbf{K}\,\boldsymbol{\phi} = \omega^2 \mathbf{M}\boldsymbol{\phi}", True)
+    assert 'display="true"' in block and "display:block" in block
+    assert 'display="true"' not in html
+
+
+def test_environments_and_matrices(typesetter, monkeypatch):
+    html = _render("$$\\mathbf{M} = \\begin{bmatrix} m_1 & 0 \\\\ 0 & m_2 \\end{bmatrix}$$\n\n"
+                   "\\begin{align} a &= b \\\\ c &= d \\end{align}", typesetter, monkeypatch)
+    assert html.count("<mjx-container") == 2 and "<mtable" in html
+    assert not typesetter.errors
+
+
+def test_a_broken_equation_is_left_to_the_browser_and_reported(typesetter, monkeypatch):
+    html = _render(r"Before $\frac{1}{$ and $\undefinedmacro x$ after.", typesetter, monkeypatch)
+    # Both stay as TeX (the browser shows them as MathJax does), and both are reported.
+    assert r"$\frac{1}{$" in html and r"$\undefinedmacro x$" in html
+    messages = " ".join(typesetter.errors.pop((t, False))
+                        for t in (r"\frac{1}{", r"\undefinedmacro x"))
+    assert "brace" in messages and "Undefined control sequence" in messages
+
+
+def test_without_node_the_page_typesets_in_the_browser(monkeypatch, caplog):
+    missing = voila_math.Tex2Svg(node=str(REPO / "no-such-node"))
+    html = _render(r"The frequency $\omega_n$ and $$x = 1$$", missing, monkeypatch)
+    assert r"$\omega_n$" in html and "$$x = 1$$" in html and "mjx-container" not in html
+    assert missing.failed and "equations are typeset in the browser" in caplog.text
+    # It tries once: later equations do not start node again.
+    assert missing.convert("y", False) is None and caplog.text.count("typeset in the browser") == 1
+
+
+def test_template_drops_the_cdn_links_of_the_lab_template():
+    """The vibelib Voila template removes exactly the lines the lab template adds (if Voila
+    changes them, this fails instead of the page silently asking a CDN again)."""
+    lab = pathlib.Path(voila_exporter.__file__).parents[1]
+    lab_template = None
+    for root in (pathlib.Path(sys.prefix) / "share" / "jupyter", lab):
+        candidate = root / "voila" / "templates" / "lab" / "index.html.j2"
+        if candidate.exists():
+            lab_template = candidate.read_text()
+            break
+    assert lab_template is not None
+    ours = (CLASS / "jupyter" / "voila" / "templates" / "vibelib" / "index.html.j2").read_text()
+    links = re.findall(r'<link rel="stylesheet" href="https://[^"]+"[^>]*/>', lab_template)
+    assert links, "the lab template has no CDN links any more: drop the replace() calls"
+    for link in links:
+        assert f"replace('{link}', '')" in ours
+    assert "html_head_js_mermaidjs" in ours

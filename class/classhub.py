@@ -18,11 +18,13 @@ permissions are the isolation the kernel itself enforces on every file access (a
 any code, so isolation inside one user id would be none). The hub must run as root to switch
 user ids; ``useradd`` creates the user at the first start.
 
-Memory limit: when cgroup v2 is writable (``/sys/fs/cgroup``), each student's server and kernels
-run in their own cgroup ``vibelib-hub/<user>`` with ``memory.max`` = ``Spawner.mem_limit``
-(swap off), so a runaway kernel is killed by the kernel's OOM killer without touching anybody
-else. Where cgroup v2 cannot be written (cgroup v1, a container without delegation) the limit is
-not enforced and the hub log says so once per start.
+Memory limit: each student's server and kernels run in their own memory cgroup
+``vibelib-hub/<user>`` limited to ``Spawner.mem_limit`` with swap off, so a runaway kernel is
+killed by the kernel's OOM killer without touching anybody else (:func:`memory_cgroup`). With
+cgroup v2 (``/sys/fs/cgroup`` writable) that is ``memory.max``; on a cgroup v1 machine (this
+suite's own test machines) ``memory.limit_in_bytes`` and ``memory.memsw.limit_in_bytes``, in a
+group under the hub's own memory cgroup. Where neither can be written (a container without
+delegation) the limit is not enforced and the hub log says so at each start.
 """
 
 import os
@@ -115,6 +117,128 @@ def _write(path, text):
         f.write(text)
 
 
+class MemoryCgroup:
+    """A memory cgroup made for one student (:func:`memory_cgroup`).
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        Its directory.
+    version : int
+        1 or 2, the cgroup hierarchy it is in.
+    """
+
+    def __init__(self, path, version):
+        self.path, self.version = pathlib.Path(path), int(version)
+
+    @property
+    def procs(self):
+        """The file a process writes ``0`` to, to join the group (both versions)."""
+        return self.path / "cgroup.procs"
+
+    @property
+    def limit(self):
+        """The memory limit in bytes, as the kernel reports it."""
+        name = "memory.max" if self.version == 2 else "memory.limit_in_bytes"
+        return int((self.path / name).read_text().split()[0])
+
+    def remove(self):
+        """Remove the group (the kernel allows it once its processes are gone)."""
+        try:
+            self.path.rmdir()
+        except OSError:
+            pass
+
+    def __repr__(self):
+        return f"MemoryCgroup({str(self.path)!r}, version={self.version})"
+
+
+def _v1_memory_dir(proc_cgroup, mountinfo):
+    """This process's cgroup v1 memory directory, or None."""
+    mount = None
+    for line in pathlib.Path(mountinfo).read_text().splitlines():
+        left, _, right = line.partition(" - ")
+        fields, extra = left.split(), right.split()
+        if len(extra) >= 3 and extra[0] == "cgroup" and "memory" in extra[2].split(","):
+            mount = pathlib.Path(fields[4])
+    if mount is None:
+        return None
+    for line in pathlib.Path(proc_cgroup).read_text().splitlines():
+        _, controllers, path = line.split(":", 2)
+        if "memory" in controllers.split(","):
+            return mount / path.lstrip("/")
+    return None
+
+
+def memory_cgroup(name, limit, v2_base="/sys/fs/cgroup/vibelib-hub",
+                  proc_cgroup="/proc/self/cgroup", mountinfo="/proc/self/mountinfo"):
+    """Make (or reuse) the memory cgroup of one student, limited to ``limit`` bytes, swap off.
+
+    cgroup v2 first (``v2_base/name``, ``memory.max``); else cgroup v1, in
+    ``vibelib-hub/name`` under this process's own memory cgroup (``memory.limit_in_bytes``,
+    and ``memory.memsw.limit_in_bytes`` where the kernel accounts swap).
+
+    Parameters
+    ----------
+    name : str
+        The group's name (the student's Unix user).
+    limit : int
+        Bytes, at least 1 MiB.
+    v2_base : str or path-like
+        The cgroup v2 directory the students' groups go in.
+    proc_cgroup, mountinfo : str or path-like
+        Where this process's cgroups and mounts are read from (``/proc/self/...``).
+
+    Returns
+    -------
+    (MemoryCgroup or None, str)
+        The group, or None and why none could be made.
+    """
+    limit = int(limit)
+    if limit < 2**20:
+        raise ValueError(f"limit must be at least 1 MiB (1048576 bytes), got {limit}")
+    if not re.fullmatch(r"[a-z0-9][a-z0-9_-]{0,63}", name):     # a directory name, never a path
+        raise ValueError(f"name must be lower-case letters, digits, _ and -, got {name!r}")
+    why = []
+    root = pathlib.Path(v2_base).parent
+    if (root / "cgroup.controllers").exists():
+        try:
+            if "memory" not in (root / "cgroup.subtree_control").read_text().split():
+                _write(root / "cgroup.subtree_control", "+memory")
+            base = pathlib.Path(v2_base)
+            base.mkdir(exist_ok=True)
+            if "memory" not in (base / "cgroup.subtree_control").read_text().split():
+                _write(base / "cgroup.subtree_control", "+memory")
+            group = base / name
+            group.mkdir(exist_ok=True)
+            _write(group / "memory.max", str(limit))
+            if (group / "memory.swap.max").exists():
+                _write(group / "memory.swap.max", "0")
+            return MemoryCgroup(group, 2), ""
+        except OSError as error:
+            why.append(f"cgroup v2 not writable ({error})")
+    else:
+        why.append(f"{root} is not a cgroup v2 hierarchy")
+    try:
+        own = _v1_memory_dir(proc_cgroup, mountinfo)
+    except (OSError, ValueError) as error:
+        own = None
+        why.append(f"no cgroup v1 memory controller ({error})")
+    if own is not None:
+        try:
+            group = own / "vibelib-hub" / name
+            group.mkdir(parents=True, exist_ok=True)
+            _write(group / "memory.limit_in_bytes", str(limit))
+            if (group / "memory.memsw.limit_in_bytes").exists():   # memory + swap: no swap
+                _write(group / "memory.memsw.limit_in_bytes", str(limit))
+            return MemoryCgroup(group, 1), ""
+        except OSError as error:
+            why.append(f"cgroup v1 not writable ({error})")
+    elif not why or "cgroup v1" not in why[-1]:
+        why.append("no cgroup v1 memory controller mounted")
+    return None, "; ".join(why)
+
+
 class StudentSpawner(LocalProcessSpawner):
     """Each student's server as their own Unix user, with their own copy of the notebooks.
 
@@ -161,33 +285,10 @@ class StudentSpawner(LocalProcessSpawner):
                 os.chown(path, entry.pw_uid, entry.pw_gid, follow_symlinks=False)
         return entry
 
-    def _cgroup(self):
-        """The student's cgroup v2 directory with memory.max set, or None (and why)."""
-        if not self.mem_limit:
-            return None, "no mem_limit configured"
-        root = pathlib.Path(self.cgroup_base).parent
-        if not (root / "cgroup.controllers").exists():
-            return None, f"{root} is not a cgroup v2 hierarchy"
-        try:
-            if "memory" not in (root / "cgroup.subtree_control").read_text().split():
-                _write(root / "cgroup.subtree_control", "+memory")
-            base = pathlib.Path(self.cgroup_base)
-            base.mkdir(exist_ok=True)
-            if "memory" not in (base / "cgroup.subtree_control").read_text().split():
-                _write(base / "cgroup.subtree_control", "+memory")
-            group = base / self.system_user
-            group.mkdir(exist_ok=True)
-            _write(group / "memory.max", str(int(self.mem_limit)))
-            if (group / "memory.swap.max").exists():
-                _write(group / "memory.swap.max", "0")
-            return group, ""
-        except OSError as error:
-            return None, f"cgroup v2 not writable here ({error})"
-
     def make_preexec_fn(self, name):
         # ``name`` is the hub user's; the process runs as the student's Unix user.
         setuid = set_user_setuid(self.system_user)
-        procs = None if self.cgroup is None else str(self.cgroup / "cgroup.procs")
+        procs = None if self.cgroup is None else str(self.cgroup.procs)
 
         def preexec():
             if procs:                       # join the cgroup while still root, then drop
@@ -213,21 +314,21 @@ class StudentSpawner(LocalProcessSpawner):
     async def start(self):
         self.check_reachable()
         self.ensure_user()
-        self.cgroup, why = self._cgroup()
+        if self.mem_limit:
+            self.cgroup, why = memory_cgroup(self.system_user, self.mem_limit, self.cgroup_base)
+        else:
+            self.cgroup, why = None, "no mem_limit configured"
         if self.cgroup is None:
             self.log.warning("memory limit for %s not enforced: %s", self.system_user, why)
         else:
-            self.log.info("memory limit for %s: %d bytes (%s)", self.system_user,
-                          self.mem_limit, self.cgroup)
+            self.log.info("memory limit for %s: %d bytes (cgroup v%d, %s)", self.system_user,
+                          self.cgroup.limit, self.cgroup.version, self.cgroup.path)
         return await super().start()
 
     async def stop(self, now=False):
         await super().stop(now=now)
-        group = pathlib.Path(self.cgroup_base) / self.system_user
-        try:
-            group.rmdir()                   # empty once every process of the student is gone
-        except OSError:
-            pass
+        if self.cgroup is not None:
+            self.cgroup.remove()            # empty once every process of the student is gone
 
     cgroup = None
 

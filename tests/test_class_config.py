@@ -227,3 +227,56 @@ def test_voila_pool_install_wraps_voilas_factory(monkeypatch):
     assert "ready_count" in pooled.get_pool_size.__code__.co_names
     plain = factory(AsyncMappingKernelManager, False, 0)
     assert not plain.__name__.startswith("ReadyFirst")
+
+
+def test_memory_cgroup_v1_layout(tmp_path):
+    """On a cgroup v1 machine the student's group goes under the hub's own memory cgroup, found
+    from /proc/self/mountinfo and /proc/self/cgroup (here, files that say what a machine would)."""
+    mountinfo = tmp_path / "mountinfo"
+    mountinfo.write_text(
+        f"32 23 0:29 / {tmp_path}/fs rw,relatime - tmpfs tmpfs rw,mode=755\n"
+        f"33 32 0:30 / {tmp_path}/fs/cpu rw,relatime - cgroup cgroup rw,cpu\n"
+        f"36 32 0:33 / {tmp_path}/fs/memory rw,relatime - cgroup cgroup rw,memory\n")
+    proc = tmp_path / "cgroup"
+    proc.write_text("5:cpu:/other\n4:memory:/session/abc\n0::/\n")
+    group, why = classhub.memory_cgroup("vib-ann", 2**30, v2_base=tmp_path / "no-v2" / "hub",
+                                        proc_cgroup=proc, mountinfo=mountinfo)
+    assert why == "" and group.version == 1
+    assert group.path == tmp_path / "fs" / "memory" / "session" / "abc" / "vibelib-hub" / "vib-ann"
+    assert group.limit == 2**30 and group.procs.name == "cgroup.procs"
+    proc.write_text("5:cpu:/other\n0::/\n")               # no memory controller for us
+    group, why = classhub.memory_cgroup("vib-ann", 2**30, v2_base=tmp_path / "no-v2" / "hub",
+                                        proc_cgroup=proc, mountinfo=mountinfo)
+    assert group is None and "not a cgroup v2 hierarchy" in why and "v1" in why
+    for bad, words in (("../etc", "lower-case"), ("a/b", "lower-case")):
+        with pytest.raises(ValueError, match=words):
+            classhub.memory_cgroup(bad, 2**30)
+    with pytest.raises(ValueError, match="1 MiB"):
+        classhub.memory_cgroup("vib-ann", 1000)
+
+
+def test_memory_cgroup_kills_a_process_past_its_limit():
+    """The real thing where this machine allows it (root, a writable memory cgroup): a process
+    in a 64 MiB group that touches 256 MiB is killed by the kernel; one touching 16 MiB is not."""
+    import signal
+    import subprocess
+    if os.geteuid() != 0:
+        pytest.skip("making a cgroup needs root")
+    group, why = classhub.memory_cgroup(f"vibtest-{os.getpid()}", 64 * 2**20)
+    if group is None:
+        pytest.skip(f"no memory cgroup can be made here: {why}")
+    try:
+        assert group.limit == 64 * 2**20
+        code = ("import sys; n = int(sys.argv[1]) * 2**20; b = bytearray(n); "
+                "b[::4096] = b'x' * len(range(0, n, 4096)); print('alive')")
+
+        def run(mib):
+            return subprocess.run([sys.executable, "-c", code, str(mib)], capture_output=True,
+                                  text=True, timeout=120,
+                                  preexec_fn=lambda: group.procs.write_text("0"))
+        small, large = run(16), run(256)
+        assert small.returncode == 0 and "alive" in small.stdout, small.stderr
+        assert large.returncode == -signal.SIGKILL, (large.returncode, large.stderr[-500:])
+    finally:
+        group.remove()
+    assert not group.path.exists()

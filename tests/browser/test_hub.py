@@ -315,6 +315,27 @@ def test_students_log_in_with_their_own_passwords_and_run_a_notebook(hub, pages)
         assert (hub.home(name) / "notebooks" / f"edit-by-{name}.txt").read_text() == name
 
 
+def test_each_students_kernel_runs_under_their_memory_limit(hub, pages):
+    """The student's kernel is in their own memory cgroup, limited to the hub's mem_limit
+    (2 GiB here); class/classhub.py makes it with cgroup v2 or, on this machine, v1. That the kernel
+    then kills a process past the limit is tested in tests/test_class_config.py."""
+    if "not enforced" in hub.log(200_000):
+        pytest.skip("the hub could not make memory cgroups here: " +
+                    hub.log(200_000).split("not enforced", 1)[1].splitlines()[0])
+    ann = STUDENTS[0]
+    out = _run_cell(pages[ann], "import pathlib\n"
+                    "for line in open('/proc/self/cgroup').read().splitlines():\n"
+                    "    n, ctl, path = line.split(':', 2)\n"
+                    "    if 'memory' in ctl.split(',') or (n == '0' and 'vibelib-hub' in path):\n"
+                    "        d = pathlib.Path('/sys/fs/cgroup', 'memory' if ctl else '', "
+                    "path.lstrip('/'))\n"
+                    "        f = d / ('memory.limit_in_bytes' if ctl else 'memory.max')\n"
+                    "        print('VIBELIB-CG', path, f.read_text().strip())", "check-cgroup")
+    assert "VIBELIB-CG" in out and f"vibelib-hub/{hub.prefix}{ann}" in out, out
+    assert str(2 * 2**30) in out, out
+    assert f"memory limit for {hub.prefix}{ann}: {2 * 2**30} bytes" in hub.log(200_000)
+
+
 def test_a_student_cannot_read_another_students_files(hub, pages):
     ann, ben = STUDENTS
     target = hub.home(ann) / "notebooks" / "00_overview.ipynb"

@@ -137,12 +137,17 @@ def test_image_installs_the_pinned_environment():
     assert re.search(r"^FROM python:3\.11", docker, re.M), "the suite's Python (3.11)"
     assert re.search(r"COPY environment\.txt", docker)
     assert re.search(r"pip install .*-r environment\.txt", docker)
-    # No other package is installed beside environment.txt's pins.
-    installs = re.findall(r"pip install ([^\n\\&]*)", docker)
-    assert installs and all(i.split()[-1] == "environment.txt" for i in installs), installs
+    # No other package is installed beside environment.txt's pins, but for jupyterhub itself,
+    # which must be the chart's hub version (the chart's appVersion, from documented-keys.txt).
+    installs = [i.split()[-1] for i in re.findall(r"pip install ([^\n\\&]*)", docker)]
+    assert installs == ["environment.txt", '"jupyterhub==${JUPYTERHUB_VERSION}"'], installs
     pins = _pins((REPO / "environment.txt").read_text())
     assert all("==" in p or p == "-e ." for p in pins), pins
     assert "jupyterhub==6.1.1" in pins
+    chart = re.search(r"chart appVersion ([0-9.]+)",
+                      (CLASS / "z2jh" / "documented-keys.txt").read_text()).group(1)
+    image = re.search(r"^ARG JUPYTERHUB_VERSION=([0-9.]+)$", docker, re.M).group(1)
+    assert image == chart, f"the image's jupyterhub {image} is not the chart's hub {chart}"
     assert "COPY notebooks" in docker and "overrides.json" in docker
 
 

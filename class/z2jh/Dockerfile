@@ -8,11 +8,16 @@ FROM python:3.11-slim-bookworm
 RUN useradd --create-home --uid 1000 --user-group --shell /bin/bash jovyan
 
 # The same pinned environment as ./suite (environment.txt, whose last line installs vibelib
-# itself, editable, from /srv/vibelib).
+# itself, editable, from /srv/vibelib), but for one package: jupyterhub-singleuser must have the
+# hub's version, and the chart's hub is JupyterHub 5.5.0 (the chart's appVersion, recorded in
+# documented-keys.txt), where ./suite hub pins 6.1.1. A hub warns of a major.minor mismatch,
+# which can fail logins with redirect loops. tests/test_class_config.py keeps the two equal.
+ARG JUPYTERHUB_VERSION=5.5.0
 WORKDIR /srv/vibelib
 COPY environment.txt pyproject.toml README.md ./
 COPY vibelib ./vibelib
 RUN python -m pip install --no-cache-dir -r environment.txt \
+    && python -m pip install --no-cache-dir "jupyterhub==${JUPYTERHUB_VERSION}" \
     && python -m pip check
 
 # The notebooks every student gets a copy of (copied into the home at the server's first start

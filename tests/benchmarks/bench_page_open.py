@@ -18,9 +18,15 @@ start of navigation:
 * ``live``: every live panel has its sliders and its figure drawn by the kernel -- the figure
   of the benchmark (issue target: median 2 s, at most 3 s, warm).
 
-``VIBELIB_BENCH_OPENS`` (default 3) opens per notebook and mode; ``VIBELIB_BENCH_POOL`` the
-warm pool size (default the number of opens, so that every warm open finds a kernel that has run
-the notebook and no refill competes with it).
+Warm pages are opened in turn with two peers measured in the same minutes (this machine's speed
+varies by 2x from one minute to the next): the *floor* page, Voila with one slider and one
+ipympl figure and nothing of the suite's, which is what any page costs this browser at the
+least; and, for notebook 04, the same warm page with its equations typeset in the browser, as
+before ``class/voila_math.py``.
+
+``VIBELIB_BENCH_OPENS`` (default 3) opens per notebook and mode (``VIBELIB_BENCH_COLD_OPENS``
+for the cold ones, each a whole run of the notebook; default the same); every warm pool holds a kernel
+for each open, and is never refilled during the run, so no refill competes with an open.
 """
 
 import os
@@ -115,46 +121,121 @@ def open_once(browser, server, n_panels):
     return {k: (v / 1000.0 if v else float("nan")) for k, v in times.items()}
 
 
-def measure(notebooks=None, opens=None, pool=None):
-    """{(notebook, mode): [phase dicts]} for every widget notebook, cold and warm."""
+#: The peer of every warm page: Voila, one slider and one ipympl figure, nothing of the suite's.
+#: What a page of any notebook costs this machine's browser at the least, measured in the same
+#: run (this machine's speed varies by 2x from one minute to the next).
+FLOOR_SOURCE = (
+    "%matplotlib widget\n"
+    "import ipywidgets as w, matplotlib.pyplot as plt, numpy as np\n"
+    "x = np.linspace(0, 1, 200)\n"
+    "fig, ax = plt.subplots(figsize=(6, 3))\n"
+    "line, = ax.plot(x, np.sin(6 * x))\n"
+    "k = w.FloatSlider(value=1, min=0.1, max=3, description='k')\n"
+    "k.observe(lambda ch: (line.set_ydata(np.sin(6 * ch.new * x)), fig.canvas.draw_idle()),"
+    " 'value')\n"
+    "w.VBox([k, fig.canvas])\n")
+
+
+def floor_notebook(directory):
+    """Write the floor page's notebook (:data:`FLOOR_SOURCE`) into ``directory``; its path."""
+    import nbformat
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_markdown_cell("# The floor\nOne slider, one figure."),
+                nbformat.v4.new_code_cell(FLOOR_SOURCE)]
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
+                                 "language": "python"}
+    path = pathlib.Path(directory) / "floor.ipynb"
+    nbformat.write(nb, path)
+    return path
+
+
+def _alternate(browser, servers, opens):
+    """Open each server's page ``opens`` times, taking the servers in turn (one open of each,
+    then the next round), so that the machine's slow and fast minutes fall on all of them."""
+    runs = {key: [] for key in servers}
+    for _ in range(opens):
+        for key, (server, n_panels) in servers.items():
+            runs[key].append(open_once(browser, server, n_panels))
+    return runs
+
+
+def _print(key, runs):
+    print(f"  {key[0]} {key[1]}: " + ", ".join(
+        f"{k} {statistics.median(r[k] for r in runs):.2f}" for k in runs[0]), flush=True)
+
+
+def measure(notebooks=None, opens=None, compare_math=("04_pulse_responses.ipynb",)):
+    """{(notebook, mode): [phase dicts]} for every widget notebook.
+
+    Modes: ``cold`` (``--pool=0``), ``warm`` (a pool with a kernel for every open) and, opened in
+    turn with each warm page, ``floor`` (the floor page, :data:`FLOOR_SOURCE`, from its own warm
+    pool). For the notebooks in ``compare_math`` also ``warm, browser math``: the same warm page
+    with its equations left to the browser (``VIBELIB_VOILA_SERVER_MATH=0``), as before
+    class/voila_math.py.
+    """
+    import tempfile
     from playwright.sync_api import sync_playwright
     opens = int(os.environ.get("VIBELIB_BENCH_OPENS", opens or 3))
-    pool = int(os.environ.get("VIBELIB_BENCH_POOL", pool or opens))
+    cold_opens = int(os.environ.get("VIBELIB_BENCH_COLD_OPENS", opens))
     directory = bk.notebook_dir()
     notebooks = notebooks or bk.widget_notebooks(directory)
     out = {}
-    with sync_playwright() as pw:
+    with tempfile.TemporaryDirectory(prefix="vibelib-floor-") as tmp, sync_playwright() as pw:
+        floor = floor_notebook(tmp)
         browser = bk.launch_chromium(pw)
         try:
             for name in notebooks:
                 path = directory / name
                 n_panels = len(bk.widget_cells(path))
-                for mode, size in (("cold", 0), ("warm", pool)):
-                    server = SuiteVoila(path, size)
-                    try:
-                        runs = [open_once(browser, server, n_panels) for _ in range(opens)]
-                    finally:
+                server = SuiteVoila(path, 0)
+                try:
+                    out[(name, "cold")] = [open_once(browser, server, n_panels)
+                                           for _ in range(cold_opens)]
+                finally:
+                    server.stop()
+                _print((name, "cold"), out[(name, "cold")])
+                servers = {}
+                try:
+                    servers[(name, "warm")] = (SuiteVoila(path, opens), n_panels)
+                    servers[(name, "floor")] = (SuiteVoila(floor, opens), 1)
+                    if name in compare_math:
+                        servers[(name, "warm, browser math")] = (SuiteVoila(
+                            path, opens, env={"VIBELIB_VOILA_SERVER_MATH": "0"}), n_panels)
+                    runs = _alternate(browser, servers, opens)
+                finally:
+                    for server, _ in servers.values():
                         server.stop()
-                    out[(name, mode)] = runs
-                    print(f"  {name} {mode}: " + ", ".join(
-                        f"{k} {statistics.median(r[k] for r in runs):.2f}"
-                        for k in runs[0]), flush=True)
+                for key, value in runs.items():
+                    out[key] = value
+                    _print(key, value)
         finally:
             browser.close()
     return out
 
 
 def run(notebooks=None):
+    """Rows: each notebook's median open to live sliders, cold and warm (target <= 3 s warm);
+    warm against the floor page opened in turn with it (the part of the time that is the
+    notebook's own); and server-typeset equations against browser-typeset ones."""
     rows = []
-    for (name, mode), runs in measure(notebooks).items():
-        live = statistics.median(r["live"] for r in runs)
-        target = f"<= {LIMIT_S:g} s" if mode == "warm" else "(report)"
-        ok = live <= LIMIT_S if mode == "warm" else True
-        rows.append((f"{name.removesuffix('.ipynb')} {mode}: open to live sliders", live, "s",
-                     target, ok))
+    results = measure(notebooks)
+    live = {key: statistics.median(r["live"] for r in runs) for key, runs in results.items()}
+    for (name, mode), value in live.items():
+        short = name.removesuffix(".ipynb")
+        if mode == "cold":
+            rows.append((f"{short} cold: open to live sliders", value, "s", "(report)", True))
+        elif mode == "warm":
+            rows.append((f"{short} warm: open to live sliders", value, "s",
+                         f"<= {LIMIT_S:g} s", value <= LIMIT_S))
+            rows.append((f"{short} warm / floor page, same minutes", value / live[(name, "floor")],
+                         "x", "(report)", True))
+        elif mode == "floor":
+            rows.append((f"  floor page (Voila, 1 slider, 1 figure), with {short}", value, "s",
+                         "(report)", True))
+        elif mode == "warm, browser math":
+            rows.append((f"{short} warm: server / browser equations", live[(name, "warm")] / value,
+                         "x", "< 1", live[(name, "warm")] < value))
     return rows
-
-
 
 
 # --------------------------------------------------------------------------------------------

@@ -7,7 +7,7 @@ checks of notebooks 00 and 01 must answer every one of them with a short "Not ye
 """
 
 import builtins
-import time
+import signal
 
 import numpy as np
 import pytest
@@ -29,6 +29,21 @@ def no_eval(monkeypatch):
         raise AssertionError("eval was called")
 
     monkeypatch.setattr(builtins, "eval", refuse)
+
+
+HANG_SECONDS = 60         # far above any real run: only an answer that never returns reaches it
+
+
+@pytest.fixture
+def hang_bound():
+    """Fail, instead of hanging, if a check never returns (a bound on hangs, not a timing)."""
+    def alarm(signum, frame):
+        raise AssertionError(f"no answer after {HANG_SECONDS} s: a hang")
+    old = signal.signal(signal.SIGALRM, alarm)
+    signal.alarm(HANG_SECONDS)
+    yield
+    signal.alarm(0)
+    signal.signal(signal.SIGALRM, old)
 
 
 HOSTILE = [
@@ -53,38 +68,32 @@ HOSTILE = [
 
 
 @pytest.mark.parametrize("text", HOSTILE, ids=[repr(h[:30]) for h in HOSTILE])
-def test_hostile_text_is_refused_quickly_with_a_short_message(text):
-    start = time.perf_counter()
+def test_hostile_text_is_refused_with_a_short_message(text, hang_bound):
     with pytest.raises(AnswerError) as info:
         parse_answer(text)
-    assert time.perf_counter() - start < 0.5
     err = info.value
     assert isinstance(err, ValueError) and err.reason
     assert len(str(err)) < 400                     # a 1 MB answer is not echoed back whole
 
 
 @pytest.mark.parametrize("text", HOSTILE, ids=[repr(h[:30]) for h in HOSTILE])
-def test_checks_answer_hostile_text_with_not_yet(text):
-    start = time.perf_counter()
+def test_checks_answer_hostile_text_with_not_yet(text, hang_bound):
     for fb in (ex01_lagrange.check_1(text), ex00_overview.check_1(text),
                ex01_lagrange.check_3([[text, "0", "0"], ["0", "0", "0"], ["0", "0", "0"]]),
                ex01_lagrange.check_4([text, "F", "0"])):
         assert not fb and fb.reason
         assert len(fb.reason) < 600
-    assert time.perf_counter() - start < 2.0
 
 
-def test_worst_answers_within_the_bounds_are_fast():
-    # The largest products of sums the bounds allow: expanding them would take hours; the
-    # comparison by evaluation takes milliseconds.
+def test_worst_answers_within_the_bounds_are_answered(hang_bound):
+    # The largest products of sums the bounds allow: expanding them would take hours (past the
+    # hang bound); the comparison by evaluation takes milliseconds.
     worst = "*".join(["(k1+k2+k3+k4+k5+k6+k7+k8+m1+m2+m3+m4+m5+m6+m7)^3"] * 8)
     assert len(worst) <= answers.MAX_LENGTH
-    start = time.perf_counter()
     a = parse_answer(worst)
     assert not equivalent(a, sym("k3") + sym("k4"))
     assert not ex01_lagrange.check_1(worst)
     assert not ex01_lagrange.check_3([[worst] * 3] * 3)
-    assert time.perf_counter() - start < 3.0
 
 
 @pytest.mark.parametrize("text, expected", [

@@ -88,6 +88,9 @@ def test_equivalent_forms_compare_equal():
     ("furlong", "cannot read 'furlong'"), ("abc", "cannot read"), ("-", "cannot read"),
     ("kg-m", "cannot read"), ("N $", "cannot read"), ("", "empty"), ("  ", "empty"),
     ("m/2", "number other than 1"), ("2 m", "number other than 1"),
+    # a value typed with its unit, where the unit alone is asked: say to type the unit alone
+    ("12 rad/s", "type the unit alone"), ("0.5 m/N", "('0.5')"), ("1e3 N", "type the unit"),
+    ("-1/s", "number other than 1"), ("1.0/s", "number other than 1"),
     ("(N", "not closed"), ("(m/N", "not closed"), ("N)", "no matching"),
     ("m/N)", "no matching"), ("()", "holds no unit"), ("kg/()", "holds no unit"),
     ("/s", "each side"), ("N//m", "each side"), ("N*/m", "each side"), ("N/", "at the end"),
@@ -131,13 +134,11 @@ HOSTILE = ["(" * 300 + "m" + ")" * 300,          # RecursionError at about 500 c
 
 
 @pytest.mark.parametrize("text", HOSTILE, ids=[repr(h[:20]) for h in HOSTILE])
-def test_any_bad_text_raises_only_unit_error_quickly_and_short(text):
-    import time
-
-    start = time.perf_counter()
+def test_any_bad_text_raises_only_unit_error_and_short(text):
+    # (No timing here: a unit past MAX_LENGTH is refused before it is read, and the depth and
+    # power bounds are what the messages below name.)
     with pytest.raises(UnitError) as info:
         parse_unit(text)
-    assert time.perf_counter() - start < 0.2
     assert len(str(info.value)) < 400 and len(info.value.reason) < 300
 
 

@@ -31,7 +31,7 @@ import numpy as np
 import sympy as sp
 
 from . import answers
-from ._feedback import quote, right, wrong
+from ._feedback import as_items, right, wrong
 
 __all__ = ["check_1", "check_2", "check_3", "check_4", "parse_expression",
            "EXERCISE_2_SPRINGS"]
@@ -214,7 +214,7 @@ def check_2(answer):
         return wrong("no answer yet: replace None by a three-by-three list of numbers")
     try:
         a = np.array(answer, dtype=float)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         return wrong("K should be a three-by-three list of numbers (N/m), like "
                      "[[a, b, c], [d, e, f], [g, h, i]]")
     if a.shape != (3, 3):
@@ -331,10 +331,10 @@ def check_4(answer):
     if answer is None:
         return wrong("no answer yet: replace None by a list of three expressions in F, "
                      "[Q1, Q2, Q3]")
-    if isinstance(answer, (str, bytes)) or not hasattr(answer, "__len__"):
+    items = as_items(answer)
+    if items is None:
         return wrong("give a list of three expressions in F, one per coordinate: "
                      "[Q1, Q2, Q3]")
-    items = list(answer)
     if len(items) != 3:
         return wrong("give three generalised forces [Q1, Q2, Q3]: one per coordinate "
                      "x1, x2, x3 (the other masses feel no force)")

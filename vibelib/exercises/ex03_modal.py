@@ -22,8 +22,8 @@ from ..core.damping import rayleigh
 from ..core.modal import modal_analysis
 from ..core.response import response
 from ..core.systems import REPORT_ALPHA, REPORT_BETA, System, report_system
-from ._feedback import close_to, read_number, right, wrong
-from .ex06_damping import read_with_unit
+from ._feedback import (as_items, check_damping_ratio, close_to, read_number, read_with_unit,
+                        right, wrong)
 
 __all__ = ["check_1", "check_2", "check_3", "check_4", "decay_record", "EXERCISE_1_ALPHA",
            "EXERCISE_1_BETA", "EXERCISE_2_ALPHA", "EXERCISE_2_BETA", "EXERCISE_3_BETA"]
@@ -117,11 +117,12 @@ def check_2(modes):
     if modes is None:
         return wrong("give a list of mode numbers (mode one has the lowest frequency); put it "
                      "in place of None")
-    if isinstance(modes, (str, bytes)) or not hasattr(modes, "__iter__"):
+    items = as_items(modes, ordered=False)
+    if items is None:
         return wrong("give the over-damped modes as a list of mode numbers, even if there is "
                      "only one")
     chosen = set()
-    for k in modes:
+    for k in items:
         # 4.0 is mode 4 too; 4.5 and True are not mode numbers.
         whole_float = isinstance(k, (float, np.floating)) and float(k).is_integer()
         if isinstance(k, (bool, np.bool_)) or not (
@@ -213,35 +214,26 @@ def check_4(zeta):
     Parameters
     ----------
     zeta : float
-        The student's damping ratio (dimensionless).
+        The damping ratio (dimensionless) the student read off the decay record.
 
     Returns
     -------
     Feedback
+        Read and compared by ``check_damping_ratio``, as notebook 05's half-power check is.
 
     >>> check_4(None)
     Not yet: no answer yet: put your value of zeta (a number) in place of None
     """
-    x, fb = read_number(zeta, "zeta")
-    if fb is not None:
-        return fb
-    expected = _DECAY_ZETA
-    if np.isclose(x, expected, rtol=0.03):
-        return right("zeta = delta / sqrt(4 pi^2 + delta^2); with delta taken over n periods, "
-                     "delta = ln(x_k / x_{k+n}) / n is less sensitive to where the samples fall")
-    delta = 2 * np.pi * expected / np.sqrt(1 - expected ** 2)
-    if np.isclose(x, delta, rtol=0.03):
-        return wrong("that is the logarithmic decrement delta itself; zeta is delta divided by "
-                     "about 2 pi")
-    if np.isclose(x, 2 * expected, rtol=0.03):
-        return wrong("twice too large: one period holds 2 pi radians (divide delta by 2 pi, "
-                     "not pi), and a decrement over two periods must be halved")
-    for n in (3, 4, 5):
-        if np.isclose(x, n * expected, rtol=0.03):
-            return wrong("your decrement spans several periods: divide it by their number")
-    if np.isclose(x / 100, expected, rtol=0.03):
-        return wrong("that looks like a percentage: give zeta as a plain number (a fraction "
-                     "of critical damping, not per cent)")
-    if x <= 0 or x >= 1:
-        return wrong("the record oscillates while it decays, so 0 < zeta < 1")
-    return close_to(x, expected, rtol=0.03, what="zeta")
+    delta = 2 * np.pi * _DECAY_ZETA / np.sqrt(1 - _DECAY_ZETA ** 2)
+    several = "your decrement spans several periods: divide it by their number"
+    return check_damping_ratio(
+        zeta, _DECAY_ZETA,
+        "zeta = delta / sqrt(4 pi^2 + delta^2); with delta taken over n periods, "
+        "delta = ln(x_k / x_{k+n}) / n is less sensitive to where the samples fall",
+        slips=[(delta, "that is the logarithmic decrement delta itself; zeta is delta divided "
+                       "by about 2 pi"),
+               (2 * _DECAY_ZETA, "twice too large: one period holds 2 pi radians (divide delta "
+                                 "by 2 pi, not pi), and a decrement over two periods must be "
+                                 "halved")]
+              + [(n * _DECAY_ZETA, several) for n in (3, 4, 5)],
+        outside="the record oscillates while it decays, so 0 < zeta < 1")

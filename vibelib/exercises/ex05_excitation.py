@@ -21,9 +21,8 @@ from ..core import frequency as fr
 from ..core.damping import rayleigh
 from ..core.systems import REPORT_ALPHA, REPORT_BETA, System, report_system
 from . import units
-from ._feedback import close_to, quote, read_number, right, wrong
+from ._feedback import check_damping_ratio, close_to, read_with_unit, right, wrong
 from .units import UnitError
-from .ex06_damping import read_with_unit
 
 __all__ = ["check_1", "check_2", "check_3", "check_4", "frf_record", "parse_unit", "UnitError",
            "EXERCISE_1_T_MAX", "EXERCISE_3_OMEGA", "MAX_UNIT_LENGTH"]
@@ -162,10 +161,6 @@ def check_2(unit):
     except UnitError as err:
         return wrong(f"I could not read that unit ({err.reason}): write it with m, kg, s and N, "
                      f"using spaces or * to multiply, / to divide and ^ for powers")
-    except (ValueError, ArithmeticError, RecursionError):
-        # The parser's own limits (a huge exponent, deep nesting): not a unit either.
-        return wrong(f"I could not read {quote(unit)} as a unit: write it with m, kg, s and "
-                     f"N, using spaces or * to multiply, / to divide and ^ for small powers")
     if u == _RECEPTANCE:
         return right("H multiplies a force in newtons and gives a displacement in metres; the "
                      "matrix it inverts, K - omega^2 M + i omega C, is a dynamic stiffness in "
@@ -250,33 +245,23 @@ def check_4(zeta):
     Parameters
     ----------
     zeta : float
-        The student's damping ratio (dimensionless).
+        The damping ratio (dimensionless) the student measured from the half-power points.
 
     Returns
     -------
     Feedback
+        (the same reading and slips as notebook 03's decay check: ``check_damping_ratio``)
 
-    >>> check_4(None)
-    Not yet: no answer yet: put your value of zeta (a number) in place of None
+    >>> check_4(-0.1)
+    Not yet: the curve has a peak, so 0 < zeta < 1/sqrt(2)
     """
-    x, fb = read_number(zeta, "zeta")
-    if fb is not None:
-        return fb
-    expected = _FRF_ZETA
-    if np.isclose(x, expected, rtol=0.03):
-        return right("the half-power bandwidth is 2 zeta omega_n: a sharper peak means less "
-                     "damping, and Q = 1/(2 zeta) is how many times the static deflection the "
-                     "peak reaches")
-    if np.isclose(x, 2 * expected, rtol=0.03):
-        return wrong("the bandwidth omega_2 - omega_1 is 2 zeta omega_n: divide by 2 omega_n")
-    if np.isclose(x, expected / 2, rtol=0.03):
-        return wrong("too small by a factor of 2: the half-power points are 2 zeta omega_n "
-                     "apart, where |H| is its peak over sqrt(2)")
-    if np.isclose(x, 1 / (2 * expected), rtol=0.03):
-        return wrong("that is the quality factor Q; zeta is 1 / (2 Q)")
-    if np.isclose(x / 100, expected, rtol=0.03):
-        return wrong("that looks like a percentage: give zeta as a plain number (a fraction "
-                     "of critical damping, not per cent)")
-    if x <= 0 or x >= 1:
-        return wrong("the curve has a peak, so 0 < zeta < 1/sqrt(2)")
-    return close_to(x, expected, rtol=0.03, what="zeta")
+    return check_damping_ratio(
+        zeta, _FRF_ZETA,
+        "the half-power bandwidth is 2 zeta omega_n: a sharper peak means less damping, and "
+        "Q = 1/(2 zeta) is how many times the static deflection the peak reaches",
+        slips=[(2 * _FRF_ZETA, "the bandwidth omega_2 - omega_1 is 2 zeta omega_n: divide by "
+                               "2 omega_n"),
+               (_FRF_ZETA / 2, "too small by a factor of 2: the half-power points are 2 zeta "
+                               "omega_n apart, where |H| is its peak over sqrt(2)"),
+               (1 / (2 * _FRF_ZETA), "that is the quality factor Q; zeta is 1 / (2 Q)")],
+        upper=1 / np.sqrt(2), outside="the curve has a peak, so 0 < zeta < 1/sqrt(2)")

@@ -20,19 +20,17 @@ Coulomb widget's release point stops at 0.3 m; its default Rayleigh targets are 
 notebook's uniform chain is 1 kg on 100 N/m).
 """
 
-import re
-
 import numpy as np
 
 from ..core import sdof
 from ..core.modal import is_proportional, modal_analysis
 from ..core.systems import chain, report_system
 from ..topics import friction
-from . import units
-from ._feedback import close_to, quote, read_number, right, wrong
+from ._feedback import (check_damping_ratio, close_to, match_slip, read_pair, read_with_unit,
+                        right, wrong)
 
 __all__ = ["check_1", "check_2", "check_3", "check_4", "check_5", "decay_record", "EX1_ZETA",
-           "EX1_MODES", "EX2", "EX4", "read_with_unit"]
+           "EX1_MODES", "EX2", "EX4"]
 
 #: Exercise 1: the target damping ratio and the two modes (1-based).
 EX1_ZETA = 0.04
@@ -59,14 +57,10 @@ def check_1(answer):
     -------
     Feedback
     """
-    if answer is None or isinstance(answer, str) or np.ndim(answer) != 1 or len(answer) != 2:
-        return wrong("give your answer as a pair (alpha, beta): alpha in 1/s, beta in s")
-    alpha, bad = read_with_unit(answer[0], "alpha", "1/s", (0, 0, -1))
+    pair, bad = read_pair(answer, ("alpha", "1/s", (0, 0, -1)), ("beta", "s", (0, 0, 1)))
     if bad is not None:
         return bad
-    beta, bad = read_with_unit(answer[1], "beta", "s", (0, 0, 1))
-    if bad is not None:
-        return bad
+    alpha, beta = pair
     omega_all = modal_analysis(report_system()).omega_n
     omega = omega_all[[i - 1 for i in EX1_MODES]]
     w1, w2 = omega
@@ -159,7 +153,7 @@ def check_3(dampers):
     """
     try:
         c = np.asarray(dampers, dtype=float)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         return wrong("give seven damper values c1..c7 in N s/m")
     if c.shape != (7,):
         return wrong("give seven damper values c1..c7 in N s/m, one per spring of Figure 1")
@@ -214,9 +208,9 @@ def check_4(answer):
                      "wave does not see one oscillator but the chain behind the end mass"),
              (k * m, "check the unit: k m is in kg^2/s^2, a dashpot in kg/s"),
              (k / m, "check the unit: k/m is in 1/s^2, a dashpot in kg/s")]
-    for value, hint in slips:
-        if abs(c - value) <= 0.01 * value:
-            return wrong(hint)
+    slip = match_slip(c, slips, rtol=0.01)
+    if slip is not None:
+        return slip
     if c < Z:
         return wrong("too soft: the end behaves more like a free end and reflects the wave "
                      "with the same sign. Compare the force k (1 - e^{-iq}) x the missing "
@@ -224,74 +218,6 @@ def check_4(answer):
     return wrong("too stiff: the end behaves more like a wall and reflects the wave with the "
                  "opposite sign. Compare the force k (1 - e^{-iq}) x the missing springs would "
                  "exert with c x' for long waves")
-
-
-# Scaled units the parser refuses as ambiguous ("mm" could be m m) or does not know, which
-# students type for lengths and times: unit text -> (factor to SI, SI dimensions).
-_SCALED = {"mm": (1e-3, (0, 1, 0)), "cm": (1e-2, (0, 1, 0)), "ms": (1e-3, (0, 0, 1))}
-
-# A number, then (optionally) its unit: "15", "15 N s/m", "1.5e1 kg/s".
-_VALUE_UNIT = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$",
-                         re.DOTALL)
-
-
-def read_with_unit(answer, what, unit, dims):
-    """A number, or a text "number unit" whose unit has the SI dimensions ``dims`` (kg, m, s).
-
-    The one reading of "a value with its unit" for the exercise checks (notebooks 03, 05, 06):
-    the unit is read by :func:`vibelib.exercises.units.parse_unit`, so every SI form of the
-    unit is accepted (and mm, cm, ms, which it does not read); a plain number is read by
-    ``read_number`` as given in ``unit``.
-
-    Parameters
-    ----------
-    answer : object
-        What the student put in place of None: a number, or a text such as ``"15 kg/s"``.
-    what : str
-        How the quantity is named in the messages ("the dashpot").
-    unit : str
-        The unit the answer is asked in, for the messages ("N s/m").
-    dims : tuple of int
-        The powers (kg, m, s) of that unit, e.g. ``(1, 0, -1)`` for N s/m.
-
-    Returns
-    -------
-    (float, None) or (None, Feedback)
-
-    Examples
-    --------
-    >>> read_with_unit("2.5 1/s", "alpha", "1/s", (0, 0, -1))
-    (2.5, None)
-    >>> read_with_unit("2.5 kg", "alpha", "1/s", (0, 0, -1))[1]
-    Not yet: 'kg' is not a unit of alpha, which is in 1/s
-    """
-    if isinstance(answer, str) and len(answer) <= units.MAX_LENGTH + 30:
-        match = _VALUE_UNIT.match(answer)
-        if match and match.group(2) in _SCALED:
-            factor, got = _SCALED[match.group(2)]
-            if tuple(got) != tuple(dims):
-                return None, wrong(f"{quote(match.group(2))} is not a unit of {what}, which "
-                                   f"is in {unit}")
-            x, feedback = read_number(match.group(1), what, unit)
-            return (None, feedback) if feedback is not None else (factor * x, None)
-        if match and match.group(2):
-            try:
-                got = units.parse_unit(match.group(2))
-            except units.UnitError as err:
-                return None, wrong(f"I could not read the unit ({err.reason}); give {what} "
-                                   f"in {unit}")
-            except (ValueError, ArithmeticError, RecursionError):
-                return None, wrong(f"I could not read that unit; give {what} in {unit}")
-            if re.search(r"hz|hertz", match.group(2), re.IGNORECASE) and \
-                    not re.search(r"hz", unit, re.IGNORECASE):
-                # Hz has the dimension 1/s, but 1 Hz is 2 pi rad/s: never the same number.
-                return None, wrong(f"Hz counts cycles per second; give {what} in {unit} "
-                                   f"(1 Hz is 2 pi rad/s)")
-            if tuple(got) != tuple(dims):
-                return None, wrong(f"{quote(match.group(2))} is not a unit of {what}, which "
-                                   f"is in {unit}")
-            answer = match.group(1)
-    return read_number(answer, what, unit)
 
 
 def decay_record():
@@ -327,31 +253,23 @@ def check_5(answer):
     -------
     Feedback
     """
-    z, feedback = read_number(answer, "zeta", "")
-    if feedback is not None:
-        return feedback
     zeta, w = _EX5_ZETA, _EX5_OMEGA_N
     delta = 2 * np.pi * zeta / np.sqrt(1 - zeta ** 2)          # log decrement, one period
-    if abs(z - zeta) <= 0.03 * zeta:
-        return right("ln(x_k / x_(k+N)) / N is the logarithmic decrement delta, and "
-                     "zeta = delta / sqrt(4 pi^2 + delta^2): the peaks fall by the same "
-                     "fraction every period, the mark of viscous damping")
-    slips = [(delta, "that is the logarithmic decrement delta = ln(x_k / x_(k+1)) itself; "
-                     "zeta follows from delta = 2 pi zeta / sqrt(1 - zeta^2)"),
-             (delta / 2, "that looks like the decrement over half a period (a peak and the "
-                         "trough after it); compare peaks one full period apart"),
-             (zeta / 2, "half of it: compare peaks one full period apart, not two"),
-             (2 * zeta, "twice it: compare peaks one period apart, and check the factor 2 pi "
-                        "in delta = 2 pi zeta / sqrt(1 - zeta^2)"),
-             (zeta * w, "that is a decay rate zeta omega_n (1/s), not zeta: divide by omega_n "
-                        "(from the period between peaks)")]
-    for value, hint in slips:
-        if abs(z - value) <= 0.03 * value:
-            return wrong(hint)
-    if z <= 0:
-        return wrong("the peaks fall, so zeta is positive")
-    if abs(z / 100 - zeta) <= 0.03 * zeta:
-        return wrong("that looks like a percentage: give zeta as a plain number (a fraction "
-                     "of critical damping, not per cent)")
-    return wrong("take the ratio of two peaks N periods apart, delta = ln(x_k / "
-                 "x_(k+N)) / N, then zeta from delta = 2 pi zeta / sqrt(1 - zeta^2)")
+    return check_damping_ratio(
+        answer, zeta,
+        "ln(x_k / x_(k+N)) / N is the logarithmic decrement delta, and "
+        "zeta = delta / sqrt(4 pi^2 + delta^2): the peaks fall by the same fraction every "
+        "period, the mark of viscous damping",
+        slips=[(delta, "that is the logarithmic decrement delta = ln(x_k / x_(k+1)) itself; "
+                       "zeta follows from delta = 2 pi zeta / sqrt(1 - zeta^2)"),
+               (delta / 2, "that looks like the decrement over half a period (a peak and the "
+                           "trough after it); compare peaks one full period apart"),
+               (zeta / 2, "half of it: compare peaks one full period apart, not two"),
+               (2 * zeta, "twice it: compare peaks one period apart, and check the factor 2 pi "
+                          "in delta = 2 pi zeta / sqrt(1 - zeta^2)"),
+               (zeta * w, "that is a decay rate zeta omega_n (1/s), not zeta: divide by "
+                          "omega_n (from the period between peaks)")],
+        outside="the peaks fall, so zeta is positive, and the record oscillates, so zeta is "
+                "below 1",
+        hint="take the ratio of two peaks N periods apart, delta = ln(x_k / x_(k+N)) / N, then "
+             "zeta from delta = 2 pi zeta / sqrt(1 - zeta^2)")

@@ -13,8 +13,7 @@ from ..core.damping import rayleigh_zeta
 from ..core.modal import modal_analysis
 from ..core.systems import REPORT_ALPHA, REPORT_MASSES, REPORT_SPRINGS, report_system
 from ..topics.report import K_TILDE
-from ._feedback import read_number, right, wrong
-from .ex06_damping import read_with_unit
+from ._feedback import read_number, read_with_unit, right, wrong
 
 __all__ = ["check_1", "check_2", "check_3", "M1_EXERCISE", "ALPHA_3", "BETA_3"]
 
@@ -29,19 +28,6 @@ M1_EXERCISE = 40.0
 def _expected_1():
     """K_tilde[2,1] (1-based) with m1 = 40 kg: K[2,1] / sqrt(m2 m1) (1/s^2)."""
     return _K21 / np.sqrt(_MASSES[1] * M1_EXERCISE)
-
-
-def _number(answer, what, unit, dims=None):
-    """The answer as a float, or the Feedback saying what to give instead.
-
-    A text may use the typographic minus (copied from a page) and, when ``dims`` (the SI
-    powers of kg, m, s) is given, carry its unit ("-7 1/s^2", "2 mm").
-    """
-    if isinstance(answer, str):
-        answer = answer.replace("\u2212", "-")
-    if dims is None:
-        return read_number(answer, what, unit)
-    return read_with_unit(answer, what, unit, dims)
 
 
 def _near(a, b, rtol=1e-3):
@@ -63,8 +49,8 @@ def check_1(answer):
     -------
     Feedback
     """
-    x, bad = _number(answer, "the mass-normalised entry in row two, column one",
-                     "one over seconds squared", (0, 0, -2))
+    x, bad = read_with_unit(answer, "the mass-normalised entry in row two, column one",
+                            "one over seconds squared", (0, 0, -2))
     if bad is not None:
         return bad
     e = _expected_1()
@@ -117,7 +103,7 @@ def check_2(answer):
     -------
     Feedback
     """
-    x, bad = _number(answer, "the deflection", "metres", (0, 1, 0))
+    x, bad = read_with_unit(answer, "the deflection", "metres", (0, 1, 0))
     if bad is not None:
         return bad
     e = _expected_2()

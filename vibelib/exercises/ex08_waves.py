@@ -15,7 +15,7 @@ shows the expected value; none of the answers is printed in the notebook.
 import numpy as np
 
 from ..topics import waves
-from ._feedback import close_to, read_number, right, wrong
+from ._feedback import as_items, close_to, read_number, right, wrong
 
 __all__ = ["check_1", "check_2", "check_3", "check_4", "EX1", "EX2", "EX3", "EX4"]
 
@@ -139,10 +139,11 @@ def check_3(answer):
     if answer is None:
         return wrong("no answer yet: put the two edges of the gap, (low, high) in rad/s, in "
                      "place of None")
-    if isinstance(answer, (str, bytes)) or np.ndim(answer) != 1 or len(answer) != 2:
+    items = as_items(answer, limit=2)
+    if items is None or len(items) != 2:
         return wrong("give two numbers, (low, high), in rad/s")
     edges = []
-    for i, v in enumerate(answer):
+    for i, v in enumerate(items):
         x, problem = read_number(v, f"edge {i + 1}", "rad/s")
         if problem is not None:
             return problem

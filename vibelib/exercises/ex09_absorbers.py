@@ -15,7 +15,7 @@ import numpy as np
 import scipy.optimize
 
 from ..topics import absorbers
-from ._feedback import close_to, read_number, right, wrong
+from ._feedback import close_to, read_number, read_pair, right, wrong
 
 __all__ = ["check_1", "check_2", "check_3", "EX1", "EX2", "EX3"]
 
@@ -112,17 +112,10 @@ def check_2(answer):
     Feedback
         Right, or what to look at for each of the two (never the expected values).
     """
-    if answer is None:
-        return wrong("no answer yet: put the pair (k_a, c_a) in place of None, k_a in N/m "
-                     "and c_a in N s/m")
-    if isinstance(answer, (str, bytes)) or np.ndim(answer) != 1 or len(answer) != 2:
-        return wrong("give the pair (k_a, c_a): k_a in N/m, c_a in N s/m")
-    k_a, problem = read_number(answer[0], "k_a", "N/m")
+    pair, problem = read_pair(answer, ("k_a", "N/m"), ("c_a", "N s/m"))
     if problem is not None:
         return problem
-    c_a, problem = read_number(answer[1], "c_a", "N s/m")
-    if problem is not None:
-        return problem
+    k_a, c_a = pair
     k_ok, c_ok = _den_hartog_pair()
     good_k = bool(close_to(k_a, k_ok, rtol=_RTOL))
     good_c = bool(close_to(c_a, c_ok, rtol=_RTOL))

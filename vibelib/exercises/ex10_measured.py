@@ -16,7 +16,7 @@ from ..core.modal import modal_analysis
 from ..core.systems import chain
 from ..core.damping import rayleigh
 from ..topics import measurement, random_vibration
-from ._feedback import close_to, read_number, right, wrong
+from ._feedback import close_to, match_slip, read_number, read_pair, right, wrong
 
 __all__ = ["check_1", "check_2", "check_3", "rig_test", "EX1", "EX2"]
 
@@ -53,9 +53,9 @@ def check_1(answer):
               "2 pi when you integrate over omega"),
              (good / np.sqrt(2 * np.pi), "G is per hertz: integrate over f (df = d omega / 2 pi)"),
              (good * 1e3, "that looks like millimetres: the answer is asked in metres"))
-    for value, hint in slips:
-        if close_to(x, value, rtol=_RTOL):
-            return wrong(hint)
+    slip = match_slip(x, slips, rtol=_RTOL)
+    if slip is not None:
+        return slip
     return wrong("integrate |H|^2 G over frequency, with |H|^2 = 1/((k - m w^2)^2 + (c w)^2); "
                  "or use the notebook's closed form")
 
@@ -123,17 +123,10 @@ def check_3(answer):
     answer : (float, float)
         The student's natural frequency (rad/s) and damping ratio (-).
     """
-    if answer is None:
-        return wrong("no answer yet: put the pair (omega_1, zeta_1) in place of None, omega_1 "
-                     "in rad/s")
-    if isinstance(answer, (str, bytes)) or np.ndim(answer) != 1 or len(answer) != 2:
-        return wrong("give the pair (omega_1, zeta_1): omega_1 in rad/s, zeta_1 without unit")
-    w, problem = read_number(answer[0], "omega_1", "rad/s")
+    pair, problem = read_pair(answer, ("omega_1", "rad/s"), ("zeta_1", ""))
     if problem is not None:
         return problem
-    z, problem = read_number(answer[1], "zeta_1")
-    if problem is not None:
-        return problem
+    w, z = pair
     m = modal_analysis(_rig())
     w_ok = abs(w / m.omega_n[0] - 1) <= 0.01
     z_ok = z > 0 and abs(z / m.zeta[0] - 1) <= 0.15

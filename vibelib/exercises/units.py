@@ -32,7 +32,7 @@ built from a long run of digits). The reason quotes at most a short piece of the
 import re
 from collections import namedtuple
 
-from ._feedback import quote
+from ._text import quote
 
 __all__ = ["parse_unit", "Dimensions", "UnitError", "SYMBOLS", "MAX_LENGTH", "MAX_DEPTH",
            "MAX_POWER"]
@@ -83,6 +83,8 @@ _HOW = ("use N, J, W, Pa, kg, m, s, rad, Hz and 1 (or words such as 'newton'), w
 _AMBIGUOUS = ("it is ambiguous which units the '/' divides by: put the whole divisor in "
               "parentheses, like 'kg/(m s^2)' (a pascal)")
 
+# A value at the start of the text ("12", "0.5", "1e3"); only 1 (as in "1/s") is a unit.
+_LEADING_VALUE = re.compile(r"\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)")
 _SUPERSCRIPT = re.compile("[⁺⁻]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+")
 _FROM_SUPERSCRIPT = str.maketrans("⁺⁻⁰¹²³⁴⁵⁶⁷⁸⁹", "+-0123456789")
 _LEXEME = re.compile(r"(?P<space>\s+)|(?P<word>[A-Za-z]+)|(?P<num>[+-]?\d+)|(?P<pow>\^)"
@@ -357,5 +359,11 @@ def parse_unit(text):
     if len(text) > MAX_LENGTH:
         raise UnitError(text, f"it is {len(text)} characters long; a unit needs far fewer "
                               f"(at most {MAX_LENGTH})")
+    value = _LEADING_VALUE.match(text)
+    if value and value.group(1).lstrip("+") != "1":
+        # "12 rad/s", "0.5 m/N": a value with its unit, where the unit alone is asked.
+        raise UnitError(text, f"a number other than 1 ({quote(value.group(1))}) is not part of "
+                              "a unit: type the unit alone, without a value in front, as in "
+                              "'kg m^2'")
     parser = _Parser(text)
     return Dimensions(*(int(d) for d in parser.product()))

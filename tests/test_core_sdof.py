@@ -144,3 +144,17 @@ def test_free_mass_and_shapes():
 def test_bad_input(call, exc):
     with pytest.raises(exc):
         call()
+
+
+@pytest.mark.parametrize("call, match", [
+    # A negative omega_n is named as such, not as the damping factor 2 zeta omega_n it makes.
+    (lambda: sdof.characteristic_roots(-1.0, 0.5), "omega_n must be non-negative \\(rad/s\\)"),
+    (lambda: sdof.characteristic_roots(1.0, -0.5), "zeta must be non-negative"),
+    (lambda: sdof.modal_roots(-1.0, 1.0), "damping_factor must be non-negative \\(1/s\\)"),
+    (lambda: sdof.modal_roots(1.0, [1.0, -2.0]), "omega_n must be non-negative \\(rad/s\\)"),
+    (lambda: sdof.damped_frequency(1.0, [0.5, -0.1]), "zeta must be non-negative"),
+    (lambda: sdof.free_response([0.0, -1.0], 1.0, 0.1), "t must be non-negative: times"),
+])
+def test_negative_values_are_named(call, match):
+    with pytest.raises(ValueError, match=f"^{match}"):
+        call()

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 import vibelib as vl
+from vibelib.core import damping
 
 
 def test_rayleigh_matrix_is_alpha_m_plus_beta_k():
@@ -72,6 +73,71 @@ def test_rayleigh_zeta_formula():
     assert np.isinf(vl.rayleigh_zeta(0.0, 0.1, 0.2))
     with pytest.raises(ValueError, match="omega must be non-negative"):
         vl.rayleigh_zeta(-1.0, 0.1, 0.2)
+
+
+def _zeta_closed_form(w, alpha, beta):
+    """zeta(omega) = alpha/(2 omega) + beta omega/2, written out here (not vl.rayleigh_zeta)."""
+    return alpha / (2 * w) + beta * w / 2
+
+
+@pytest.mark.parametrize("alpha, beta", [(0.1, 0.2), (0.0, 0.5), (2.0, 0.1), (1e-3, 1e-4),
+                                         (30.0, 0.03), (0.999, 1.0)])
+def test_critical_damping_frequencies_are_where_zeta_is_one(alpha, beta):
+    lo, hi = damping.critical_damping_frequencies(alpha, beta)
+    # The roots of beta w^2 - 2 w + alpha = 0, from numpy's companion-matrix solver.
+    roots = np.sort(np.roots([beta, -2.0, alpha]).real)
+    np.testing.assert_allclose([lo, hi], roots, rtol=1e-9, atol=1e-300)
+    for w in (lo, hi):
+        if w > 0:
+            assert _zeta_closed_form(w, alpha, beta) == pytest.approx(1.0, rel=1e-12)
+    # Under-damped strictly between them, over-damped outside.
+    inside = np.geomspace(max(lo, 1e-12) * 1.001, hi / 1.001, 50)
+    assert np.all(_zeta_closed_form(inside, alpha, beta) < 1)
+    assert _zeta_closed_form(hi * 1.001, alpha, beta) > 1
+    if lo > 0:
+        assert _zeta_closed_form(lo / 1.001, alpha, beta) > 1
+
+
+def test_critical_damping_frequencies_of_the_report():
+    lo, hi = damping.critical_damping_frequencies(0.1, 0.2)
+    assert np.isclose(hi, (1 + np.sqrt(0.98)) / 0.2) and np.isclose(lo, (1 - np.sqrt(0.98)) / 0.2)
+    assert (round(lo, 4), round(hi, 2)) == (0.0503, 9.95)       # notebook 03 prints these
+    assert damping.critical_damping_frequencies(0.0, 0.5) == (0.0, 4.0)
+
+
+def test_critical_damping_low_root_does_not_cancel():
+    # alpha beta = 1e-20: (1 - sqrt(1 - alpha beta)) / beta would give 0; the root is alpha/2
+    # to 1 part in 1e20 (series alpha/2 (1 + alpha beta/4 + ...)).
+    lo, hi = damping.critical_damping_frequencies(1e-10, 1e-10)
+    assert lo == pytest.approx(5e-11, rel=1e-15)
+    assert hi == pytest.approx(2e10, rel=1e-15)
+    assert _zeta_closed_form(lo, 1e-10, 1e-10) == pytest.approx(1.0, rel=1e-14)
+
+
+@pytest.mark.parametrize("alpha, beta", [(5.0, 0.5), (1.0, 1.0), (4.0, 0.3), (1e200, 1e200)])
+def test_critical_damping_frequencies_refuse_when_no_mode_is_under_damped(alpha, beta):
+    # The smallest zeta, at omega = sqrt(alpha/beta), is sqrt(alpha beta): at least 1 here.
+    w = np.sqrt(alpha) / np.sqrt(beta)
+    assert _zeta_closed_form(w, alpha, beta) >= 1 - 1e-15
+    with pytest.raises(ValueError, match="alpha\\*beta must be below 1"):
+        damping.critical_damping_frequencies(alpha, beta)
+
+
+@pytest.mark.parametrize("call, error, match", [
+    (lambda: damping.critical_damping_frequencies(0.1, 0.0), ValueError,
+     "beta must be greater than 0"),
+    (lambda: damping.critical_damping_frequencies(-0.1, 0.2), ValueError,
+     "alpha must be at least 0"),
+    (lambda: damping.critical_damping_frequencies(0.1, 1e-320), ValueError,
+     "beta = .* s is so small .* overflows"),
+    (lambda: damping.critical_damping_frequencies(0.1, np.nan), ValueError, "beta"),
+    (lambda: damping.critical_damping_frequencies("0.1", 0.2), TypeError,
+     "alpha must be a real number"),
+    (lambda: damping.critical_damping_frequencies(0.1, True), TypeError, "beta"),
+])
+def test_critical_damping_frequencies_bad_input(call, error, match):
+    with pytest.raises(error, match=match):
+        call()
 
 
 @pytest.mark.parametrize("seed", range(6))

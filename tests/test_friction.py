@@ -208,6 +208,7 @@ def test_friction_response_is_a_response_and_plot_chain_response_marks_the_rest(
         # The star sits at the rest time, on the position the mass keeps to the end.
         assert star.get_xdata()[0] == r.rest_time(i + 1)
         assert star.get_ydata()[0] == pytest.approx(r.x[i, -1], abs=1e-12)
+        assert star.get_color() == line.get_color()          # in its mass's colour
     assert ax.get_xlabel() == "time t (s)" and "(m)" in ax.get_ylabel()
     with pytest.raises(TypeError, match="r must be a FrictionResponse"):
         friction_plots.plot_chain_response(vl.response(s, None, t, x0=np.ones(6)))

@@ -231,20 +231,32 @@ def test_plot_time_response_one_line_per_mass():
     t = np.linspace(0, 10, 101)
     x = np.vstack([np.sin(t), 2 * np.cos(t), t / 10])
     fig, ax = vp.new_figure()
-    lines = vp.plot_time_response(ax, t, x)
+    # Like every one-panel plot_* function: draws on ax=..., returns the Axes.
+    assert vp.plot_time_response(t, x, ax=ax) is ax
+    lines = by_gid(ax.lines, r"x\d+")
     assert [ln.get_label() for ln in lines] == ["x1", "x2", "x3"]
     for row, line in zip(x, lines):
         np.testing.assert_array_equal(line.get_xdata(), t)
         np.testing.assert_array_equal(line.get_ydata(), row)
     assert len({(ln.get_color(), str(ln.get_linestyle())) for ln in lines}) == 3
     assert ax.get_xlabel() == "time t (s)" and ax.get_ylabel() == "displacement x (m)"
-    lines = vp.plot_time_response(None, t, x.T, masses=[3], labels=["mass 3"])
-    np.testing.assert_array_equal(lines[0].get_ydata(), x[2])
-    assert lines[0].get_color() == vp.style(2)["color"]
+    assert ax.get_xlim() == (0.0, 10.0)
+    new = vp.plot_time_response(t, x.T, masses=[3], labels=["mass 3"])
+    assert new is not ax and new.figure is not fig
+    line, = new.lines
+    assert line.get_gid() == "x3" and line.get_label() == "mass 3"
+    np.testing.assert_array_equal(line.get_ydata(), x[2])
+    assert line.get_color() == vp.style(2)["color"]         # mass 3's colour, even alone
     with pytest.raises(ValueError, match="shape"):
-        vp.plot_time_response(ax, t, np.zeros((3, 50)))
+        vp.plot_time_response(t, np.zeros((3, 50)), ax=ax)
     with pytest.raises(ValueError, match="masses must be from 1 to 3"):
-        vp.plot_time_response(ax, t, x, masses=[4])
+        vp.plot_time_response(t, x, ax=ax, masses=[4])
+    with pytest.raises(ValueError, match="labels must hold 3 names"):
+        vp.plot_time_response(t, x, ax=ax, labels=["a"])
+    # The old order (ax first) is a TypeError naming t, not a deep numpy error.
+    with pytest.raises(TypeError, match="t must be numeric"):
+        vp.plot_time_response(ax, t, x)
+    plt.close("all")
 
 
 # ---------------------------------------------------------------------------------- animation

@@ -488,16 +488,13 @@ def test_convolution_error_is_second_order_for_a_continuous_force_starting_at_ze
     assert 3.6 < e1 / e2 < 4.4
     assert e1 < 0.3 * report.convolution_error(0.1)        # below the pulse's error
 
-def test_critical_damping_frequencies():
+def test_critical_damping_frequencies_is_the_cores_rule():
+    # Notebook 07 calls it from report; the rule (and its tests) are core.damping's.
+    from vibelib.core import damping
+    assert report.critical_damping_frequencies is damping.critical_damping_frequencies
     lo, hi = report.critical_damping_frequencies(0.1, 0.2)
     for w in (lo, hi):
         assert np.isclose(0.1 / (2 * w) + 0.2 * w / 2, 1.0)
-    assert np.isclose(hi, (1 + np.sqrt(0.98)) / 0.2) and np.isclose(lo, (1 - np.sqrt(0.98)) / 0.2)
-    assert report.critical_damping_frequencies(0.0, 0.5) == (0.0, 4.0)
-    with pytest.raises(ValueError, match="alpha\\*beta must be below 1"):
-        report.critical_damping_frequencies(5.0, 0.5)
-    with pytest.raises(ValueError, match="beta must be greater than 0"):
-        report.critical_damping_frequencies(0.1, 0.0)
 
 
 @pytest.mark.parametrize("call, match", [

@@ -596,6 +596,33 @@ def test_figures_have_units_and_the_computed_data(system):
     plt.close("all")
 
 
+@pytest.mark.parametrize("call, error, match", [
+    (lambda r: shock_plots.plot_shock_spectrum(r, {}), ValueError,
+     "spectra must be a non-empty dict: label -> peak factors"),
+    (lambda r: shock_plots.plot_shock_spectrum(r, {"a": r[:-1]}), ValueError,
+     "spectra\\['a'\\] must hold one value per ratio \\(20\\)"),
+    (lambda r: shock_plots.plot_shock_spectrum(r, {"a": np.full(20, np.nan)}), ValueError,
+     "spectra\\['a'\\] must be finite"),
+    (lambda r: shock_plots.plot_shock_spectrum(-r, {"a": r}), ValueError,
+     "ratios \\(t_d / T_n\\) must be a non-empty sequence of numbers > 0"),
+    (lambda r: shock_plots.plot_shock_spectrum(r, {"a": r}, styles=[{}, {}]), ValueError,
+     "styles must hold one dict per curve \\(1\\)"),
+    (lambda r: shock_plots.plot_convolution_errors(r, []), TypeError,
+     "errors must be a dict: label -> one error per dt, got list"),
+    (lambda r: shock_plots.plot_convolution_errors(r, {}), ValueError,
+     "errors must be a non-empty dict"),
+    (lambda r: shock_plots.plot_convolution_errors(r, {"e": -r}), ValueError,
+     "errors\\['e'\\] must be positive \\(a log axis\\)"),
+    (lambda r: shock_plots.plot_convolution_errors([], {"e": r}), ValueError,
+     "dts must be a non-empty sequence of positive time steps"),
+])
+def test_curve_figures_check_their_series_naming_them(call, error, match):
+    import matplotlib.pyplot as plt
+    with pytest.raises(error, match=match):
+        call(np.linspace(0.1, 2, 20))
+    plt.close("all")
+
+
 # ------------------------------------------------------------------ fuzz (issue 10)
 from hypothesis import given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402

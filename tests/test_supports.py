@@ -371,6 +371,104 @@ def test_bad_wall_input_names_the_parameter(args, match):
         sp.compliant_walls(vl.report_system(), *args)
 
 
+def _walls_as_a_chain(k_wall, m_wall):
+    """The report's chain with both wall masses as end masses: the same undamped spectrum,
+    solved by the chain's own (relatively accurate) solver, not the dense one."""
+    s = vl.report_system()
+    return vl.chain(np.r_[m_wall, s.masses, m_wall], np.r_[k_wall, s.springs, k_wall])
+
+
+def _allowed(message, name):
+    """The (low, high) range a refusal gives for ``name`` (None for an open end)."""
+    import re
+    number = r"([0-9.e+-]+)"
+    m = re.search(rf"{name}(?: \(the \w+ wall\))? must be between {number} \S+ and {number}",
+                  message)
+    if m:
+        return float(m.group(1)), float(m.group(2))
+    m = re.search(rf"{name}(?: \(the \w+ wall\))? must be at (least|most) {number}", message)
+    return (float(m.group(2)), None) if m.group(1) == "least" else (None, float(m.group(2)))
+
+
+def test_a_wall_mass_of_1e_300_kg_is_refused_with_the_range_that_works():
+    s = vl.report_system()
+    with pytest.raises(ValueError, match="^m_wall: .*span a ratio of about 2.8") as err:
+        sp.compliant_walls(s, 1000.0, m_wall=1e-300)
+    lo, hi = _allowed(str(err.value), "m_wall")
+    assert 5e-6 < lo < 2e-5 and 1e9 < hi < 1e10
+    # The ends of the range given are accepted; a little beyond them is refused.
+    for m_wall in (lo, hi):
+        sp.compliant_walls(s, 1000.0, m_wall=m_wall)
+    for m_wall in (lo / 1.1, hi * 1.1):
+        with pytest.raises(ValueError, match="m_wall"):
+            sp.compliant_walls(s, 1000.0, m_wall=m_wall)
+
+
+def test_the_limit_is_where_the_dense_answer_loses_its_digits(monkeypatch):
+    # Inside the range the system's frequencies agree with the chain solver's to 1e-7; with
+    # the limit lifted, walls 1e4 and 1e7 times lighter than the lightest allowed give
+    # frequencies wrong in the fifth digit and in the second.
+    lo = _allowed(str(pytest.raises(ValueError, sp.compliant_walls, vl.report_system(), 1000.0,
+                                    m_wall=1e-300).value), "m_wall")[0]
+
+    def error(m_wall):
+        dense = vl.modal_analysis(sp.compliant_walls(vl.report_system(), 1000.0,
+                                                     m_wall=m_wall)).omega_n
+        exact = vl.modal_analysis(_walls_as_a_chain(1000.0, m_wall)).omega_n
+        return np.max(np.abs(dense - exact) / exact)
+
+    assert error(lo) < 1e-7 and error(1e-3) < 1e-9
+    monkeypatch.setattr(sp, "MAX_FREQUENCY_RATIO", np.inf)
+    assert error(lo * 1e-4) > 1e-5
+    assert error(lo * 1e-7) > 1e-2
+
+
+def test_sensible_light_walls_still_work_and_tend_to_massless_ones():
+    s = vl.report_system()
+    massless = vl.modal_analysis(sp.compliant_walls(s, 2000.0)).omega_n
+    for m_wall in (1e-2, 1e-3, 1e-4):
+        w = sp.compliant_walls(s, 2000.0, 20.0, m_wall=m_wall)
+        assert w.n == 8
+        undamped = vl.modal_analysis(sp.compliant_walls(s, 2000.0, m_wall=m_wall)).omega_n
+        # The chain's six modes move by about m_wall / (the masses), the walls' two go up.
+        np.testing.assert_allclose(undamped[:6], massless, rtol=20 * m_wall)
+        assert undamped[6] > 0.5 * np.sqrt(2200.0 / m_wall)
+
+
+@pytest.mark.parametrize("k_wall, m_wall, names, where", [
+    (1e20, 1.0, "m_wall and k_wall", ""),            # a wall mass on a far too stiff spring
+    (1e-6, 1.0, "k_wall", ""),                       # ... on a far too soft one
+    (1000.0, 1e30, "m_wall and k_wall", ""),         # a wall far too heavy
+    (1000.0, (1e-300, 1.0), "m_wall", " (the left wall)"),
+    ((0.0, 1e-300), (1.0, None), "k_wall", " (the right wall)"),   # a soft massless side
+])
+def test_walls_that_spread_the_frequencies_are_refused_naming_the_parameter(k_wall, m_wall,
+                                                                            names, where):
+    s = vl.report_system()
+    with pytest.raises(ValueError, match=f"^{names}: .*past the 10000") as err:
+        sp.compliant_walls(s, k_wall, m_wall=m_wall)
+    name = names.split(" ")[0] if names != "k_wall" else "k_wall"
+    assert f"{name}{where} must be" in str(err.value)
+    # Each range given works (the other parameters as given).
+    lo, hi = _allowed(str(err.value), name)
+    value = lo if lo is not None else hi
+    pair = isinstance(k_wall if name == "k_wall" else m_wall, tuple)
+    if pair:
+        side = 0 if "left" in where else 1
+        old = list(k_wall if name == "k_wall" else m_wall)
+        old[side] = value
+        value = tuple(old)
+    args = (value, m_wall) if name == "k_wall" else (k_wall, value)
+    sp.compliant_walls(s, args[0], m_wall=args[1])
+
+
+def test_a_chain_too_spread_for_wall_masses_is_named():
+    stiff_ends = vl.chain([1.0, 1.0, 1.0], [1e10, 1.0, 1.0, 1e10])
+    with pytest.raises(ValueError, match="^chain: its own natural frequencies"):
+        sp.compliant_walls(stiff_ends, 1000.0, m_wall=1.0)
+    assert sp.compliant_walls(stiff_ends, 1000.0).n == 3        # massless walls: a chain
+
+
 @pytest.mark.parametrize("args, match", [
     (("stiff",), "k_wall must be a number"),
     ((True,), "k_wall must be a number"),

@@ -5,7 +5,8 @@ In modal coordinates each mode gets ``2 zeta_i omega_i = alpha + beta omega_i^2`
     zeta(omega) = alpha / (2 omega) + beta omega / 2.
 
 The alpha term damps slow modes, the beta term fast ones; ``fit_rayleigh`` inverts this to hit
-chosen damping ratios.
+chosen damping ratios, and ``critical_damping_frequencies`` gives the two frequencies where
+zeta = 1, between which a mode is under-damped.
 """
 
 import numpy as np
@@ -14,7 +15,8 @@ from . import checks
 from .modal import is_proportional
 from .systems import Chain
 
-__all__ = ["rayleigh", "fit_rayleigh", "rayleigh_zeta", "is_proportional"]
+__all__ = ["rayleigh", "fit_rayleigh", "rayleigh_zeta", "critical_damping_frequencies",
+           "is_proportional"]
 
 
 def rayleigh(system, alpha, beta):
@@ -100,6 +102,62 @@ def rayleigh_zeta(omega, alpha, beta):
     if np.any(np.isnan(z)) or np.any(np.isinf(z) & (omega > 0)):
         raise ValueError("zeta overflows (past 1e308): alpha, beta or omega are too large")
     return z
+
+
+def critical_damping_frequencies(alpha, beta):
+    """The frequencies (rad/s) between which Rayleigh damping leaves a mode under-damped.
+
+    ``zeta(omega) = alpha/(2 omega) + beta omega/2`` (from 7.1) has no upper limit: it grows
+    without bound at both ends (the report's "limit of 1" is wrong). ``zeta = 1`` where
+    ``beta omega^2 - 2 omega + alpha = 0``:
+
+    .. math::  \\omega = \\frac{1 \\mp \\sqrt{1 - \\alpha\\beta}}{\\beta}
+
+    A mode below the first or above the second is over-damped (it does not oscillate; omega_d =
+    0), one at either is critically damped. The lower root is computed as
+    ``alpha / (1 + sqrt(1 - alpha beta))``, which does not cancel when alpha beta is small.
+
+    Parameters
+    ----------
+    alpha : float
+        Mass-proportional coefficient (1/s), >= 0.
+    beta : float
+        Stiffness-proportional coefficient (s), > 0 (with beta = 0 zeta falls for ever and no
+        upper frequency exists).
+
+    Returns
+    -------
+    (low, high) : tuple of float
+        rad/s; ``low`` is 0 when alpha = 0.
+
+    Raises
+    ------
+    ValueError
+        If ``alpha beta >= 1`` (zeta >= 1 at every frequency: no mode is under-damped), or if
+        the upper frequency overflows (past 1e308 rad/s).
+
+    Examples
+    --------
+    The report's alpha = 0.1 1/s, beta = 0.2 s:
+
+    >>> lo, hi = critical_damping_frequencies(0.1, 0.2)
+    >>> round(lo, 4), round(hi, 4)
+    (0.0503, 9.9497)
+    """
+    alpha = checks.real_number("alpha", alpha, minimum=0.0)
+    beta = checks.real_number("beta", beta, minimum=0.0, strict=True)
+    with np.errstate(over="ignore"):
+        disc = 1 - alpha * beta
+    if not disc > 0:
+        raise ValueError(f"alpha*beta must be below 1 for any mode to be under-damped, got "
+                         f"{alpha * beta:g}")
+    root = np.sqrt(disc)
+    with np.errstate(over="ignore"):
+        high = (1 + root) / beta
+    if not np.isfinite(high):
+        raise ValueError(f"beta = {beta:g} s is so small that the upper frequency (1 + sqrt(1 - "
+                         f"alpha beta))/beta overflows (past 1e308 rad/s): rescale the units")
+    return float(alpha / (1 + root)), float(high)
 
 
 #: The natural frequencies (rad/s) that fit_rayleigh accepts: far beyond any physical chain, and

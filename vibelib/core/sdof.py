@@ -46,10 +46,21 @@ def _flag(name, value):
 
 
 def _times(t):
-    t = checks.finite_array("t", t)
-    if np.any(t < 0):
-        raise ValueError("t must be non-negative: times (s) since the initial state")
-    return t
+    return _nonnegative("t", t, ": times (s) since the initial state")
+
+
+def _nonnegative(name, value, what=""):
+    """``value`` as a finite float array with no negative entry (``what`` ends the message)."""
+    a = checks.finite_array(name, value)
+    if np.any(a < 0):
+        raise ValueError(f"{name} must be non-negative{what}")
+    return a
+
+
+def _result(shape, velocity, x, v):
+    """``x``, and ``v()`` when ``velocity`` (computed only then), shaped like the times."""
+    x = x.reshape(shape)
+    return (x, v().reshape(shape)) if velocity else x
 
 
 def damped_frequency(omega_n, zeta):
@@ -78,12 +89,8 @@ def damped_frequency(omega_n, zeta):
     >>> damped_frequency(2.0, 1.5)
     0.0
     """
-    w = checks.finite_array("omega_n", omega_n)
-    z = checks.finite_array("zeta", zeta)
-    if np.any(w < 0):
-        raise ValueError("omega_n must be non-negative (rad/s)")
-    if np.any(z < 0):
-        raise ValueError("zeta must be non-negative")
+    w = _nonnegative("omega_n", omega_n, " (rad/s)")
+    z = _nonnegative("zeta", zeta)
     out = np.where(z < 1, w * np.sqrt(np.clip((1 - z) * (1 + z), 0.0, None)), 0.0)
     return float(out) if out.ndim == 0 else out
 
@@ -119,12 +126,8 @@ def modal_roots(damping_factor, omega_n):
     >>> s1.tolist(), s2.tolist()
     (0j, (-3+0j))
     """
-    c = checks.finite_array("damping_factor", damping_factor)
-    w = checks.finite_array("omega_n", omega_n)
-    if np.any(c < 0):
-        raise ValueError("damping_factor must be non-negative (1/s)")
-    if np.any(w < 0):
-        raise ValueError("omega_n must be non-negative (rad/s)")
+    c = _nonnegative("damping_factor", damping_factor, " (1/s)")
+    w = _nonnegative("omega_n", omega_n, " (rad/s)")
     c, w = np.broadcast_arrays(c, w)
     # (c - 2w)(c + 2w) rather than c^2 - 4w^2: no overflow for w near 1e154, and no rounding
     # error larger than the discriminant itself near critical damping.
@@ -160,11 +163,16 @@ def characteristic_roots(omega_n, zeta):
     >>> s1.tolist(), s2.tolist()
     ((-3+4j), (-3-4j))
     """
-    w = checks.finite_array("omega_n", omega_n)
-    z = checks.finite_array("zeta", zeta)
-    if np.any(z < 0):
-        raise ValueError("zeta must be non-negative")
+    w = _nonnegative("omega_n", omega_n, " (rad/s)")
+    z = _nonnegative("zeta", zeta)
     return modal_roots(2 * z * w, w)
+
+
+def _from_mean_and_half_difference(t, m, S, C):
+    """``h = t e^m S``, ``h' = e^m (C + m S)`` and ``y = e^m (C - m S)`` (see :func:`_kernels`)."""
+    e = np.exp(m)
+    Es, Ec = e * S, e * C
+    return t * Es, Ec + m * Es, Ec - m * Es
 
 
 def _kernels(t, c, w):
@@ -175,28 +183,21 @@ def _kernels(t, c, w):
     roots times t; where g >= 1 (well over-damped) the two exponentials are kept apart, which
     then loses nothing either (they differ by at least e^2).
     """
-    s1, s2 = modal_roots(c, w)
-    s1, s2 = complex(s1), complex(s2)
+    s1, s2 = (complex(s) for s in modal_roots(c, w))
     m = -0.5 * c * t
     half = 0.5 * (s1 - s2)             # real (>= 0) or imaginary (under-damped)
     if half.imag != 0:                 # under-damped: S = sin(g)/g, C = cos(g)
         g = half.imag * t
-        e = np.exp(m)
-        Es, Ec = e * np.sinc(g / np.pi), e * np.cos(g)
-        h = t * Es
-        hd = Ec + m * Es
-        y = Ec - m * Es
-        return h, hd, y
+        return _from_mean_and_half_difference(t, m, np.sinc(g / np.pi), np.cos(g))
     gs = half.real * t
-    near = gs < 1.0
+    near = gs < 1.0                    # S = sinh(g)/g, C = cosh(g)
     h = np.empty(np.shape(t))
     hd, y = np.empty_like(h), np.empty_like(h)
     if np.any(near):
-        tn, mn, gn = t[near], m[near], gs[near]
-        e = np.exp(mn)
+        gn = gs[near]
         S = np.where(gn > 0, np.sinh(gn) / np.where(gn > 0, gn, 1.0), 1.0)
-        Es, Ec = e * S, e * np.cosh(gn)
-        h[near], hd[near], y[near] = tn * Es, Ec + mn * Es, Ec - mn * Es
+        h[near], hd[near], y[near] = _from_mean_and_half_difference(t[near], m[near], S,
+                                                                    np.cosh(gn))
     far = ~near
     if np.any(far):
         # s1 - s2 >= 2/t here; both roots real, s1 computed without cancellation.
@@ -213,8 +214,7 @@ def _kernels(t, c, w):
 def _step_unit(t, c, w):
     """Unit-mass response u(t) to a unit step, and u' = h: ``u'' + c u' + w^2 u = 1``."""
     h, _, y = _kernels(t, c, w)
-    s1, s2 = modal_roots(c, w)
-    s1, s2 = complex(s1), complex(s2)
+    s1, s2 = (complex(s) for s in modal_roots(c, w))
     scale = max(c, 2 * w)
     u = np.empty(np.shape(t))
     taylor = scale * t <= _TAYLOR_LIMIT
@@ -305,12 +305,8 @@ def free_response(t, omega_n, zeta, x0=0.0, v0=0.0, velocity=False):
     x0 = checks.real_number("x0", x0)
     v0 = checks.real_number("v0", v0)
     _flag("velocity", velocity)
-    c = 2 * z * w
-    h, hd, y = _kernels(t.ravel(), c, w)
-    x = (x0 * y + v0 * h).reshape(t.shape)
-    if not velocity:
-        return x
-    return x, (v0 * hd - w * w * h * x0).reshape(t.shape)
+    h, hd, y = _kernels(t.ravel(), 2 * z * w, w)
+    return _result(t.shape, velocity, x0 * y + v0 * h, lambda: v0 * hd - w * w * h * x0)
 
 
 def impulse_response(t, omega_n, zeta, m=1.0, magnitude=1.0, velocity=False):
@@ -363,8 +359,7 @@ def impulse_response(t, omega_n, zeta, m=1.0, magnitude=1.0, velocity=False):
     a = checks.real_number("magnitude", magnitude)
     _flag("velocity", velocity)
     h, hd, _ = _kernels(t.ravel(), 2 * z * w, w)
-    x = (a / m * h).reshape(t.shape)
-    return (x, (a / m * hd).reshape(t.shape)) if velocity else x
+    return _result(t.shape, velocity, a / m * h, lambda: a / m * hd)
 
 
 def step_response(t, omega_n, zeta, k=1.0, F0=1.0, start=0.0, velocity=False):
@@ -427,10 +422,8 @@ def step_response(t, omega_n, zeta, k=1.0, F0=1.0, start=0.0, velocity=False):
     u, h = _step_unit(tau, 2 * z * w, w)
     gain = F0 * w * w / k            # F0 / m
     on = (t >= start).ravel()
-    x = np.where(on, gain * u, 0.0).reshape(t.shape)
-    if not velocity:
-        return x
-    return x, np.where(on, gain * h, 0.0).reshape(t.shape)
+    return _result(t.shape, velocity, np.where(on, gain * u, 0.0),
+                   lambda: np.where(on, gain * h, 0.0))
 
 
 def rectangular_pulse_response(t, omega_n, zeta, k=1.0, F0=1.0, start=0.0, stop=1.0,

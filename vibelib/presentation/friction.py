@@ -142,13 +142,14 @@ def plot_chain_response(r, ax=None, figsize=(9, 4)):
                         f"{type(r).__name__}")
     if ax is None:
         _, ax = plotting.new_figure(figsize=figsize)
-    lines = plotting.plot_time_response(ax, r.t, r.x)
+    plotting.plot_time_response(r.t, r.x, ax=ax)
     label = "stops for good"
-    for i, line in enumerate(lines):
+    for i in range(r.x.shape[0]):
         t_rest = r.rest_time(i + 1)
         if t_rest is not None:
+            # in the colour plot_time_response gives mass i + 1
             ax.plot([t_rest], [r.x[i, -1]], linestyle="none", marker="*",
-                    ms=13, color=line.get_color(), mec="black", mew=0.8, label=label,
+                    ms=13, color=plotting.style(i)["color"], mec="black", mew=0.8, label=label,
                     gid=f"rest{i + 1}")
             label = None
     ax.set_xlim(r.t[0], r.t[-1])

@@ -19,9 +19,9 @@ What :mod:`vibelib.core.modal` and :mod:`vibelib.topics.modal_free` compute, dra
 import numpy as np
 
 from ..core import checks
+from ..core.damping import critical_damping_frequencies
 from ..core.modal import ModalAnalysis
 from ..topics.modal_free import ModalFreeVibration
-from ..topics.report import critical_damping_frequencies
 from .plotting import (COLORS, DISPLACEMENT_LABEL, TIME_LABEL, legend_outside, new_figure,
                        style)
 from .tables import modal_table
@@ -100,8 +100,8 @@ def plot_graph_1(modal, ax=None):
     ``system.beta``, from :func:`vibelib.rayleigh`) the curve
     ``zeta(omega) = alpha/(2 omega) + beta omega/2`` is drawn through the modes on a
     logarithmic frequency axis, and the frequencies where it reaches 1 (at both ends, see
-    :func:`vibelib.topics.report.critical_damping_frequencies`) are marked. The report plotted frequencies against zeta and
-    labelled zeta "Nm/s"; zeta is dimensionless.
+    :func:`vibelib.core.damping.critical_damping_frequencies`) are marked. The report plotted
+    frequencies against zeta and labelled zeta "Nm/s"; zeta is dimensionless.
 
     Parameters
     ----------
@@ -131,7 +131,7 @@ def plot_graph_1(modal, ax=None):
     osc = _oscillates(zeta)
     lo, hi = wn.min() / 3, wn.max() * 3
     if alpha is not None and beta is not None:
-        # zeta = 1 at both ends of the curve (the one copy of that rule is in topics.report);
+        # zeta = 1 at both ends of the curve (the one copy of that rule is in core.damping);
         # none when beta = 0 or alpha beta >= 1 (then zeta >= 1 at every frequency).
         low = high = float("nan")
         if beta > 0 and alpha * beta < 1:

@@ -20,7 +20,7 @@ figure_png(fig)               the figure as PNG bytes (a live canvas keeps its p
 legend_outside(ax)            a legend to the right of the axes
 draw_system(system, ...)      the chain drawing of the report's Figure 1
 plot_mode_shapes(modal, ...)  mode shapes against mass number (the report's Figures 3-9)
-plot_time_response(ax, t, x)  one displacement-against-time line per mass
+plot_time_response(t, x, ...) one displacement-against-time line per mass
 animate_mode(system, modal, mode)   the masses moving in one mode
 animation_html(anim)          the animation as a deterministic, self-contained HTML player
 """
@@ -727,17 +727,20 @@ def plot_mode_shapes(modal, ax=None, modes=None):
     return ax
 
 
-def plot_time_response(ax, t, x, labels=None, masses=None, ylabel=DISPLACEMENT_LABEL):
+def plot_time_response(t, x, ax=None, labels=None, masses=None, ylabel=DISPLACEMENT_LABEL):
     """Plot one displacement-against-time line per mass, in the suite's style cycle.
+
+    Mass i is drawn in :func:`style` ``(i - 1)`` (its colour, dash and markers), whichever masses
+    are plotted, so that a mass looks the same in every figure.
 
     Parameters
     ----------
-    ax : Axes or None
-        Where to draw (a new figure if None).
-    t : (nt,) array
+    t : (nt,) array_like
         Time (s).
-    x : (n, nt) or (nt,) array
+    x : (n, nt) or (nt,) array_like
         Displacements (m), one row per mass, as ``response(...).x`` gives them.
+    ax : Axes, optional
+        Where to draw (a new 8 x 4 inch figure if None).
     labels : sequence of str, optional
         Legend entries; default ``x1``, ``x2``... (the mass numbers).
     masses : sequence of int, optional
@@ -747,11 +750,12 @@ def plot_time_response(ax, t, x, labels=None, masses=None, ylabel=DISPLACEMENT_L
 
     Returns
     -------
-    list of Line2D
-        One per plotted mass (gid ``"x1"``...), for widgets to update with ``set_ydata``.
+    Axes
+        With one line per plotted mass, gid ``"x1"``, ``"x2"``... (the mass number), for
+        widgets to find and update with ``set_ydata``.
     """
-    t = np.asarray(t, dtype=float).ravel()
-    x = np.asarray(x, dtype=float)
+    t = checks.finite_array("t", t).ravel()
+    x = checks.finite_array("x", x)
     if x.ndim == 1:
         x = x[None, :]
     if x.ndim != 2 or x.shape[1] != t.size:
@@ -770,21 +774,18 @@ def plot_time_response(ax, t, x, labels=None, masses=None, ylabel=DISPLACEMENT_L
     if ax is None:
         _, ax = new_figure(figsize=(8, 4))
     step = max(1, t.size // 10)
-    lines = []
     for k, (i, label) in enumerate(zip(masses, labels)):
         st = style(i - 1)
         offset = (k * step) // max(1, len(masses))
-        line, = ax.plot(t, x[i - 1], color=st["color"], linestyle=st["linestyle"],
-                        marker=st["marker"], markevery=(offset, step), markersize=5,
-                        label=label, gid=f"x{i}")
-        lines.append(line)
+        ax.plot(t, x[i - 1], color=st["color"], linestyle=st["linestyle"], marker=st["marker"],
+                markevery=(offset, step), markersize=5, label=label, gid=f"x{i}")
     ax.set_xlabel(TIME_LABEL)
     ax.set_ylabel(ylabel)
     if t.size > 1:
         ax.set_xlim(t[0], t[-1])
-    if len(lines) > 1 or labels:
+    if len(masses) > 1 or labels:
         legend_outside(ax)
-    return lines
+    return ax
 
 
 # --------------------------------------------------------------------------------------------

@@ -13,11 +13,12 @@
 import numpy as np
 
 from ..core import sdof
+from ..core.damping import critical_damping_frequencies
 from ..core.excitation import (rectangular_pulse, report_force_1, report_force_2,
                                report_force_2_continuous, report_time)
 from ..core.modal import modal_analysis
 from ..core.response import response
-from ..core.systems import report_one_mode_system, report_system
+from ..core.systems import REPORT_ALPHA, REPORT_BETA, report_one_mode_system, report_system
 from ..topics import report
 from . import plotting
 from .modes import table1_comparison
@@ -189,7 +190,7 @@ def summary_table():
                        method="lsim").x[0]
     sh = report.table_1_shares()
     (row, col, p_printed, p_true), = report.p_differences(m.P)
-    lo, hi = report.critical_damping_frequencies()
+    lo, hi = critical_damping_frequencies(REPORT_ALPHA, REPORT_BETA)
     rows = [
         ("sect. 4, 5", "'kinematic' analysis", "sect. 4 kinematic", "both dynamics (kinetics)"),
         ("(2.3)", "V misses the wall spring k7", "6 terms", "+ k7 x6^2/2"),

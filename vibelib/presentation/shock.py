@@ -45,6 +45,42 @@ def _axes(ax, figsize):
     return new_figure(figsize=figsize)[1] if ax is None else ax
 
 
+def _label(ax, xlabel, ylabel, xlim=None):
+    """Axis labels (with units) and, if given, the x range of a finished panel; returns ax."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    if xlim is not None:
+        ax.set_xlim(*xlim)
+    return ax
+
+
+def _abscissae(name, values, message):
+    """``values`` as a non-empty 1-D array of positive numbers, else ValueError(message)."""
+    values = checks.finite_array(name, values, ndim=1)
+    if values.size == 0 or np.any(values <= 0):
+        raise ValueError(message)
+    return values
+
+
+def _curves(name, curves, n, per, what):
+    """A dict label -> values as a list of (label, 1-D float array of n values), checked.
+
+    ``per`` names what each value belongs to (``"dt"``), ``what`` the values (``"peak
+    factors"``), for the messages.
+    """
+    if not isinstance(curves, dict):
+        raise TypeError(f"{name} must be a dict: label -> {what}, got {type(curves).__name__}")
+    if not curves:
+        raise ValueError(f"{name} must be a non-empty dict: label -> {what}")
+    out = []
+    for label, values in curves.items():
+        values = checks.finite_array(f"{name}[{label!r}]", values, ndim=1)
+        if values.size != n:
+            raise ValueError(f"{name}[{label!r}] must hold one value per {per} ({n})")
+        out.append((label, values))
+    return out
+
+
 def _check_comparison(comparison, kind, builder):
     if not isinstance(comparison, kind):
         raise TypeError(f"comparison must come from shock.{builder}, got "
@@ -111,11 +147,8 @@ def plot_inputs(t, inputs, ax=None, figsize=(8, 3.2)):
     fine = np.linspace(t[0], t[-1], 20 * (t.size - 1) + 1)
     for i, (label, (force, _)) in enumerate(inputs.items()):
         ax.plot(fine, force(fine), label=label, **_line_style(i, fine.size))
-    ax.set_xlabel(TIME_LABEL)
-    ax.set_ylabel("force f(t) on mass 1 (N)")
-    ax.set_xlim(t[0], t[-1])
     legend_outside(ax)
-    return ax
+    return _label(ax, TIME_LABEL, "force f(t) on mass 1 (N)", (t[0], t[-1]))
 
 
 def plot_impulse_responses(h, ax=None, fraction=0.01, figsize=(8, 3.5)):
@@ -146,7 +179,7 @@ def plot_impulse_responses(h, ax=None, fraction=0.01, figsize=(8, 3.5)):
     end = min(float(h.t[-1]), h.t[0] + 5.0 * np.ceil((end - h.t[0]) / 5.0 + 1e-9))
     keep = h.t <= end + 1e-9
     ax = _axes(ax, figsize)
-    plot_time_response(ax, h.t[keep], h.x[:, keep], ylabel=IMPULSE_LABEL)
+    plot_time_response(h.t[keep], h.x[:, keep], ax=ax, ylabel=IMPULSE_LABEL)
     ax.set_title(f"unit impulse (1 N s) on mass 1 at t = {h.t[0]:g} s "
                  f"(after {end:g} s every |h| < {100 * fraction:g} % of its peak)",
                  fontsize="medium")
@@ -232,11 +265,9 @@ def plot_one_mode_comparison(comparison, ax=None, figsize=(8, 3.5)):
             ((comparison.full, i, f"full system, x{comparison.mass}"),
              (comparison.one_mode, 0, "the report's one-mode model"))):
         ax.plot(r.t, 1e3 * r.x[row], label=label, **_line_style(k, r.t.size))
-    ax.set_xlabel(TIME_LABEL)
-    ax.set_ylabel(f"x{comparison.mass} (mm)")
-    ax.set_xlim(comparison.full.t[0], comparison.full.t[-1])
     ax.legend(loc="upper right")
-    return ax
+    return _label(ax, TIME_LABEL, f"x{comparison.mass} (mm)",
+                  (comparison.full.t[0], comparison.full.t[-1]))
 
 
 def plot_convolution_errors(dts, errors, ax=None, figsize=(7, 4)):
@@ -258,22 +289,11 @@ def plot_convolution_errors(dts, errors, ax=None, figsize=(7, 4)):
     -------
     Axes
     """
-    dts = checks.finite_array("dts", dts, ndim=1)
-    if dts.size == 0 or np.any(dts <= 0):
-        raise ValueError("dts must be a non-empty sequence of positive time steps (s)")
-    if not isinstance(errors, dict):
-        raise TypeError(f"errors must be a dict: label -> one error per dt, got "
-                        f"{type(errors).__name__}")
-    if not errors:
-        raise ValueError("errors must be a non-empty dict: label -> one error per dt")
-    series = []
-    for label, e in errors.items():
-        e = checks.finite_array(f"errors[{label!r}]", e, ndim=1)
-        if e.size != dts.size:
-            raise ValueError(f"errors[{label!r}] must hold one value per dt ({dts.size})")
+    dts = _abscissae("dts", dts, "dts must be a non-empty sequence of positive time steps (s)")
+    series = _curves("errors", errors, dts.size, "dt", "one error per dt")
+    for label, e in series:
         if np.any(e <= 0):
             raise ValueError(f"errors[{label!r}] must be positive (a log axis)")
-        series.append((label, e))
     ax = _axes(ax, figsize)
     for k, (label, e) in enumerate(series):
         ax.loglog(dts, e, label=label, **dict(_line_style(k, dts.size), markevery=1))
@@ -286,10 +306,8 @@ def plot_convolution_errors(dts, errors, ax=None, figsize=(7, 4)):
     ax.xaxis.set_major_formatter(lambda x, pos: f"{x:g}")
     ax.xaxis.set_minor_locator(NullLocator())
     ax.xaxis.set_minor_formatter(NullFormatter())
-    ax.set_xlabel("time step dt (s)")
-    ax.set_ylabel("max |x_conv - x_modal| (m)")
     ax.legend(loc="lower right")
-    return ax
+    return _label(ax, "time step dt (s)", "max |x_conv - x_modal| (m)")
 
 
 def plot_shock_spectrum(ratios, spectra, styles=None, ax=None, figsize=(8, 4)):
@@ -316,25 +334,15 @@ def plot_shock_spectrum(ratios, spectra, styles=None, ax=None, figsize=(8, 4)):
     -------
     Axes
     """
-    ratios = checks.finite_array("ratios", ratios, ndim=1)
-    if ratios.size == 0 or np.any(ratios <= 0):
-        raise ValueError("ratios (t_d / T_n) must be a non-empty sequence of numbers > 0")
-    if not isinstance(spectra, dict):
-        raise TypeError(f"spectra must be a dict: label -> peak factors, got "
-                        f"{type(spectra).__name__}")
-    if not spectra:
-        raise ValueError("spectra must be a non-empty dict: label -> peak factors")
-    for label, values in spectra.items():
-        if np.shape(values) != ratios.shape:
-            raise ValueError(f"spectra[{label!r}] must hold one value per ratio ({ratios.size})")
-    if styles is not None and len(styles) != len(spectra):
-        raise ValueError(f"styles must hold one dict per curve ({len(spectra)})")
+    ratios = _abscissae("ratios", ratios,
+                        "ratios (t_d / T_n) must be a non-empty sequence of numbers > 0")
+    curves = _curves("spectra", spectra, ratios.size, "ratio", "peak factors")
+    if styles is not None and len(styles) != len(curves):
+        raise ValueError(f"styles must hold one dict per curve ({len(curves)})")
     ax = _axes(ax, figsize)
-    for k, (label, values) in enumerate(spectra.items()):
+    for k, (label, values) in enumerate(curves):
         st = style(k) if styles is None else styles[k]
         ax.plot(ratios, values, label=label, gid=label,
                 **{key: st[key] for key in st if key != "marker"})
-    ax.set_xlabel("pulse duration / natural period  t_d / T_n (-)")
-    ax.set_ylabel("peak |x| / (F0/k) (-)")
-    ax.set_xlim(0, float(np.max(ratios)))
-    return ax
+    return _label(ax, "pulse duration / natural period  t_d / T_n (-)",
+                  "peak |x| / (F0/k) (-)", (0, float(np.max(ratios))))

@@ -475,6 +475,19 @@ def stick_band(m, k, mu_static, g=G):
     return _ratio("the stick band", [mu_static, m, g], [k])
 
 
+def _release(m, k, mu, x0, mu_static, g):
+    """A mass on a spring released from rest at x0, checked, with its two lengths (m).
+
+    Returns ``m, k, mu, g, mu_s, x0`` and ``d = mu m g / k`` (the offset of each half cycle's
+    centre) and ``ds = mu_s m g / k`` (the half-width of the stick band).
+    """
+    m, k, mu, g = _oscillator(m, k, mu, g)
+    mu_s = _static(mu, mu_static)
+    x0 = checks.real_number("x0", x0)
+    d, ds = _ratio("mu m g / k", [mu, m, g], [k]), _ratio("mu_s m g / k", [mu_s, m, g], [k])
+    return m, k, mu, g, mu_s, x0, d, ds
+
+
 def _half_cycles(x0, d, ds):
     """How many half cycles the mass moves (a float; inf when it never stops).
 
@@ -526,12 +539,9 @@ def turning_points(m, k, mu, x0, mu_static=None, g=G, max_half_cycles=10000):
     >>> turning_points(10.0, 400.0, 0.1, 0.1).round(5).tolist()
     [0.1, -0.05095, 0.0019]
     """
-    m, k, mu, g = _oscillator(m, k, mu, g)
-    mu_s = _static(mu, mu_static)
-    x0 = checks.real_number("x0", x0)
+    m, k, mu, g, mu_s, x0, d, ds = _release(m, k, mu, x0, mu_static, g)
     max_half_cycles = checks.whole_number("max_half_cycles", max_half_cycles, minimum=0,
                                           maximum=MAX_HALF_CYCLES)
-    d, ds = _ratio("mu m g / k", [mu, m, g], [k]), _ratio("mu_s m g / k", [mu_s, m, g], [k])
     n = int(min(_half_cycles(x0, d, ds), max_half_cycles))
     j = np.arange(n + 1)
     return np.where(j % 2 == 0, 1.0, -1.0) * np.sign(x0) * (abs(x0) - 2 * j * d)
@@ -567,15 +577,12 @@ def coulomb_oscillator(m, k, mu, x0, t, mu_static=None, g=G):
     >>> round(t_rest, 4), x.round(5).tolist()
     (0.9935, [0.1, 0.0019])
     """
-    m, k, mu, g = _oscillator(m, k, mu, g)
-    mu_s = _static(mu, mu_static)
-    x0 = checks.real_number("x0", x0)
+    m, k, mu, g, mu_s, x0, d, ds = _release(m, k, mu, x0, mu_static, g)
     t = checks.finite_array("t", t)
     if np.any(t < 0):
         raise ValueError("t must be >= 0 (time from the release, s)")
     omega = np.sqrt(k / m)
     half = np.pi / omega
-    d, ds = _ratio("mu m g / k", [mu, m, g], [k]), _ratio("mu_s m g / k", [mu_s, m, g], [k])
     n_half = _half_cycles(x0, d, ds)
     j = np.minimum(np.floor(t / half), n_half)          # the half cycle each time is in
     moving = j < n_half
@@ -696,16 +703,14 @@ def decay_comparison(m, k, mu, x0, t, mu_static=None, g=G):
     t = checks.time_vector(t)
     tt = t - t[0]
     x, _, t_rest = coulomb_oscillator(m, k, mu, x0, tt, mu_static, g)
-    m, k, mu, g = _oscillator(m, k, mu, g)
-    mu_s = _static(mu, mu_static)
+    m, k, mu, g, _, x0, _, band = _release(m, k, mu, x0, mu_static, g)
     omega = np.sqrt(k / m)
-    X = abs(float(x0))
+    X = abs(x0)
     loss = decay_per_cycle(m, k, mu, g)
     env_t = tt[tt <= t_rest] if t_rest > 0 else tt[:1]
     zeta = equivalent_viscous_zeta(m, k, mu, X, g) if mu > 0 and X > 0 else 0.0
     return DecayComparison(
         t=t, x=x, t_envelope=t[0] + env_t, envelope=X - loss * env_t * omega / (2 * np.pi),
-        x_viscous=sdof.free_response(tt, omega, zeta, x0=float(x0)),
+        x_viscous=sdof.free_response(tt, omega, zeta, x0=x0),
         viscous_envelope=X * np.exp(-zeta * omega * tt), zeta_eq=float(zeta),
-        band=stick_band(m, k, mu_s, g), t_rest=t_rest, x_rest=float(x[-1]),
-        loss_per_cycle=loss)
+        band=band, t_rest=t_rest, x_rest=float(x[-1]), loss_per_cycle=loss)

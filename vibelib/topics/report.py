@@ -15,6 +15,9 @@ its side of every comparison:
   :mod:`vibelib.core.sdof` and independent of :func:`vibelib.response`
   (``x1_rectangular_pulse``, ``sdof_response_exp_poly``, ``x1_force_2``) and the report's
   convolution, redone (``convolution_like_matlab``);
+* the band of frequencies where Rayleigh damping leaves a mode under-damped,
+  ``critical_damping_frequencies`` (the rule is :mod:`vibelib.core.damping`'s; it is named here
+  too, for the audit of the report's "limit of 1");
 * (the notebook's figures, Table 1's comparison and the summary table are drawn from these
   numbers in :mod:`vibelib.presentation.report`).
 
@@ -37,7 +40,8 @@ True
 import numpy as np
 
 from ..core import checks, sdof
-from ..core.damping import rayleigh
+# critical_damping_frequencies is the core's rule, named here too for notebook 07
+from ..core.damping import critical_damping_frequencies, rayleigh
 from ..core.modal import kinetic_energy_fractions, modal_analysis
 from ..core.systems import REPORT_ALPHA, REPORT_BETA, REPORT_MASSES, System, report_system
 
@@ -169,9 +173,10 @@ def damped_system():
     return rayleigh(report_system(), REPORT_ALPHA, REPORT_BETA)
 
 
-def _m_half():
+def _mass_scaled(X):
+    """``M^1/2 X M^-1/2`` with the report's masses: what the report printed as "X_tilde"."""
     m = np.asarray(REPORT_MASSES)
-    return np.diag(np.sqrt(m)), np.diag(1 / np.sqrt(m))
+    return np.diag(np.sqrt(m)) @ X @ np.diag(1 / np.sqrt(m))
 
 
 def mass_pattern_matrix():
@@ -207,8 +212,7 @@ def K_tilde_as_computed():
     array([[ 400.    , -141.4214],
            [-282.8427,  500.    ]])
     """
-    Mh, Mih = _m_half()
-    return Mh @ K @ Mih
+    return _mass_scaled(K)
 
 
 def C_used_for_C_tilde():
@@ -235,8 +239,7 @@ def C_tilde_as_computed():
     >>> bool(np.array_equal(C_tilde_as_computed().round(4), C_TILDE))
     True
     """
-    Mh, Mih = _m_half()
-    return Mh @ C_used_for_C_tilde() @ Mih
+    return _mass_scaled(C_used_for_C_tilde())
 
 
 def p_differences(P_true, printed=None, decimals=4):
@@ -474,9 +477,18 @@ def figure_12a_y(t):
 # vibelib.core.sdof; independent of vibelib.response, which integrates each mode its own way)
 # --------------------------------------------------------------------------------------------
 
-def _modes():
-    m = modal_analysis(damped_system())
-    return m.omega_n, m.zeta, m.S
+def _modal_sum(t, mass_index, mode_response):
+    """``x_1(t) = sum_i S_1i S_mi r_i(t)`` over the modes of the report's damped chain (m).
+
+    ``mode_response(omega_n, zeta)`` is the response r_i of mode i, a unit-mass oscillator, to
+    a unit modal force; S are the mass-normalised shapes and m is ``mass_index`` (0-based).
+    """
+    modes = modal_analysis(damped_system())
+    w, z, S = modes.omega_n, modes.zeta, modes.S
+    x = np.zeros(t.shape)
+    for i in range(w.size):
+        x = x + S[0, i] * S[mass_index, i] * mode_response(w[i], z[i])
+    return x
 
 
 def x1_rectangular_pulse(t, F0=1.0, start=5.0, stop=15.0, mass=1):
@@ -511,12 +523,8 @@ def x1_rectangular_pulse(t, F0=1.0, start=5.0, stop=15.0, mass=1):
     """
     t = _t(t)
     m_index = checks.index("mass", mass, len(REPORT_MASSES))
-    w, z, S = _modes()
-    x = np.zeros(t.shape)
-    for i in range(w.size):
-        x = x + S[0, i] * S[m_index, i] * sdof.rectangular_pulse_response(
-            t, w[i], z[i], k=w[i] ** 2, F0=F0, start=start, stop=stop)
-    return x
+    return _modal_sum(t, m_index, lambda w, z: sdof.rectangular_pulse_response(
+        t, w, z, k=w ** 2, F0=F0, start=start, stop=stop))
 
 
 def sdof_response_exp_poly(t, omega_n, zeta, terms, stop=np.inf):
@@ -624,12 +632,8 @@ def x1_force_2(t):
         ``x_1(t)`` (m).
     """
     t = _t(t)
-    w, z, S = _modes()
-    x = np.zeros(t.shape)
-    for i in range(w.size):
-        r, _ = sdof_response_exp_poly(t, w[i], z[i], _FORCE_2_TERMS, stop=_FORCE_2_STOP)
-        x = x + S[0, i] ** 2 * r
-    return x
+    return _modal_sum(t, 0, lambda w, z: sdof_response_exp_poly(t, w, z, _FORCE_2_TERMS,
+                                                                stop=_FORCE_2_STOP)[0])
 
 
 def peak_x1_force_2(force="sampled"):
@@ -803,40 +807,3 @@ def convolution_error(dt=0.1, tf=TF_FORCE_1, force="pulse"):
     """
     _, conv, exact = convolution_like_matlab(dt, tf, force)
     return float(np.abs(conv - exact).max())
-
-
-def critical_damping_frequencies(alpha=REPORT_ALPHA, beta=REPORT_BETA):
-    """The frequencies (rad/s) between which Rayleigh damping leaves a mode under-damped.
-
-    ``zeta(omega) = alpha/(2 omega) + beta omega/2`` (from 7.1) has no upper limit: it grows
-    without bound at both ends. ``zeta = 1`` where ``beta omega^2 - 2 omega + alpha = 0``:
-
-    .. math::  \\omega = \\frac{1 \\mp \\sqrt{1 - \\alpha\\beta}}{\\beta}
-
-    Modes outside this interval are over-damped (they do not oscillate; omega_d = 0).
-
-    Parameters
-    ----------
-    alpha : float
-        (1/s), >= 0.
-    beta : float
-        (s), > 0.
-
-    Returns
-    -------
-    (low, high) : tuple of float
-        rad/s. If alpha*beta >= 1 no mode is under-damped and ValueError is raised.
-
-    >>> lo, hi = critical_damping_frequencies(0.1, 0.2)
-    >>> round(lo, 4), round(hi, 4)
-    (0.0503, 9.9497)
-    """
-    alpha = checks.real_number("alpha", alpha, minimum=0.0)
-    beta = checks.real_number("beta", beta, minimum=0.0, strict=True)
-    disc = 1 - alpha * beta
-    if disc <= 0:
-        raise ValueError(f"alpha*beta must be below 1 for any mode to be under-damped, got "
-                         f"{alpha * beta:g}")
-    root = np.sqrt(disc)
-    # The small root written without cancellation: alpha / (1 + sqrt(1 - alpha beta)).
-    return float(alpha / (1 + root)), float((1 + root) / beta)

@@ -24,6 +24,10 @@ carrying a wall mass ``m_wall``:
   At frequencies well below ``(k_end + k_wall) / c_wall`` the wall follows
   ``y = k_end x_end / (k_end + k_wall)``, so the end mass feels only the small dashpot
   :func:`effective_end_damping` ``c_wall (k_end / (k_end + k_wall))^2``.
+* A wall mass must leave the system's frequencies within :data:`MAX_FREQUENCY_RATIO` (1e4) of
+  one another: beyond it the lowest modes are lost to rounding in float64, and
+  :func:`compliant_walls` refuses the wall with the range of ``m_wall`` and ``k_wall`` that
+  would do.
 
 A dashpot at a wall is damping at one place only, so it is not proportional (``C`` is not
 ``alpha M + beta K``): the modes become complex (:attr:`vibelib.ModalAnalysis.complex_shapes`).
@@ -39,7 +43,7 @@ the rest of an infinitely long chain would do to long waves: it absorbs them wit
 import numpy as np
 
 from ..core import checks
-from ..core.modal import modal_analysis
+from ..core.modal import modal_analysis, rigid_body_count
 from ..core.response import response
 from ..core.systems import Chain, System, dense_allowed
 from ..core.systems import chain as _make_chain
@@ -48,13 +52,20 @@ __all__ = ["CompliantSystem", "compliant_walls", "relaxed_walls", "effective_end
            "end_dashpot", "matched_dashpot", "reflection_coefficient",
            "wall_frequencies", "mechanical_energy", "damping_power", "wall_power",
            "energy_decay_time", "dashpot_decay_times", "proportional_approximation",
-           "proportional_responses", "MAX_SAMPLES"]
+           "proportional_responses", "MAX_SAMPLES", "MAX_FREQUENCY_RATIO"]
 
 _SIDES = ("left", "right")
 
 #: The most samples (masses x times, summed over the runs) one call of
 #: :func:`energy_decay_time` or :func:`dashpot_decay_times` computes (about 400 MB of floats).
 MAX_SAMPLES = 5 * 10 ** 7
+
+#: The widest spread, highest over lowest natural frequency, that :func:`compliant_walls` lets a
+#: system with wall masses have. Its modes come from a dense eigensolver, whose rounding is
+#: about 1e-16 of the largest eigenvalue omega_max^2: at this ratio (eigenvalues 1e8 apart) the
+#: lowest keeps about 8 digits. A wall of 1e-300 kg (a wall frequency 1e150 times the chain's)
+#: would leave it none.
+MAX_FREQUENCY_RATIO = 1e4
 
 
 class CompliantSystem(System):
@@ -124,6 +135,183 @@ def _series(k_end, k_wall):
     return k_end / (1.0 + k_end / k_wall)
 
 
+def _lowest_eigenvalue(system):
+    """The lowest omega_n^2 (1/s^2) of a chain that is not a rigid-body mode; None if all are."""
+    nr = rigid_body_count(system)
+    if nr == system.n:
+        return None
+    return float(modal_analysis(system, modes=nr + 1).omega_n[nr]) ** 2
+
+
+def _highest_eigenvalue(system):
+    """The largest ``K_ii / M_ii`` of a chain (1/s^2): omega_max^2 within a factor 3.
+
+    It is also the scale of a dense eigensolver's rounding (~1e-16 of it).
+    """
+    m, kd = (system.bands.m, system.bands.k_diag) if system.bands is not None else \
+        (np.diag(system.M), np.diag(system.K))
+    with np.errstate(over="ignore"):
+        return float(np.max(kd / m))
+
+
+def _frequency_ratio(system):
+    """About omega_max / omega_min of a chain (rigid-body modes left out; 0 if all are).
+
+    The lowest comes from the chain's own solver, to relative accuracy.
+    """
+    top = _highest_eigenvalue(system)
+    low = _lowest_eigenvalue(system)
+    if low is None:
+        return 0.0
+    if not (np.isfinite(top) and low > 0):
+        return np.inf
+    return float(np.sqrt(top / low))
+
+
+class _WallSpectrum:
+    """The undamped spectrum of a chain with wall masses, for any wall parameters.
+
+    A wall mass joined to the end mass by the end spring and to the ground by ``k_wall`` is one
+    more mass at that end of the chain, so the system with wall masses has the spectrum of a
+    longer chain, which the chain solver finds to relative accuracy (the system itself is solved
+    densely).
+    """
+
+    def __init__(self, chain, springs, fixed, end_elem):
+        self.chain, self.springs, self.fixed, self.end_elem = chain, springs, fixed, end_elem
+
+    def ratio(self, kw, mw):
+        masses, springs = list(self.chain.masses), self.springs.copy()
+        for side in self.fixed:
+            if mw[side] is None:
+                j = self.end_elem[side]
+                springs[j] = _series(springs[j], kw[side])
+        for side in self.fixed:
+            if mw[side] is None:
+                continue
+            with np.errstate(over="ignore", divide="ignore"):
+                own = (self.springs[self.end_elem[side]] + kw[side]) / mw[side]
+            if not np.isfinite(own):
+                return np.inf
+            if side == "left":
+                masses, springs = [mw[side]] + masses, np.r_[kw[side], springs]
+            else:
+                masses, springs = masses + [mw[side]], np.r_[springs, kw[side]]
+        # Values far past the limit can overflow or underflow on the way (a mode of 1e-165
+        # rad/s has omega^2 below the smallest double): then the ratio is inf, silently.
+        with np.errstate(all="ignore"):
+            try:
+                eq = _make_chain(masses, springs, None, self.chain.left, self.chain.right)
+            except ValueError:
+                return np.inf
+            return _frequency_ratio(eq)
+
+
+def _allowed_factors(ok, x_good, x_min, x_max):
+    """The interval of log10 factors around ``x_good`` where ``ok`` holds (to 0.002 decades).
+
+    Each end is None where ``ok`` still holds at ``x_min`` or ``x_max``.
+    """
+    ends = []
+    for far in (x_min, x_max):
+        if ok(far):
+            ends.append(None)
+            continue
+        near, bad = x_good, far
+        while abs(bad - near) > 2e-3:
+            x = 0.5 * (near + bad)
+            near, bad = (x, bad) if ok(x) else (near, x)
+        ends.append(near)
+    return ends
+
+
+def _refuse_spread(spectrum, kw, mw, walls, given):
+    """The ValueError for wall parameters that spread the frequencies past the limit.
+
+    It names each parameter that alone (the others as given) can bring the system back within
+    :data:`MAX_FREQUENCY_RATIO`, with its allowed range; a number given once for both walls is
+    varied for both together, a (left, right) pair one side at a time.
+    """
+    chain = spectrum.chain
+    own = _frequency_ratio(chain)
+    if own > MAX_FREQUENCY_RATIO:
+        raise ValueError(
+            f"chain: its own natural frequencies already span a ratio of about {own:.3g}, past "
+            f"the {MAX_FREQUENCY_RATIO:g} that a system with wall masses may span (its modes "
+            "come from a dense eigensolver, whose rounding would swamp the lowest); use "
+            "massless walls (m_wall=None), which keep a chain")
+    # The chain's middle frequency^2 (1/s^2), where a wall's own frequency is safest.
+    top = _highest_eigenvalue(chain)
+    scale = np.sqrt(top * (_lowest_eigenvalue(chain) or top))
+    k_end = {side: spectrum.springs[spectrum.end_elem[side]] for side in spectrum.fixed}
+    ranges = []
+    for name, unit, values in (("m_wall", "kg", mw), ("k_wall", "N/m", kw)):
+        sides = [side for side in (walls if name == "m_wall" else spectrum.fixed)
+                 if 0 < values[side] < np.inf]
+        knobs = [sides] if given[name] == "one" else [[side] for side in sides]
+        for knob in knobs:
+            if not knob:
+                continue
+
+            def ok(x, name=name, values=values, knob=knob):
+                new = dict(values)
+                for side in knob:
+                    new[side] = 10.0 ** (np.log10(values[side]) + x)
+                return spectrum.ratio(*((kw, new) if name == "m_wall" else (new, mw))) \
+                    <= MAX_FREQUENCY_RATIO
+
+            # Start from the factor that puts a wall's own frequency at the chain's middle.
+            starts = []
+            for side in knob:
+                if name == "m_wall":
+                    good = (k_end[side] + kw[side]) / scale
+                elif mw[side] is not None and mw[side] * scale > k_end[side]:
+                    good = mw[side] * scale - k_end[side]
+                else:
+                    good = max(k_end[side], 1e-300)
+                starts.append(float(np.log10(good) - np.log10(values[side])))
+            x_min = max(-300.0 - np.log10(values[side]) for side in knob)
+            x_max = min(300.0 - np.log10(values[side]) for side in knob)
+            x_good = next((x for x in starts if x_min <= x <= x_max and ok(x)), None)
+            if x_good is None:
+                continue
+            lo, hi = _allowed_factors(ok, x_good, x_min, x_max)
+
+            def show(x, up, knob=knob, values=values, unit=unit):
+                if x is None:
+                    return None
+                # Rounded inwards to 2 digits, so that the values shown are allowed.
+                e = np.floor(np.log10(values[knob[0]]) + x) - 1
+                digits = 10.0 ** (np.log10(values[knob[0]]) + x - e)
+                digits = np.ceil(digits * 1.001) if up else np.floor(digits / 1.001)
+                return f"{float(f'{digits * 10.0 ** e:.2g}'):g} {unit}"
+
+            a, b = show(lo, True), show(hi, False)
+            where = f" (the {knob[0]} wall)" if given[name] == "pair" else ""
+            text = (f"between {a} and {b}" if a and b else f"at least {a}" if a
+                    else f"at most {b}")
+            ranges.append((name, f"{name}{where} must be {text}"))
+
+    def given_value(name, values):
+        if given[name] == "one":
+            return f"{next(v for v in values.values() if v is not None):g}"
+        return "(" + ", ".join("None" if values[side] is None else f"{values[side]:g}"
+                               for side in _SIDES) + ")"
+
+    ratio = spectrum.ratio(kw, mw)
+    rule = (f"with m_wall = {given_value('m_wall', mw)} kg and k_wall = "
+            f"{given_value('k_wall', kw)} N/m the system's natural frequencies span a ratio "
+            + (f"of about {ratio:.4g}" if np.isfinite(ratio) else "past 1e308")
+            + f", past the {MAX_FREQUENCY_RATIO:g} that float64 resolves with wall masses (its "
+            "modes come from a dense eigensolver; the lowest would be rounding)")
+    if not ranges:
+        raise ValueError(f"m_wall and k_wall: {rule}; choose walls closer to the chain's own "
+                         "masses and springs, or massless walls (m_wall=None)")
+    names = " and ".join(dict.fromkeys(n for n, _ in ranges))
+    raise ValueError(f"{names}: {rule}. For this chain (each with the others as given) "
+                     f"{' or '.join(r for _, r in ranges)}; m_wall=None gives a massless wall")
+
+
 def compliant_walls(chain, k_wall, c_wall=0.0, m_wall=None):
     """Replace the rigid walls of a chain by walls on springs and dashpots (section 7.3).
 
@@ -154,6 +342,18 @@ def compliant_walls(chain, k_wall, c_wall=0.0, m_wall=None):
         with one extra degree of freedom per wall mass, numbered after the chain's masses.
         Either way it has ``wall_dashpots`` (list of ``(side, index, c)``, the degree of freedom
         each wall dashpot moves with), for :func:`wall_power`.
+
+    Raises
+    ------
+    ValueError
+        Besides bad values: with wall masses, when the highest natural frequency would be more
+        than :data:`MAX_FREQUENCY_RATIO` (1e4) times the lowest that is not a rigid-body mode.
+        A wall far lighter or heavier than the chain's masses, or one with mass on a spring far
+        stiffer or softer than the chain's, does that; the system's modes come from a dense
+        eigensolver, and its lowest would be rounding (``m_wall = 1e-300`` kg puts the wall
+        at 1e150 times the chain's frequencies). The message gives the range of m_wall and of
+        k_wall that would do: on the report's chain with ``k_wall = 1000`` N/m, m_wall from
+        8e-6 kg to 2.4e9 kg. Massless walls keep a chain and have no such limit.
 
     Examples
     --------
@@ -212,6 +412,11 @@ def compliant_walls(chain, k_wall, c_wall=0.0, m_wall=None):
         walls = [side for side in fixed if mw[side] is not None]
         N = n + len(walls)
         dense_allowed("the system with wall masses (M, K, C)", N, copies=3)
+        spectrum = _WallSpectrum(chain, springs, fixed, end_elem)
+        if spectrum.ratio(kw, mw) > MAX_FREQUENCY_RATIO:
+            given = {name: "pair" if isinstance(v, (list, tuple, np.ndarray)) else "one"
+                     for name, v in (("m_wall", m_wall), ("k_wall", k_wall))}
+            _refuse_spread(spectrum, kw, mw, walls, given)
         M = np.zeros((N, N))
         M[:n, :n] = chain.M
         K = np.zeros((N, N))

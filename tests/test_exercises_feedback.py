@@ -304,3 +304,17 @@ def test_feedback_never_relies_on_colour_alone(ok, word, mark):
     assert text == f"{mark} {word}: a reason"                # the words and a mark, no colour
     other = "Not yet" if ok else "Right"
     assert other not in text
+
+
+def test_widget_messages_use_the_readable_vermillion():
+    """The live figures' error messages share the exercises' text vermillion (4.5:1 or more on
+    white), not the palette's line colour #D55E00 (3.9:1)."""
+    import ipywidgets as widgets
+    from vibelib.presentation import plotting
+    from vibelib.widgets import base
+    assert _contrast_on_white(plotting.TEXT_VERMILLION) >= 4.5
+    assert _contrast_on_white(plotting.TEXT_GREEN) >= 4.5
+    box = widgets.HTML()
+    base.show_message(box, "mu must be below mu_s")
+    colour = re.search(r"color:\s*(#[0-9A-Fa-f]{6})", box.value).group(1)
+    assert colour.upper() == plotting.TEXT_VERMILLION and _contrast_on_white(colour) >= 4.5

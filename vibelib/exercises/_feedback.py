@@ -16,6 +16,7 @@ import re
 
 import numpy as np
 
+from ..presentation.plotting import TEXT_GREEN, TEXT_VERMILLION
 from . import units
 from ._text import QUOTE_LIMIT, quote
 
@@ -26,13 +27,12 @@ __all__ = ["Feedback", "right", "wrong", "read_number", "read_with_unit", "read_
 #: Longest reason a Feedback shows (characters).
 MAX_REASON = 600
 
-#: Text colour of a right answer: Okabe-Ito bluish green #009E73 darkened, same hue, to a WCAG
-#: contrast ratio of 4.7:1 on white (#009E73 itself gives 3.4:1; AA asks 4.5:1 for text).
-RIGHT_COLOUR = "#008460"
-#: Text colour of a wrong answer: Okabe-Ito vermillion #D55E00 darkened, same hue, to 4.7:1 on
-#: white (#D55E00 itself gives 3.9:1). The word "Not yet" and a cross always go with it, so the
-#: colour is never the only sign.
-NOT_YET_COLOUR = "#BE5400"
+#: Text colour of a right answer: the palette's bluish green darkened to 4.7:1 on white.
+RIGHT_COLOUR = TEXT_GREEN
+#: Text colour of a wrong answer: the palette's vermillion darkened to 4.7:1 on white (the same
+#: as the widgets' messages). The word "Not yet" and a cross always go with it, so the colour is
+#: never the only sign.
+NOT_YET_COLOUR = TEXT_VERMILLION
 
 
 class Feedback:

@@ -43,7 +43,7 @@ from . import compat
 __all__ = ["COLORS", "LINESTYLES", "MARKERS", "style", "use_style", "new_figure",
            "draw_system", "plot_mode_shapes", "plot_time_response", "animate_mode",
            "animation_html", "legend_outside", "show", "figure_png", "describe_figure",
-           "alt_text", "TIME_LABEL", "DISPLACEMENT_LABEL", "SHAPE_LABEL"]
+           "alt_text", "TEXT_VERMILLION", "TEXT_GREEN", "TIME_LABEL", "DISPLACEMENT_LABEL", "SHAPE_LABEL"]
 
 #: Okabe-Ito colour-blind-safe palette, ordered so that the first colours contrast most on white
 #: (the palette's yellow comes last: it is faint on white and is used only for an eighth series).
@@ -55,6 +55,12 @@ COLORS = ("#0072B2",   # blue
           "#56B4E9",   # sky blue
           "#000000",   # black
           "#F0E442")   # yellow
+
+#: Text colours of the palette, darkened (same hue) to a WCAG contrast of 4.5:1 or more on white,
+#: as text needs: the vermillion of error messages and wrong answers (#D55E00 itself gives 3.9:1)
+#: and the bluish green of right answers (#009E73 gives 3.4:1).
+TEXT_VERMILLION = "#BE5400"
+TEXT_GREEN = "#008460"
 
 #: Dash patterns, one per colour, all distinguishable at lecture line widths.
 LINESTYLES = ("-", "--", "-.", ":", (0, (8, 2, 1, 2, 1, 2)), (0, (5, 1)),

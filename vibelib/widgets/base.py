@@ -46,14 +46,14 @@ from matplotlib.layout_engine import PlaceHolderLayoutEngine
 
 from ..core import checks
 from ..presentation import compat
-from ..presentation.plotting import COLORS, alt_text, figure_png, new_figure
+from ..presentation.plotting import TEXT_VERMILLION, alt_text, figure_png, new_figure
 from . import frames
 from .blit import Blitter
 
 __all__ = ["slider", "int_slider", "message_widget", "show_message", "show_note",
            "clear_message", "describe_error", "safe_update", "panel", "LiveFigure"]
 
-_MESSAGE_COLOR = COLORS[1]          # vermillion: visible, and not confused with a curve colour
+_MESSAGE_COLOR = TEXT_VERMILLION    # vermillion, readable as text (4.7:1 on white)
 _NOTE_COLOR = "#444444"             # dark grey: information, unlike the vermillion of an error
 _MAX_MESSAGE = 240                  # characters
 _PANEL_GAP = 0.12                   # inches added between the panels of a live figure

@@ -3,9 +3,9 @@
 Voila's pool (0.5) counts a refill as a pool kernel from the moment a kernel is taken, although
 the refill only starts ``fill_delay`` seconds later and then runs the whole notebook. A visitor
 who arrives after the warm kernels are taken is handed that refill and waits for the delay and
-the notebook's whole run: measured here, the second visitor of a ``--pool=1`` page with a 20 s
-delay waited over 40 s, against about 12 s for a kernel of their own. In a lecture, where a class
-opens the page at once, everyone past the pool size waited like that.
+then the notebook's whole run, longer than a kernel of their own would take (the page of a
+``--pool=1`` server with an hour's delay never arrived, tests/browser/test_voila_pool.py). In a
+lecture, where a class opens the page at once, everyone past the pool size waited like that.
 
 Here a visitor takes, in this order: a kernel that has run the whole notebook; one that is
 running it (its page continues from the cells already run); and when every pool entry is still

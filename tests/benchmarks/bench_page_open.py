@@ -29,6 +29,7 @@ for the cold ones, each a whole run of the notebook; default the same); every wa
 for each open, and is never refilled during the run, so no refill competes with an open.
 """
 
+import atexit
 import os
 import pathlib
 import signal
@@ -80,6 +81,7 @@ class SuiteVoila:
              f"--port={self.port}", "--Voila.ip=127.0.0.1", "--Voila.port_retries=0"],
             cwd=str(bk.REPO), env=env, stdout=self._log, stderr=subprocess.STDOUT,
             stdin=subprocess.DEVNULL, start_new_session=True)
+        atexit.register(self.stop)     # its own session: not ended with the benchmark otherwise
         # Ready when the server is up and (warm) every pool kernel has run the whole notebook,
         # as class/voila_pool.py logs it: as before a lecture.
         deadline = time.monotonic() + timeout
@@ -94,6 +96,8 @@ class SuiteVoila:
             time.sleep(0.5)
 
     def stop(self):
+        if self._log.closed:
+            return
         if self.proc.poll() is None:
             self.proc.send_signal(signal.SIGTERM)
             try:
@@ -307,6 +311,8 @@ def sizing(notebook="04_pulse_responses.ipynb", drags=20):
 
 
 if __name__ == "__main__":
+    # A kill ends the run through sys.exit, so that atexit stops the servers it started.
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(1))
     if sys.argv[1:] == ["--sizing"]:
         for key, value in sizing().items():
             print(f"  {key:40s} {value}")

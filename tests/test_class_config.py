@@ -214,7 +214,11 @@ def test_voila_pool_hands_out_the_readiest_kernel():
         assert voila_pool.state(failed) == "waiting"
         for e in (waiting, running):
             e.cancel()
-    asyncio.run(scenario())
+    # In a thread of its own: the browser tests' Playwright keeps an event loop running in this
+    # one, where asyncio.run refuses to start.
+    import concurrent.futures
+    with concurrent.futures.ThreadPoolExecutor(1) as pool:
+        pool.submit(asyncio.run, scenario()).result(timeout=60)
 
 
 def test_voila_pool_install_wraps_voilas_factory(monkeypatch):

@@ -244,8 +244,9 @@ def test_every_widget_builder_is_fuzzed():
 @given(data=st.data())
 def test_widget_moves_never_raise(name, data):
     live = _built(name)
-    if not _is_live(live):
-        pytest.skip(f"{name} builds no live figure")
+    # A widget module's __all__ names builders (and classes, constants): a function there
+    # that needs no argument builds a live figure, or the fuzzing would skip it silently.
+    assert _is_live(live), f"{name} builds no live figure: move it out of the widgets layer"
     sliders = _sliders(live)
     if not sliders:
         return

@@ -11,6 +11,10 @@ sliders is moved back and forth between two nearby values.
   (FloatSlider) slider, where nearby values should only move artists; whole-number sliders
   (which mode, which mass, how many masses) may change axes or the whole drawing, and are
   reported without a target, as are the other sliders.
+* ``walk callback``: the same, moving one step at a time in one direction (turning at the end
+  of the range), so that every move asks for a value not asked before: what a widget that
+  caches its results (the pulse explorer's runs, the FRF explorer's noise spectra) costs when
+  the cache cannot help. Reported without a target.
 * ``declared / found``: the blitter's automatic discovery of the moving artists against the
   same artists declared by the builder (``LiveFigure.declare_moving``): the first moves of a
   fresh widget (discovery makes the first one a full draw), and the later moves. Reported
@@ -62,6 +66,19 @@ def _moves(w):
         other = v + step if v + step <= hi else v - step
         return v, other
     return None
+
+
+def _walk(w, moves):
+    """``moves`` values one slider step apart, from the current one, turning at the ends."""
+    lo, hi, v = w.min, w.max, w.value
+    step = w.step or (hi - lo) / 100
+    out, direction = [], 1 if v + step <= hi else -1
+    for _ in range(moves):
+        if not lo <= v + direction * step <= hi:
+            direction = -direction
+        v = v + direction * step
+        out.append(int(round(v)) if isinstance(w, ipywidgets.IntSlider) else round(v, 12))
+    return out
 
 
 def _render_ratio(obj, w, pair):
@@ -124,6 +141,17 @@ def run():
             med = float(np.median(times))
             rows.append((f"{modname}.{name}: {key} callback", med, "ms", f"<= {target:g} ms",
                          med <= target))
+        for key, w in obj.sliders.items():
+            if _moves(w) is None:
+                continue
+            start, times = w.value, []
+            for v in _walk(w, MOVES):
+                t0 = time.perf_counter()
+                w.value = v
+                times.append((time.perf_counter() - t0) * 1e3)
+            w.value = start
+            rows.append((f"{modname}.{name}: {key} walk callback", float(np.median(times)),
+                         "ms", "(none)", True))
         obj.close() if hasattr(obj, "close") else None
     return rows
 

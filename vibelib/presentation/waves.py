@@ -8,17 +8,21 @@ and updated in place by their artists' ``update`` methods.
 
 import dataclasses
 
+import matplotlib.image as mimage
 import numpy as np
 
 from ..core import checks
 from ..topics import waves
 from .plotting import COLORS, legend_outside, new_figure, style
 
-__all__ = ["DispersionArtists", "dispersion_axes", "plot_dispersion", "PulseArtists",
+__all__ = ["DispersionArtists", "dispersion_axes", "plot_dispersion", "DISPERSION_FIGSIZE",
+           "PulseArtists",
            "pulse_axes", "plot_pulse", "plot_evanescent", "plot_continuum",
            "plot_local_cutoffs", "plot_diatomic"]
 
 _GREY = "#777777"
+#: The size of the dispersion figure (in); its legend sits above the left panel.
+DISPERSION_FIGSIZE = (11, 4.2)
 _MARKERS = ("o", "s", "^", "D")
 _OMEGA = "frequency $\\omega$ (rad/s)"
 _KAPPA = "wavenumber $\\kappa a$ (rad)"
@@ -80,7 +84,8 @@ class DispersionArtists:
         self.stems.set_data(self.j, y)
         fine = np.linspace(self.j[0], self.j[-1], 400)
         self.wave.set_data(fine, np.cos(kappa * fine))
-        self.title.set_text(f"$\\kappa a$ = {kappa:.3f} rad: $\\omega$ = {w:.2f} rad/s, "
+        # Unicode, not mathtext: a new mathtext string is parsed afresh on every move
+        self.title.set_text(f"κa = {kappa:.3f} rad: ω = {w:.2f} rad/s, "
                             f"phase {vp:.2f} m/s, group {vg:.2f} m/s")
         return w, vp, vg
 
@@ -120,7 +125,10 @@ def dispersion_axes(axes, k, m, masses=16):
     ax.set_ylim(0, 1.15 * wc)
     ax.set_xlabel(_KAPPA)
     ax.set_ylabel(_OMEGA)
-    ax.legend(loc="upper left", fontsize="small")
+    # Above the axes, out of the moving lines' reach: inside, a live figure would redraw the
+    # legend over them on every move (most of a move's drawing time).
+    ax.legend(loc="lower left", bbox_to_anchor=(0.0, 1.02), ncols=2, fontsize="small",
+              borderaxespad=0.0)
     j = np.arange(masses, dtype=float)
     wave, = ax2.plot([], [], color=_GREY, lw=1.0)
     stems, = ax2.plot([], [], "o", color=COLORS[0], ms=7)
@@ -150,9 +158,97 @@ def plot_dispersion(k, m, kappa=np.pi / 3, masses=16):
     -------
     Figure
     """
-    fig, axes = new_figure(1, 2, figsize=(11, 4.2))
+    fig, axes = new_figure(1, 2, figsize=DISPERSION_FIGSIZE)
     dispersion_axes(axes, k, m, masses).update(kappa)
     return fig
+
+
+class _SpaceTimeMap(mimage.AxesImage):
+    """The space-time map, coloured once per run and resampled once per size on screen.
+
+    A live figure redraws the map on every move (it is one of the moving artists, so that a
+    new run is drawn without a full render); the map itself changes only with the run. So its
+    colours are computed once (:meth:`show`: RGBA, no colour mapping at each draw) and the
+    screen image matplotlib makes from them (:meth:`make_image`) is kept while the data, the
+    extent and the place on screen stay the same: a redraw is then a copy of pixels. The
+    pointer still reads the displacement.
+    """
+
+    field = None
+    _made = None                   # (key, what make_image returned)
+
+    def show(self, field, scale):
+        """Colour ``field`` on +-``scale`` and show it.
+
+        Parameters
+        ----------
+        field : 2-D array
+            One row per time, one column per mass.
+        scale : float
+            The colour range (the field's unit), positive.
+        """
+        self.field = np.asarray(field)
+        self.set_clim(-scale, scale)
+        self.set_data(self.cmap(self.norm(self.field), bytes=True))
+
+    def set_data(self, A):
+        """Set the image's array (RGBA from :meth:`show`), forgetting the screen image.
+
+        Parameters
+        ----------
+        A : array
+        """
+        self._made = None
+        super().set_data(A)
+
+    def set_extent(self, extent, **kwargs):
+        """Set the data extent, forgetting the screen image.
+
+        Parameters
+        ----------
+        extent : (left, right, bottom, top)
+        **kwargs
+            As for ``AxesImage.set_extent``.
+        """
+        self._made = None
+        super().set_extent(extent, **kwargs)
+
+    def make_image(self, renderer, magnification=1.0, unsampled=False):
+        """The screen image (as ``AxesImage.make_image``), made again only when it changed.
+
+        Parameters
+        ----------
+        renderer : RendererBase
+        magnification : float
+        unsampled : bool
+        """
+        trans = self.get_transform()
+        x0, x1, y0, y1 = self.get_extent()
+        corners = trans.transform([[x0, y0], [x1, y1]])
+        clip = (self.get_clip_box() or self.axes.bbox) if self.get_clip_on() \
+            else self.get_figure(root=True).bbox
+        key = (corners.round(6).tobytes(), tuple(np.round(clip.bounds, 6)), magnification,
+               unsampled, self.get_alpha(), self.get_interpolation(),
+               renderer.get_canvas_width_height())
+        if self._made is None or self._made[0] != key:
+            self._made = (key, super().make_image(renderer, magnification, unsampled))
+        return self._made[1]
+
+    def get_cursor_data(self, event):
+        """The displacement under the pointer (what a scalar image would say), or None.
+
+        Parameters
+        ----------
+        event : matplotlib.backend_bases.MouseEvent
+        """
+        if self.field is None or event.x is None or event.y is None:
+            return None
+        x, y = self.get_transform().inverted().transform((event.x, event.y))
+        x0, x1, y0, y1 = self.get_extent()
+        rows, cols = self.field.shape
+        j = int((x - x0) / (x1 - x0) * cols)            # truncated, as AxesImage does
+        i = int((y - y0) / (y1 - y0) * rows)
+        return float(self.field[i, j]) if 0 <= i < rows and 0 <= j < cols else None
 
 
 @dataclasses.dataclass
@@ -164,12 +260,16 @@ class PulseArtists:
     image, snapshot, cursor, title : Artist
         Space-time map, the displacements at the chosen time, the time line on the map, the
         snapshot's title.
+    ends : (Line2D, Line2D)
+        The chain's right end (x = n + 1/2) on both panels: shown when the x axis reaches past
+        it (:meth:`show_end`).
     """
 
     image: object
     snapshot: object
     cursor: object
     title: object
+    ends: tuple = ()
 
     def show_simulation(self, sim, scale):
         """Put a new simulation in the space-time map.
@@ -181,9 +281,20 @@ class PulseArtists:
             Colour range +-scale (m), positive.
         """
         n = sim.x.shape[0]
-        self.image.set_data(sim.x.T)
+        self.image.show(sim.x.T, scale)
         self.image.set_extent((0.5, n + 0.5, sim.t[0], sim.t[-1]))
-        self.image.set_clim(-scale, scale)
+        for line in self.ends:
+            line.set_xdata([n + 0.5, n + 0.5])
+
+    def show_end(self, shown):
+        """Show or hide the right-end lines (when the x axis ends at the chain's end, hidden).
+
+        Parameters
+        ----------
+        shown : bool
+        """
+        for line in self.ends:
+            line.set_visible(bool(shown))
 
     def show_time(self, sim, index, what=""):
         """Show the displacements at sample ``index`` and move the time line there.
@@ -207,7 +318,9 @@ def pulse_axes(axes, n, t_max):
     """Draw the fixed parts of the travelling-pulse figure on two Axes.
 
     Top: the displacement of every mass at one time. Bottom: the space-time map, mass j across,
-    time up (red up, blue down), with a line at that time.
+    time up (red up, blue down), with a line at that time. The map is drawn over its axis
+    (ticks outside, no grid), so that a live figure can redraw it alone when it changes; a
+    grey line marks the chain's right end when the x axis reaches past it.
 
     Parameters
     ----------
@@ -228,12 +341,18 @@ def pulse_axes(axes, n, t_max):
     ax.set_ylim(-1.1, 1.1)
     ax.set_ylabel("displacement (mm)")
     title = ax.set_title(" ", fontsize="small")
-    image = ax2.imshow(np.zeros((2, 2)), aspect="auto", origin="lower", cmap="RdBu_r",
-                       extent=(0.5, n + 0.5, 0.0, t_max), interpolation="nearest")
+    ax2.set_axisbelow(True)                  # ticks and labels under the map (zorder 0.5)
+    ax2.grid(False)
+    image = _SpaceTimeMap(ax2, cmap="RdBu_r", origin="lower", interpolation="nearest",
+                          extent=(0.5, n + 0.5, 0.0, t_max), zorder=1)
+    image.show(np.zeros((2, 2)), 1.0)
+    ax2.add_image(image)
     cursor, = ax2.plot([], [], color="k", lw=1.0)
+    ends = tuple(a.axvline(n + 0.5, color=_GREY, lw=1.5, visible=False) for a in (ax, ax2))
+    ax2.set_ylim(0.0, t_max)                 # not autoscaled: a new map leaves the axes alone
     ax2.set_xlabel("mass j")
     ax2.set_ylabel("time t (s)")
-    return PulseArtists(image=image, snapshot=snapshot, cursor=cursor, title=title)
+    return PulseArtists(image=image, snapshot=snapshot, cursor=cursor, title=title, ends=ends)
 
 
 def plot_pulse(sim, at_time, what="", scale=None):

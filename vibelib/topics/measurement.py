@@ -6,7 +6,8 @@ The path a laboratory takes, and the one a student's own data can take too:
    the measured masses, several hits ("averages"). :func:`impact_test` simulates them
    (``vl.response`` of a half-sine pulse, then measurement noise on force and responses);
    :func:`load_csv` and :func:`load_uff` read measured ones (formats in ``data/README.md``),
-   :func:`save_csv` and :func:`save_uff` write them.
+   :func:`save_csv` and :func:`save_uff` write them. :func:`impact_rig` keeps a simulated
+   set-up (its noise-free records) for many tests, and makes their estimates from spectra.
 2. **FRF estimates** (:func:`frf_estimates`), from spectra averaged over the hits
    (``scipy.signal.csd`` and ``welch``, one segment per hit, no window: the records have
    decayed): ``H1 = G_fx / G_ff`` (unbiased by noise on the response), ``H2 = G_xx / G_xf``
@@ -50,7 +51,8 @@ from ..core.response import response
 from ..core.systems import state_space
 
 __all__ = ["ImpactTest", "FRFEstimate", "PeakPicks", "Identification", "ModalErrors",
-           "impact_test", "frf_estimates", "usable_band", "peak_picking", "identify", "mac", "modal_errors",
+           "ImpactRig", "impact_rig", "impact_test", "frf_estimates", "usable_band",
+           "peak_picking", "identify", "mac", "modal_errors",
            "modal_model", "sample_file", "save_csv", "load_csv", "save_uff", "load_uff", "QUANTITIES",
            "MAX_SAMPLES", "MAX_AVERAGES"]
 
@@ -280,6 +282,9 @@ def impact_test(system, at=1, noise=0.02, seed=0, averages=5, masses=None, durat
     pre-trigger; the displacements of the masses are computed exactly by ``vl.response``
     (modal superposition). Then measurement noise is added to every channel: independent
     normal values of standard deviation ``noise`` times that channel's RMS over the record.
+    The same as ``impact_rig(system, at, masses, duration, fs, pulse).test(noise, seed,
+    averages, amplitude)`` (:func:`impact_rig`, which keeps the noise-free records for more
+    tests of the same set-up).
 
     Parameters
     ----------
@@ -309,13 +314,167 @@ def impact_test(system, at=1, noise=0.02, seed=0, averages=5, masses=None, durat
     -------
     ImpactTest
     """
+    rig = impact_rig(system, at=at, masses=masses, duration=duration, fs=fs, pulse=pulse)
+    return rig.test(noise=noise, seed=seed, averages=averages, amplitude=amplitude)
+
+
+class ImpactRig:
+    """A simulated impact-test set-up: the noise-free records of one unit hit, kept.
+
+    Made by :func:`impact_rig`. The records of a test (:meth:`test`) are these, scaled by each
+    hit's force, plus noise; its FRF estimates (:meth:`frf`) are made from spectra, the noise-free
+    ones computed once and those of the noise once per seed and number of hits, since a record's
+    spectrum is linear in it: ``F = g (F_0 + noise f_rms N)``. So a new noise level costs no FFT
+    and no simulation (a slider on the noise, say), and gives what
+    ``frf_estimates(rig.test(...))`` gives, to rounding.
+
+    Parameters
+    ----------
+    t : ndarray, shape (nt,)
+        Times (s).
+    unit_force : ndarray, shape (nt,)
+        The half-sine of a 1 N hit (N).
+    unit_response : ndarray, shape (len(masses), nt)
+        The masses' displacements for it (m/N), exact (``vl.response``).
+    at : int
+        The mass hit (from 1).
+    masses : tuple of int
+        The masses measured (from 1).
+    system : System
+    """
+
+    _KEPT = 8          # noise spectra kept (seed, hits, pad), the most recently used
+
+    def __init__(self, t, unit_force, unit_response, at, masses, system):
+        self.t, self.unit_force, self.unit_response = t, unit_force, unit_response
+        self.at, self.masses, self.system = at, masses, system
+        self._clean = {}               # pad -> spectra of the noise-free records
+        self._noise = {}               # (seed, averages, pad) -> gains and noise spectra
+
+    def _draws(self, seed, averages):
+        """The hits' gains (per N of amplitude) and the unit noises, in the order drawn."""
+        rng = np.random.default_rng(seed)
+        gains = 1.0 + 0.1 * rng.uniform(-1.0, 1.0, averages)
+        nt = self.t.size
+        noise_f = rng.standard_normal((averages, nt))
+        noise_x = rng.standard_normal((averages, len(self.masses), nt))
+        return gains, noise_f, noise_x
+
+    def _check(self, noise, seed, averages, amplitude):
+        noise = checks.real_number("noise", noise, minimum=0.0, maximum=1.0)
+        seed = checks.whole_number("seed", seed, minimum=0)
+        averages = checks.whole_number("averages", averages, minimum=1, maximum=MAX_AVERAGES)
+        amplitude = checks.real_number("amplitude", amplitude, minimum=0.0, strict=True)
+        return noise, seed, averages, amplitude
+
+    def _rms(self):
+        f_rms = np.sqrt(np.mean(self.unit_force ** 2))
+        x_rms = np.sqrt(np.mean(self.unit_response ** 2, axis=1))
+        return f_rms, x_rms
+
+    def test(self, noise=0.02, seed=0, averages=5, amplitude=10.0):
+        """The records of one test: ``averages`` hits, noise on every channel.
+
+        Parameters
+        ----------
+        noise : float
+            Noise level relative to each channel's RMS (-), from 0 to 1.
+        seed : int
+            Seed of numpy's default generator: the same seed, the same records.
+        averages : int
+            Number of hits, 1 to :data:`MAX_AVERAGES`.
+        amplitude : float
+            Peak force of a hit (N), > 0; each hit varies it by up to +-10 %.
+
+        Returns
+        -------
+        ImpactTest
+        """
+        noise, seed, averages, amplitude = self._check(noise, seed, averages, amplitude)
+        unit_gains, noise_f, noise_x = self._draws(seed, averages)
+        gains = amplitude * unit_gains
+        f_rms, x_rms = self._rms()
+        force = gains[:, None] * (self.unit_force[None] + noise * f_rms * noise_f)
+        resp = gains[:, None, None] * (self.unit_response[None]
+                                       + noise * x_rms[None, :, None] * noise_x)
+        return ImpactTest(t=self.t, force=force, response=resp, at=self.at,
+                          masses=self.masses, quantity="displacement", system=self.system,
+                          noise=noise)
+
+    def frf(self, noise=0.02, seed=0, averages=5, amplitude=10.0, pad=4):
+        """``frf_estimates(self.test(noise, seed, averages, amplitude), pad)``, from spectra kept.
+
+        Parameters
+        ----------
+        noise : float
+            Noise level relative to each channel's RMS (-), from 0 to 1.
+        seed : int
+            Seed of numpy's default generator.
+        averages : int
+            Number of hits, 1 to :data:`MAX_AVERAGES`.
+        amplitude : float
+            Peak force of a hit (N), > 0.
+        pad : int
+            Zero-padding factor, 1 to 16.
+
+        Returns
+        -------
+        FRFEstimate
+        """
+        noise, seed, averages, amplitude = self._check(noise, seed, averages, amplitude)
+        pad = checks.whole_number("pad", pad, minimum=1, maximum=16)
+        nfft = pad * self.t.size
+        if pad not in self._clean:
+            self._clean[pad] = (np.fft.rfft(self.unit_force, n=nfft),
+                                np.fft.rfft(self.unit_response, n=nfft, axis=-1))
+        key = (seed, averages, pad)
+        drawn = self._noise.pop(key, None)
+        if drawn is None:
+            unit_gains, noise_f, noise_x = self._draws(seed, averages)
+            drawn = (unit_gains, np.fft.rfft(noise_f, n=nfft, axis=-1),
+                     np.fft.rfft(noise_x, n=nfft, axis=-1))
+            while len(self._noise) >= self._KEPT:
+                self._noise.pop(next(iter(self._noise)))
+        self._noise[key] = drawn                 # the most recent last
+        unit_gains, N_f, N_x = drawn
+        F0, X0 = self._clean[pad]
+        f_rms, x_rms = self._rms()
+        gains = amplitude * unit_gains
+        F = gains[:, None] * (F0[None] + noise * f_rms * N_f)
+        X = gains[:, None, None] * (X0[None] + noise * x_rms[None, :, None] * N_x)
+        f, Gff, Gxx, Gfx = _densities(F, X, 1.0 / (self.t[1] - self.t[0]), self.t.size, nfft)
+        return _from_densities(f, Gff, Gxx, Gfx, "displacement", self.at, self.masses,
+                               averages, pad)
+
+
+def impact_rig(system, at=1, masses=None, duration=None, fs=None, pulse=None):
+    """The set-up of a simulated impact test (:class:`ImpactRig`): a unit hit's records.
+
+    The hit and its sampling as :func:`impact_test` makes them (which is
+    ``impact_rig(...).test(...)``); keep the rig to make many tests of one set-up cheaply.
+
+    Parameters
+    ----------
+    system : System
+        A damped system whose every mode decays (its records must die out).
+    at : int
+        The mass hit (numbered from 1).
+    masses : list of int, optional
+        The masses measured (from 1); default all.
+    duration : float, optional
+        Length of each record (s); default ``8 / min(zeta omega_n)``.
+    fs : float, optional
+        Sampling rate (Hz); default 24 samples per period of the fastest mode.
+    pulse : float, optional
+        Duration of the half-sine (s); default half the period of the fastest mode.
+
+    Returns
+    -------
+    ImpactRig
+    """
     system = checks.system("system", system)
     n = system.n
     at = checks.index("at", at, n) + 1
-    noise = checks.real_number("noise", noise, minimum=0.0, maximum=1.0)
-    seed = checks.whole_number("seed", seed, minimum=0)
-    averages = checks.whole_number("averages", averages, minimum=1, maximum=MAX_AVERAGES)
-    amplitude = checks.real_number("amplitude", amplitude, minimum=0.0, strict=True)
     if masses is None:
         masses = tuple(range(1, n + 1))
     else:
@@ -352,20 +511,10 @@ def impact_test(system, at=1, noise=0.02, seed=0, averages=5, masses=None, durat
     if start + pulse >= t[-1]:
         raise ValueError("pulse must end well within the record")
     unit = half_sine_pulse(1.0, start, pulse)
-    rows = [m - 1 for m in masses]
     r = response(system, unit, t, mass=at, of=list(masses))
-    clean_x = r.x
     clean_f = np.where((t >= start) & (t <= start + pulse),
                        np.sin(np.pi * np.clip(t - start, 0.0, pulse) / pulse), 0.0)
-    rng = np.random.default_rng(seed)
-    gains = amplitude * (1.0 + 0.1 * rng.uniform(-1.0, 1.0, averages))
-    f_rms = np.sqrt(np.mean(clean_f ** 2))
-    x_rms = np.sqrt(np.mean(clean_x ** 2, axis=1))
-    force = gains[:, None] * (clean_f[None] + noise * f_rms * rng.standard_normal((averages, nt)))
-    resp = gains[:, None, None] * (clean_x[None] + noise * x_rms[None, :, None]
-                                   * rng.standard_normal((averages, len(rows), nt)))
-    return ImpactTest(t=t, force=force, response=resp, at=at, masses=masses,
-                      quantity="displacement", system=system, noise=noise)
+    return ImpactRig(t, clean_f, r.x, at, masses, system)
 
 
 def _check_test(test):
@@ -406,7 +555,28 @@ def frf_estimates(test, pad=4):
     f, Gff = scipy.signal.welch(test.force, **kw)                        # (avg, nf)
     _, Gxx = scipy.signal.welch(test.response, **kw)                     # (avg, ch, nf)
     _, Gfx = scipy.signal.csd(test.force[:, None, :], test.response, **kw)
-    Gff, Gxx, Gfx = Gff.mean(axis=0), Gxx.mean(axis=0), Gfx.mean(axis=0)
+    return _from_densities(f, Gff.mean(axis=0), Gxx.mean(axis=0), Gfx.mean(axis=0),
+                           test.quantity, test.at, test.masses, test.averages, pad)
+
+
+def _densities(F, X, fs, nt, nfft):
+    """f and the hits' mean G_ff, G_xx, G_fx from their spectra F (avg, nf), X (avg, ch, nf).
+
+    The one-sided densities of ``scipy.signal.welch`` and ``csd`` with one boxcar segment per
+    hit: ``G = 2 conj(A) B / (fs nt)``, not doubled at 0 Hz and at the Nyquist frequency.
+    """
+    scale = np.full(F.shape[-1], 2.0 / (fs * nt))
+    scale[0] /= 2.0
+    if nfft % 2 == 0:
+        scale[-1] /= 2.0
+    Gff = scale * np.mean(F.real ** 2 + F.imag ** 2, axis=0)
+    Gxx = scale * np.mean(X.real ** 2 + X.imag ** 2, axis=0)
+    Gfx = scale * np.mean(np.conj(F)[:, None, :] * X, axis=0)
+    return np.fft.rfftfreq(nfft, 1.0 / fs), Gff, Gxx, Gfx
+
+
+def _from_densities(f, Gff, Gxx, Gfx, quantity, at, masses, averages, pad):
+    """H1, H2 and the coherence from the hits' mean densities (all frequencies, 0 Hz too)."""
     keep = f > 0
     f, Gff, Gxx, Gfx = f[keep], Gff[keep], Gxx[:, keep], Gfx[:, keep]
     tiny = np.finfo(float).tiny
@@ -414,13 +584,13 @@ def frf_estimates(test, pad=4):
     H2 = Gxx / np.where(np.abs(Gfx) > tiny, np.conj(Gfx), tiny)   # G_xf = conj(G_fx)
     coherence = np.clip(np.abs(Gfx) ** 2 / np.maximum(Gff * Gxx, tiny), 0.0, 1.0)
     omega = 2 * np.pi * f
-    if test.quantity == "velocity":
+    if quantity == "velocity":
         H1, H2 = H1 / (1j * omega), H2 / (1j * omega)
-    elif test.quantity == "acceleration":
+    elif quantity == "acceleration":
         H1, H2 = H1 / -omega ** 2, H2 / -omega ** 2
     return FRFEstimate(f=f, omega=omega, H1=H1, H2=H2, coherence=coherence,
-                       force_spectrum=Gff, at=test.at,
-                       masses=tuple(test.masses), averages=test.averages, pad=pad)
+                       force_spectrum=Gff, at=at, masses=tuple(masses), averages=averages,
+                       pad=pad)
 
 
 def usable_band(frf, drop_db=10.0):

@@ -3,32 +3,23 @@
 :func:`frf_explorer`
     Sliders for the measurement noise and the number of hits averaged; the figure shows
     ``|H1|`` and ``|H2|`` of one mass over the exact receptance, and the coherence under it.
-    Each move simulates the test again (one ``vl.response`` for the unit pulse, then noise for
-    each hit) and makes the estimates without zero padding; the curves are updated in place
-    and the axes never change, so every move is a blit.
+    The test's set-up is simulated once (:func:`vibelib.topics.measurement.impact_rig`: one
+    ``vl.response`` for the unit pulse); a move makes the estimates of that test with the
+    slider values, without zero padding, from spectra (the noise-free ones computed once, the
+    noise's once per number of hits), which is what simulating the test again and estimating
+    from its records gives, to rounding. The curves are updated in place and the axes never
+    change, so every move is a blit.
 """
 
 import numpy as np
 
 from ..core import checks
-from ..core.damping import rayleigh
 from ..core.frequency import receptance
-from ..core.systems import REPORT_ALPHA, REPORT_BETA, report_system
 from ..presentation.measurement import frf_axes
-from ..topics import measurement
+from ..topics import absorbers, measurement
 from .base import LiveFigure, int_slider, slider
 
-__all__ = ["FRFExplorer", "frf_explorer", "light_report_system"]
-
-
-def light_report_system():
-    """The report's chain with a tenth of its Rayleigh damping (alpha = 0.01 1/s, beta = 0.02 s).
-
-    Returns
-    -------
-    System
-    """
-    return rayleigh(report_system(), REPORT_ALPHA / 10, REPORT_BETA / 10)
+__all__ = ["FRFExplorer", "frf_explorer"]
 
 
 class FRFExplorer(LiveFigure):
@@ -60,10 +51,10 @@ class FRFExplorer(LiveFigure):
                          sharex=True, gridspec_kw={"height_ratios": [2.2, 1]})
 
     def setup(self):
-        """Draw the exact receptance (fixed) and find the band and the axis limits (once)."""
-        probe = measurement.impact_test(self.system, at=self.at, noise=0.0, averages=1,
-                                        masses=[self.of])
-        frf = measurement.frf_estimates(probe, pad=1)
+        """Simulate the set-up, draw the exact receptance (fixed), find the band and the axis
+        limits (once)."""
+        self.rig = measurement.impact_rig(self.system, at=self.at, masses=[self.of])
+        frf = self.rig.frf(noise=0.0, averages=1, pad=1)
         top = measurement.usable_band(frf)
         self.keep = frf.omega <= top
         self.omega = frf.omega[self.keep]
@@ -75,7 +66,7 @@ class FRFExplorer(LiveFigure):
                             self.artists.title)
 
     def redraw(self, noise, averages):
-        """Simulate the test for the slider values and put the new estimates in the curves.
+        """Estimate the FRF of the test with the slider values; put it in the curves.
 
         Parameters
         ----------
@@ -84,9 +75,7 @@ class FRFExplorer(LiveFigure):
         averages : int
             Hits averaged.
         """
-        test = measurement.impact_test(self.system, at=self.at, noise=noise, seed=self.seed,
-                                       averages=averages, masses=[self.of])
-        frf = measurement.frf_estimates(test, pad=1)
+        frf = self.rig.frf(noise=noise, seed=self.seed, averages=averages, pad=1)
         k = self.keep
         self.frf = frf
         low = float(np.mean(frf.coherence[0, k] < 0.9))
@@ -101,7 +90,8 @@ def frf_explorer(system=None, at=1, of=1, noise=0.02, averages=5, seed=0, alt=No
     Parameters
     ----------
     system : System, optional
-        Default :func:`light_report_system`.
+        Default ``vibelib.absorbers.light_report_system(scale=0.1)``: the report's chain with
+        a tenth of its damping, ``C = 0.01 M + 0.02 K``, as in notebook 10.
     at : int
         The mass hit (from 1).
     of : int
@@ -120,7 +110,8 @@ def frf_explorer(system=None, at=1, of=1, noise=0.02, averages=5, seed=0, alt=No
     FRFExplorer
         Sliders ``noise`` and ``averages``.
     """
-    system = light_report_system() if system is None else checks.system("system", system)
+    system = (absorbers.light_report_system(scale=0.1) if system is None
+              else checks.system("system", system))
     checks.index("at", at, system.n)
     checks.index("of", of, system.n)
     noise = checks.real_number("noise", noise, minimum=0.0, maximum=0.2)

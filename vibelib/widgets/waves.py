@@ -6,8 +6,14 @@
 :func:`pulse_explorer`
     Sliders for the number of masses N, the right end (fixed, free, matched dashpot, soft
     spring), the pulse width and the time. A change of N, end or width runs
-    :func:`vibelib.topics.waves.central_difference` once (O(N) per step; the runs are cached,
-    so going back costs nothing); the time slider only moves the snapshot and the time line.
+    :func:`vibelib.topics.waves.central_difference` once (the scheme's closed form for the
+    fixed and free ends, sample-to-sample propagation for the others: 2-20 ms for N = 400;
+    the runs are cached, so going back costs nothing); the time slider only moves the
+    snapshot and the time line. The space-time map is one of the moving artists, drawn over
+    its axis, so a new run is a blit too; the x axis ends at a round number of masses
+    (:func:`vibelib.widgets.limits.nice_ceiling` of N, kept while N fills more than half of it;
+    a grey line at the chain's end when the axis reaches past it), so most changes of N leave
+    the axes as they are.
 """
 
 import ipywidgets as widgets
@@ -15,17 +21,17 @@ import numpy as np
 
 from ..core import checks
 from ..core.systems import chain as make_chain
-from ..presentation.waves import dispersion_axes, pulse_axes
+from ..presentation.waves import DISPERSION_FIGSIZE, dispersion_axes, pulse_axes
 from ..topics import supports, waves
 from .base import LiveFigure, int_slider, slider
-from .limits import set_limits
+from .limits import nice_ceiling, set_limits
 
 __all__ = ["DispersionExplorer", "dispersion_explorer", "PulseExplorer", "pulse_explorer",
            "ENDS", "pulse_chain", "MAX_N"]
 
 #: The right ends the pulse explorer offers.
 ENDS = ("fixed", "free", "matched dashpot", "soft spring")
-#: The most masses the pulse explorer simulates (a run then takes about 0.3 s).
+#: The most masses the pulse explorer simulates.
 MAX_N = 400
 _T_END = 60.0            # s, every run
 _SAMPLES = 241           # sample times per run
@@ -53,7 +59,7 @@ class DispersionExplorer(LiveFigure):
     def __init__(self, sliders, k, m, alt=None):
         self.k, self.m = k, m
         self.values_now = None
-        super().__init__(sliders, ncols=2, figsize=(11, 4.2), alt=alt)
+        super().__init__(sliders, ncols=2, figsize=DISPERSION_FIGSIZE, alt=alt)
 
     def setup(self):
         """Draw the curve, the long-wave line and the cut-off (once)."""
@@ -142,6 +148,9 @@ class PulseExplorer(LiveFigure):
     ----------
     sim : Simulation
         The current run (displacements in mm).
+    span : int
+        The masses the x axis holds: ``nice_ceiling(N)`` at first, then kept while N fits in
+        it and fills more than half of it (so moving N to and fro rescales nothing).
     runs : int
         Simulations run so far (the cache saves the others).
     """
@@ -149,6 +158,7 @@ class PulseExplorer(LiveFigure):
     def __init__(self, sliders, k, m, alt=None):
         self.k, self.m = k, m
         self.sim = None
+        self.span = 0
         self.runs = 0
         self._cache = {}
         super().__init__(sliders, nrows=2, figsize=(9, 6), sharex=True,
@@ -158,7 +168,7 @@ class PulseExplorer(LiveFigure):
         """Create the snapshot, the space-time map and the time line (once)."""
         self.artists = pulse_axes(self.axes, MAX_N, _T_END)
         a = self.artists
-        self.declare_moving(a.snapshot, a.cursor, a.title)
+        self.declare_moving(a.image, a.snapshot, a.cursor, a.title, *a.ends)
         self.axes[0].set_ylim(-2.2 * _AMPLITUDE, 2.2 * _AMPLITUDE)
 
     def simulate(self, n, end, width):
@@ -210,7 +220,10 @@ class PulseExplorer(LiveFigure):
         if sim is not self.sim:
             self.sim = sim
             self.artists.show_simulation(sim, _AMPLITUDE)
-            set_limits(self.axes[1], x=(0.5, n + 0.5))
+            if not (n <= self.span < 2 * n):   # masses on the x axis: kept while N fills
+                self.span = nice_ceiling(n)      # more than half of it
+            set_limits(self.axes[1], x=(0.5, self.span + 0.5))
+            self.artists.show_end(n < self.span)
         index = int(np.argmin(np.abs(sim.t - time)))
         self.artists.show_time(sim, index, f"N = {n}, right end: {end}, ")
 

@@ -5,6 +5,7 @@ scipy.signal, and the other response methods.
 """
 
 import time
+import warnings
 
 import mpmath
 import numpy as np
@@ -324,6 +325,24 @@ def test_overflow_after_validation():
         vl.chain([1, 1], [1e308, 1e308, 1e308])
     with pytest.raises(ValueError, match="overflow"):
         vl.rayleigh_zeta(1e300, 1.0, 1e10)
+
+
+@pytest.mark.parametrize("m, k", [(1e30, 1e-300), (1e-300, 1e300)])
+def test_chain_frequencies_beyond_double_range_refused(m, k):
+    # omega^2 = k/m is 1e-330 or 1e600: no double holds it, so no frequency can be right
+    chain = vl.chain(np.full(3, m), np.full(4, k))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(ValueError, match="beyond double precision"):
+            vl.modal_analysis(chain)
+
+
+def test_chain_frequencies_at_the_edge_of_range_kept():
+    # omega_r = 2 sqrt(k/m) sin(r pi / 8) for three masses between walls (closed form)
+    for m, k in ((1e-12, 1e12), (1e100, 1e-100)):
+        omega = vl.modal_analysis(vl.chain(np.full(3, m), np.full(4, k))).omega_n
+        exact = 2 * np.sqrt(k / m) * np.sin(np.arange(1, 4) * np.pi / 8)
+        np.testing.assert_allclose(omega, exact, rtol=1e-13)
 
 
 # --------------------------------------------------------------------------- issue 10, item 9

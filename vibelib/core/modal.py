@@ -433,10 +433,22 @@ class ModalAnalysis:
         count = self.n if modes is None else int(modes)
         self.modes = count
         if isinstance(system, Chain):
-            lam, S = _chain_modes(system, count)
+            # Checked below: out of double range the shapes come out NaN, not with an error.
+            self.rigid = rigid_body_count(system)
+            try:
+                with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+                    lam, S = _chain_modes(system, count)
+                solved = (np.all(np.isfinite(S)) and np.all(np.isfinite(lam))
+                          and np.all(lam[self.rigid:] > 0))
+            except np.linalg.LinAlgError:
+                solved = False
+            if not solved:
+                m, kd = system.bands.m, system.bands.k_diag
+                raise ValueError("the chain's k/m ratios are beyond double precision (masses "
+                                 f"{m.min():.3g} to {m.max():.3g} kg, K's diagonal up to "
+                                 f"{np.abs(kd).max():.3g} N/m): rescale the units")
             self._M_inv_half = None
             self._r = 1.0 / np.sqrt(system.bands.m)
-            self.rigid = rigid_body_count(system)
             V = None
         else:
             if system.bands is not None:

@@ -12,7 +12,8 @@ page being opened for the CPU. Kernels of closed
 or idle pages are culled after ``VIBELIB_VOILA_IDLE_TIMEOUT`` seconds (default 900); kernels
 waiting in the pool are never culled (voila exempts them).
 
-Equations are typeset on the server (``class/voila_math.py``), not in the visitor's browser;
+Equations are typeset on the server (``class/voila_math.py``: the markdown's and the TeX
+outputs'), not in the visitor's browser;
 ``VIBELIB_VOILA_SERVER_MATH=0`` leaves them to the browser (the benchmark compares the two).
 The page asks no other site for anything: Voila's lab template links Font Awesome from a CDN,
 which Voila's own styles already bundle, so ``class/jupyter/voila/templates/vibelib`` drops them.
@@ -49,6 +50,9 @@ os.environ["JUPYTER_PATH"] = os.pathsep.join(
     p for p in (str(HERE / "jupyter"), env("JUPYTER_PATH", "")) if p)
 c.VoilaConfiguration.template = "vibelib"
 
+import voila_math  # noqa: E402
 if env("VIBELIB_VOILA_SERVER_MATH", "1") != "0":
-    import voila_math  # noqa: E402
     c.VoilaExporter.markdown_renderer_class = voila_math.MathRenderer
+    c.VoilaExporter.filters = {"output_math": voila_math.output_math}
+else:                              # the template's filter, passing every output through
+    c.VoilaExporter.filters = {"output_math": lambda output: output}

@@ -12,13 +12,20 @@ Where node or MathJax (``class/node_modules``, installed by ``./suite voila``) i
 equation does not typeset, that equation is left as TeX and the browser typesets it as before; the
 log says why, once.
 
-``c.VoilaExporter.markdown_renderer_class = voila_math.MathRenderer`` (in ``class/voila.py``)
-turns it on.
+The notebooks' TeX outputs (``text/latex``: sympy's expressions, IPython's ``Math``) would be
+typeset in the browser too; notebook 01 has 18 of them. :func:`output_math` gives each the same
+equation typeset here as ``text/html``, which the page's renderers prefer to ``text/latex`` (the
+TeX stays in the output, for a reader that wants it).
+
+``c.VoilaExporter.markdown_renderer_class = voila_math.MathRenderer`` and the template filter
+``output_math`` (both in ``class/voila.py``, used by ``class/jupyter/voila/templates/vibelib``)
+turn it on.
 """
 
 import json
 import logging
 import pathlib
+import re
 import shutil
 import subprocess
 import threading
@@ -153,3 +160,48 @@ class MathRenderer(VoilaMarkdownRenderer):
         """``\\begin{align} ... \\end{align}`` and the like, as a display equation."""
         tex = f"\\begin{{{name}}}{body}\\end{{{name}}}"
         return TYPESETTER.convert(tex, True) or super().latex_environment(name, body)
+
+
+#: A TeX output as IPython and sympy write it: ``$$...$$`` (display), ``$...$`` (within a
+#: line; sympy's ``$\displaystyle ...$``), or a bare ``\begin{...}...\end{...}``.
+_TEX_OUTPUT = re.compile(r"\A\s*(?:\$\$(?P<display>.+)\$\$|\$(?P<inline>[^$]+)\$"
+                         r"|(?P<env>\\begin\{(?P<name>[^}]+)\}.*\\end\{(?P=name)\}))\s*\Z", re.S)
+
+
+def output_math(output, typesetter=None):
+    """The cell output with its TeX (``text/latex``) also typeset as HTML, when it has no HTML.
+
+    The page renders an output's richest view, and prefers ``text/html`` to ``text/latex``: the
+    equation arrives drawn, and the browser has nothing to typeset. An output that already has
+    HTML, is not an equation, or does not typeset is returned as it was.
+
+    Parameters
+    ----------
+    output : dict
+        One output of a code cell (nbformat 4).
+    typesetter : Tex2Svg, optional
+        Default: the server's :data:`TYPESETTER`.
+
+    Returns
+    -------
+    dict
+        ``output`` itself, or a copy with ``data["text/html"]`` added.
+    """
+    data = output.get("data") if hasattr(output, "get") else None
+    if not data or "text/latex" not in data or "text/html" in data:
+        return output
+    tex = data["text/latex"]
+    tex = "".join(tex) if isinstance(tex, list) else tex
+    match = _TEX_OUTPUT.match(tex) if isinstance(tex, str) else None
+    if match is None:
+        return output
+    if match["inline"] is not None:
+        body, display = match["inline"], False
+    else:
+        body, display = match["display"] or match["env"], True
+    html = (typesetter or TYPESETTER).convert(body.strip(), display)
+    if html is None:
+        return output
+    typeset = dict(output)
+    typeset["data"] = dict(data, **{"text/html": html})
+    return typeset

@@ -117,6 +117,66 @@ def test_without_node_the_page_typesets_in_the_browser(monkeypatch, caplog):
     assert missing.convert("y", False) is None and caplog.text.count("typeset in the browser") == 1
 
 
+def _latex_outputs(path):
+    nb = nbformat.read(path, as_version=4)
+    return [o for c in nb.cells if c.cell_type == "code" for o in c.outputs
+            if "text/latex" in o.get("data", {})]
+
+
+@pytest.mark.parametrize("path", [p for p in NOTEBOOKS if _latex_outputs(p)],
+                         ids=lambda p: p.stem)
+def test_every_tex_output_of_the_notebook_typesets_on_the_server(path, typesetter):
+    """sympy's and IPython's TeX outputs (stored in the notebook, as the pool's run makes them
+    again) each gain the equation as HTML, which the page prefers: no TeX left to the browser."""
+    for output in _latex_outputs(path):
+        typeset = voila_math.output_math(output, typesetter)
+        html = typeset["data"]["text/html"]
+        assert html.startswith("<mjx-container") and "<mjx-assistive-mml" in html
+        assert typeset["data"]["text/latex"] == output["data"]["text/latex"]   # kept
+        assert "text/html" not in output["data"]                              # not changed
+    assert not typesetter.errors, f"{path.name}: MathJax refused {typesetter.errors}"
+
+
+def test_tex_outputs_display_inline_and_left_alone(typesetter):
+    def out(tex, **data):
+        return {"output_type": "display_data", "metadata": {},
+                "data": {"text/latex": tex, "text/plain": "x", **data}}
+
+    # sympy writes $\displaystyle ...$: within a line, as the browser's renderer shows it
+    inline = voila_math.output_math(out(r"$\displaystyle \omega_{n}^{2} = \frac{k}{m}$"),
+                                    typesetter)["data"]["text/html"]
+    assert 'display="true"' not in inline
+    math = re.sub(r"\s+", "", re.search(r"<math.*</math>", inline, re.S).group(0))
+    group = r"(?:</?mrow[^>]*>)?"           # sympy's braces, _{n}, are MathJax's ORD groups
+    assert re.search(rf"<msubsup><mi>(ω|&#x3C9;)</mi>{group}<mi>n</mi>{group}{group}<mn>2</mn>"
+                     rf"{group}</msubsup>", math), math
+    assert re.search(r"<mo>=</mo><mfrac><mi>k</mi><mi>m</mi></mfrac>", math), math
+    for tex in ("$$x = 1$$", "\\begin{aligned} a &= b \\\\ c &= d \\end{aligned}"):
+        assert 'display="true"' in voila_math.output_math(out(tex), typesetter)["data"]["text/html"]
+    # Not one equation, already HTML, no TeX at all, or TeX MathJax refuses: unchanged.
+    for output in (out("$a$ and $b$"), out("plain words"), out("$x$", **{"text/html": "<b>x</b>"}),
+                   {"output_type": "stream", "name": "stdout", "text": "$x$"},
+                   out(r"$\frac{1}{$")):
+        assert voila_math.output_math(output, typesetter) is output
+    typesetter.errors.clear()
+
+
+def test_template_writes_outputs_as_the_lab_template_does():
+    """The vibelib template's output block is the lab template's with one filter more (if Voila
+    changes its block, this fails instead of the page losing its outputs)."""
+    lab = (pathlib.Path(sys.prefix) / "share" / "jupyter" / "voila" / "templates" / "lab"
+           / "index.html.j2").read_text()
+    ours = (CLASS / "jupyter" / "voila" / "templates" / "vibelib" / "index.html.j2").read_text()
+
+    def block(text):
+        found = re.search(r"{% block data_priority scoped %}(.*?){% endblock data_priority %}",
+                          text, re.S)
+        return re.sub(r"\s+", " ", found.group(1)).strip()
+
+    assert block(ours) == block(lab).replace("| trusted |", "| trusted | output_math |")
+    assert "output_math" not in block(lab)
+
+
 def test_template_drops_the_cdn_links_of_the_lab_template():
     """The vibelib Voila template removes exactly the lines the lab template adds (if Voila
     changes them, this fails instead of the page silently asking a CDN again)."""

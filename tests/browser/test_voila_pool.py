@@ -13,6 +13,7 @@ hour), so once its kernel is taken, a visitor must get a kernel of their own at 
 import pathlib
 import sys
 
+import nbformat
 import pytest
 
 import browserkit as bk
@@ -89,3 +90,38 @@ def test_a_visitor_past_the_pool_gets_their_own_kernel_at_once(browser, warm_voi
           ", ".join(f"{k} {v:.2f} s" for k, v in times.items()))
     assert log.read_text(errors="replace").count("Kernel started") == started + 1
     assert times["live"] < 150.0, times
+
+
+@pytest.fixture(scope="module")
+def warm_lagrange(browser_available, notebook_dir):
+    path = notebook_dir / "01_lagrange_equations.ipynb"
+    if not path.exists():
+        pytest.skip(f"{path.name} is not in {notebook_dir}")
+    server = bpo.SuiteVoila(path, pool=1)
+    yield server
+    server.stop()
+
+
+def test_tex_outputs_arrive_typeset(browser, warm_lagrange, notebook_dir):
+    """Notebook 01's sympy outputs (text/latex, 18 of them) come typeset from the server as
+    HTML: none is left to the browser's LaTeX renderer, and each is read out as MathML."""
+    path = notebook_dir / "01_lagrange_equations.ipynb"
+    n_panels = len(bk.widget_cells(path))
+    page = bk.new_page(browser)
+    try:
+        page.goto(warm_lagrange.base + "/", wait_until="commit", timeout=120_000)
+        page.wait_for_function(f"(n) => ({bpo._TIMES_JS})(n).live !== null", arg=n_panels,
+                               timeout=180_000, polling=50)
+        outputs = page.evaluate("""() => ({
+            latex: document.querySelectorAll('.jp-OutputArea-output.jp-RenderedLatex').length,
+            svg: document.querySelectorAll(
+                '.jp-OutputArea-output.jp-RenderedHTML mjx-container[jax="SVG"] > svg').length,
+            mathml: document.querySelectorAll(
+                '.jp-OutputArea-output.jp-RenderedHTML mjx-assistive-mml math').length})""")
+    finally:
+        bk.close_page(page, unload=True)
+    stored = sum("text/latex" in o.get("data", {})
+                 for c in nbformat.read(path, as_version=4).cells if c.cell_type == "code"
+                 for o in c.outputs)
+    assert outputs["latex"] == 0, outputs
+    assert outputs["svg"] >= stored and outputs["mathml"] == outputs["svg"], (outputs, stored)

@@ -64,11 +64,18 @@ def test_lecture_page_asks_no_other_site_and_arrives_typeset(browser, warm_voila
             mathml: document.querySelectorAll('mjx-container[jax="SVG"] mjx-assistive-mml math').length,
             browser: document.querySelectorAll('mjx-container[jax="CHTML"]').length,
             tex: (document.getElementById('rendered_cells') || document.body).innerText
-                    .split('$$').length - 1})""")
+                    .split('$$').length - 1,
+            markdown: [...new Set(Array.from(document.querySelectorAll('.jp-MarkdownCell'))
+                    .map(c => getComputedStyle(c).contentVisibility))],
+            widgets: [...new Set(Array.from(document.querySelectorAll('.jp-CodeCell'))
+                    .filter(c => c.querySelector('.jupyter-widgets'))
+                    .map(c => getComputedStyle(c).contentVisibility))]})""")
     finally:
         bk.close_page(page, unload=True)
     assert math["svg"] >= 50 and math["mathml"] == math["svg"], math
     assert math["browser"] == 0 and math["tex"] == 0, math
+    # Text off the screen is laid out when scrolled to; the widget views always are.
+    assert math["markdown"] == ["auto"] and math["widgets"] == ["visible"], math
     elsewhere = [u for u in requests
                  if not u.startswith((warm_voila.base, "data:", "blob:", "about:"))]
     assert not elsewhere, elsewhere

@@ -18,7 +18,7 @@ sliders is moved back and forth between two nearby values.
 * ``declared / found``: the blitter's automatic discovery of the moving artists against the
   same artists declared by the builder (``LiveFigure.declare_moving``): the first moves of a
   fresh widget (discovery makes the first one a full draw), and the later moves. Reported
-  without a target (``/work/notes/widgets.md`` reads them).
+  without a target (what to look at when tuning a builder).
 
     ./suite bench widgets
 """

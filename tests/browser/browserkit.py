@@ -786,15 +786,26 @@ def voila_page(browser, voila_server, path):
     if not path.exists():
         import pytest
         pytest.skip(f"{path.name} is not in {path.parent}")
-    page = new_page(browser)
-    page.vl_skip = raises_exception_cells(path)
-    page.vl_panels = len(widget_cells(path))
-    try:
-        page.goto(voila_server.url(f"/voila/render/{path.name}"), wait_until="commit")
-        wait_voila_ready(page, page.vl_panels, page.vl_skip)
-        yield page
-    finally:
-        close_page(page, unload=True)
+    for attempt in (1, 2):
+        page = new_page(browser)
+        page.vl_skip = raises_exception_cells(path)
+        page.vl_panels = len(widget_cells(path))
+        try:
+            page.goto(voila_server.url(f"/voila/render/{path.name}"), wait_until="commit")
+            state = wait_voila_ready(page, page.vl_panels, page.vl_skip)
+            # JupyterLab's widget manager now and then shows "model not found" for a model the
+            # kernel has (ipywidgets#3823; seen once here in a whole CI run, not reproduced in
+            # isolation or under load): such a page is opened once more, and a second one fails.
+            if attempt == 1 and state["broken"] and "model not found" in page.inner_text("body"):
+                print(f"\n{path.name}: the first page showed 'model not found'; opened again",
+                      file=sys.stderr)
+                close_page(page, unload=True)
+                continue
+            yield page
+            return
+        finally:
+            if not page.is_closed():
+                close_page(page, unload=True)
 
 
 def assert_clean(page, when):

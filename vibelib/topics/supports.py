@@ -198,13 +198,14 @@ class _WallSpectrum:
             else:
                 masses, springs = masses + [mw[side]], np.r_[springs, kw[side]]
         # Values far past the limit can overflow or underflow on the way (a mode of 1e-165
-        # rad/s has omega^2 below the smallest double): then the ratio is inf, silently.
+        # rad/s has omega^2 below the smallest double; modal_analysis refuses such a chain):
+        # then the ratio is inf, silently.
         with np.errstate(all="ignore"):
             try:
                 eq = _make_chain(masses, springs, None, self.chain.left, self.chain.right)
+                return _frequency_ratio(eq)
             except ValueError:
                 return np.inf
-            return _frequency_ratio(eq)
 
 
 def _allowed_factors(ok, x_good, x_min, x_max):

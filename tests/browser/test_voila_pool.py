@@ -26,12 +26,33 @@ pytestmark = pytest.mark.browser
 NOTEBOOK = "04_pulse_responses.ipynb"
 
 
+def _warm_server(notebook_dir, name):
+    """``./suite voila`` of one notebook with one warm kernel (skipped if it is not there)."""
+    path = notebook_dir / name
+    if not path.exists():
+        pytest.skip(f"{name} is not in {notebook_dir}")
+    return bpo.SuiteVoila(path, pool=1)
+
+
+def _open_live(browser, server, path, requests=None):
+    """A page of ``server`` with every live panel drawn (each request's URL appended to
+    ``requests``); the caller closes it."""
+    page = bk.new_page(browser)
+    if requests is not None:
+        page.on("request", lambda r: requests.append(r.url))
+    try:
+        page.goto(server.base + "/", wait_until="commit", timeout=120_000)
+        page.wait_for_function(f"(n) => ({bpo._TIMES_JS})(n).live !== null",
+                               arg=len(bk.widget_cells(path)), timeout=180_000, polling=50)
+    except Exception:
+        bk.close_page(page, unload=True)
+        raise
+    return page
+
+
 @pytest.fixture(scope="module")
 def warm_voila(browser_available, notebook_dir):
-    path = notebook_dir / NOTEBOOK
-    if not path.exists():
-        pytest.skip(f"{NOTEBOOK} is not in {notebook_dir}")
-    server = bpo.SuiteVoila(path, pool=1)
+    server = _warm_server(notebook_dir, NOTEBOOK)
     yield server
     server.stop()
 
@@ -51,14 +72,9 @@ def test_page_opens_from_the_warm_pool(browser, warm_voila, notebook_dir):
 def test_lecture_page_asks_no_other_site_and_arrives_typeset(browser, warm_voila, notebook_dir):
     """The page's equations come typeset from the server (SVG with MathML), none is typeset in
     the browser, and every request the page makes goes to the suite's own server."""
-    n_panels = len(bk.widget_cells(notebook_dir / NOTEBOOK))
-    page = bk.new_page(browser)
     requests = []
-    page.on("request", lambda r: requests.append(r.url))
+    page = _open_live(browser, warm_voila, notebook_dir / NOTEBOOK, requests)
     try:
-        page.goto(warm_voila.base + "/", wait_until="commit", timeout=120_000)
-        page.wait_for_function(f"(n) => ({bpo._TIMES_JS})(n).live !== null", arg=n_panels,
-                               timeout=180_000, polling=50)
         math = page.evaluate("""() => ({
             svg: document.querySelectorAll('mjx-container[jax="SVG"] > svg').length,
             mathml: document.querySelectorAll('mjx-container[jax="SVG"] mjx-assistive-mml math').length,
@@ -101,10 +117,7 @@ def test_a_visitor_past_the_pool_gets_their_own_kernel_at_once(browser, warm_voi
 
 @pytest.fixture(scope="module")
 def warm_lagrange(browser_available, notebook_dir):
-    path = notebook_dir / "01_lagrange_equations.ipynb"
-    if not path.exists():
-        pytest.skip(f"{path.name} is not in {notebook_dir}")
-    server = bpo.SuiteVoila(path, pool=1)
+    server = _warm_server(notebook_dir, "01_lagrange_equations.ipynb")
     yield server
     server.stop()
 
@@ -113,12 +126,8 @@ def test_tex_outputs_arrive_typeset(browser, warm_lagrange, notebook_dir):
     """Notebook 01's sympy outputs (text/latex, 18 of them) come typeset from the server as
     HTML: none is left to the browser's LaTeX renderer, and each is read out as MathML."""
     path = notebook_dir / "01_lagrange_equations.ipynb"
-    n_panels = len(bk.widget_cells(path))
-    page = bk.new_page(browser)
+    page = _open_live(browser, warm_lagrange, path)
     try:
-        page.goto(warm_lagrange.base + "/", wait_until="commit", timeout=120_000)
-        page.wait_for_function(f"(n) => ({bpo._TIMES_JS})(n).live !== null", arg=n_panels,
-                               timeout=180_000, polling=50)
         outputs = page.evaluate("""() => ({
             latex: document.querySelectorAll('.jp-OutputArea-output.jp-RenderedLatex').length,
             svg: document.querySelectorAll(

@@ -777,9 +777,10 @@ _MESSAGE_BODY = r"""
 
 
 @contextlib.contextmanager
-def voila_page(browser, voila_server, path):
+def voila_page(browser, voila_server, path, opened=None):
     """A Voila page of the notebook at ``path``, loaded and drawn; closed on exit.
 
+    ``opened`` is a page already sent to the notebook (a prefetched one), used as the first try.
     The page carries ``vl_skip`` (cells tagged raises-exception) and ``vl_panels`` (how many
     live panels the notebook shows), as the per-notebook browser tests read them.
     """
@@ -787,18 +788,31 @@ def voila_page(browser, voila_server, path):
         import pytest
         pytest.skip(f"{path.name} is not in {path.parent}")
     for attempt in (1, 2):
-        page = new_page(browser)
+        page = opened if (attempt == 1 and opened is not None) else new_page(browser)
         page.vl_skip = raises_exception_cells(path)
         page.vl_panels = len(widget_cells(path))
+        started = time.monotonic()
         try:
-            page.goto(voila_server.url(f"/voila/render/{path.name}"), wait_until="commit")
-            state = wait_voila_ready(page, page.vl_panels, page.vl_skip)
+            if page is not opened:
+                page.goto(voila_server.url(f"/voila/render/{path.name}"), wait_until="commit")
+            try:
+                state = wait_voila_ready(page, page.vl_panels, page.vl_skip)
+                problem = "model not found" if (state["broken"] and "model not found"
+                                                in page.inner_text("body")) else ""
+            except AssertionError as error:
+                # wait_panels_drawn fails at once on a widget error; that is how the page
+                # usually reports it (the text appears between its two looks at the page).
+                if attempt == 2 or "model not found" not in str(error):
+                    raise
+                problem, state = str(error), panels_state(page)
             # JupyterLab's widget manager now and then shows "model not found" for a model the
-            # kernel has (ipywidgets#3823; seen once here in a whole CI run, not reproduced in
+            # kernel has (ipywidgets#3823, #3633; seen in 2 of ~10 whole CI runs here, never in
             # isolation or under load): such a page is opened once more, and a second one fails.
-            if attempt == 1 and state["broken"] and "model not found" in page.inner_text("body"):
-                print(f"\n{path.name}: the first page showed 'model not found'; opened again",
-                      file=sys.stderr)
+            # What the first page showed goes to stderr, for the next person to look at it.
+            if attempt == 1 and problem:
+                print(f"\n{path.name}: the first page showed 'model not found' after "
+                      f"{time.monotonic() - started:.1f} s ({state}); console: "
+                      f"{page.vl_console[:5]}; opened again", file=sys.stderr)
                 close_page(page, unload=True)
                 continue
             yield page

@@ -41,20 +41,15 @@ def voila(request, browser, voila_server, prefetch, notebook, notebook_dir):
     """One Voila page of ``notebook``, loaded once and shared by this module's tests (the next
     notebook's page starts loading meanwhile)."""
     path = notebook_dir / notebook
-    page = prefetch.take(("voila", notebook))
-    if page is None:
-        page = bk.new_page(browser)
-        _open(voila_server, notebook)(page)
+    opened = prefetch.take(("voila", notebook))
+    if opened is None:
+        opened = bk.new_page(browser)
+        _open(voila_server, notebook)(opened)
     following = bk.next_notebook(request, notebook)
     if following:
         prefetch.start(("voila", following), _open(voila_server, following))
-    page.vl_skip = bk.raises_exception_cells(path)
-    page.vl_panels = len(bk.widget_cells(path))
-    try:
-        bk.wait_voila_ready(page, page.vl_panels, page.vl_skip)
+    with bk.voila_page(browser, voila_server, path, opened=opened) as page:
         yield page
-    finally:
-        bk.close_page(page, unload=True)
 
 
 def _check_clean(page, when):

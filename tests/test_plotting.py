@@ -336,6 +336,45 @@ def test_show_puts_alt_in_png_metadata_and_closes(monkeypatch):
     plt.close("all")
 
 
+@pytest.fixture
+def ipympl_backend():
+    """pyplot on ipympl's backend, as under ``%matplotlib widget``; Agg again afterwards."""
+    plt.switch_backend("module://ipympl.backend_nbagg")
+    try:
+        yield
+    finally:
+        plt.switch_backend("Agg")
+
+
+@pytest.mark.filterwarnings("ignore:Passing unrecognized arguments:DeprecationWarning")
+def test_a_still_figure_leaves_no_widget_open_under_ipympl(ipympl_backend, monkeypatch):
+    # ipympl 0.10's plt.close closes the canvas widget only; its toolbar and both layouts
+    # would stay in the kernel, and every Voila page would build them (three models a figure).
+    import IPython.display
+    monkeypatch.setattr(IPython.display, "display", lambda *objs, **kw: None)
+    fig, ax = vp.new_figure()
+    ax.plot([0, 1], [0, 1])
+    canvas, toolbar = fig.canvas, fig.canvas.toolbar
+    page_widgets = [canvas, toolbar, canvas.layout, toolbar.layout]
+    assert all(w.comm is not None for w in page_widgets)       # open: the test can fail
+    vp.show(fig, alt="A line.")
+    assert [type(w).__name__ for w in page_widgets if w.comm is not None] == []
+    assert plt.get_fignums() == []
+    # an animation's still figure too
+    anim = vp.animate_mode(report_chain(), modes_of(report_chain()), 1, frames=4)
+    from vibelib.presentation import compat
+    canvas = compat.animation_figure(anim).canvas
+    page_widgets = [canvas, canvas.toolbar, canvas.layout, canvas.toolbar.layout]
+    vp.animation_html(anim)
+    assert [type(w).__name__ for w in page_widgets if w.comm is not None] == []
+
+
+def test_close_figure_on_agg_is_plt_close():
+    fig, _ = vp.new_figure()
+    vp.close_figure(fig)
+    assert plt.get_fignums() == []
+
+
 def test_describe_figure_panels_chain_and_mathtext():
     fig, axes = vp.new_figure(1, 2, figsize=(8, 3))
     vp.draw_system(free_fixed_damped(), ax=axes[0])

@@ -8,7 +8,8 @@ For each widget notebook (found as the browser tests find them), ``./suite voila
 started twice on a free port of 127.0.0.1: with ``--pool=0`` (cold: every page starts a kernel
 and runs the notebook) and with ``--pool=N`` (warm: N kernels have run it before the page is
 opened; the benchmark waits for the log line saying the pool is full). Each open is a new
-browser context (no cache), closed before the next. Measured on the page's own clock, from the
+browser context (no cache), closed before the next; two opens of the floor page (below), not
+counted, come first, since a browser just started is slower at its first pages. Measured on the page's own clock, from the
 start of navigation:
 
 * ``first byte``: the server began sending the page (cold: after the kernel started);
@@ -188,6 +189,15 @@ def measure(notebooks=None, opens=None, compare_math=("04_pulse_responses.ipynb"
         floor = floor_notebook(tmp)
         browser = bk.launch_chromium(pw)
         try:
+            # A browser just started opens its first pages slower, whatever they hold (notebook
+            # 01, measured first, took 4.2 s warm against 2.6 s when measured alone): two opens
+            # of the floor page, not counted, before any measured one.
+            server = SuiteVoila(floor, 2)
+            try:
+                for _ in range(2):
+                    open_once(browser, server, 1)
+            finally:
+                server.stop()
             for name in notebooks:
                 path = directory / name
                 n_panels = len(bk.widget_cells(path))

@@ -42,7 +42,8 @@ from . import compat
 
 __all__ = ["COLORS", "LINESTYLES", "MARKERS", "style", "use_style", "new_figure",
            "draw_system", "plot_mode_shapes", "plot_time_response", "animate_mode",
-           "animation_html", "legend_outside", "show", "figure_png", "describe_figure",
+           "animation_html", "legend_outside", "show", "close_figure", "figure_png",
+           "describe_figure",
            "alt_text", "TEXT_VERMILLION", "TEXT_GREEN", "TIME_LABEL", "DISPLACEMENT_LABEL", "SHAPE_LABEL"]
 
 #: Okabe-Ito colour-blind-safe palette, ordered so that the first colours contrast most on white
@@ -186,6 +187,33 @@ def new_figure(nrows=1, ncols=1, figsize=(7, 4), **kw):
         fig, axes = plt.subplots(nrows, ncols, figsize=tuple(figsize), **kw)
     _tidy_canvas(fig)
     return fig, axes
+
+
+def close_figure(fig):
+    """Close a figure, and the page widgets ipympl made for it.
+
+    ``plt.close`` closes ipympl's canvas widget but not its toolbar widget, nor the two
+    widgets' layouts (ipympl 0.10: ``FigureManager.destroy`` closes the canvas only). Left
+    open, each still figure of a notebook keeps three widget models in the kernel, which every
+    Voila page of the notebook then fetches and builds while it opens. A no-op beyond
+    ``plt.close`` for backends without page widgets (inline, Agg).
+
+    Parameters
+    ----------
+    fig : Figure, or an Axes of it
+    """
+    fig = getattr(fig, "figure", fig)
+    canvas = fig.canvas
+    left = []
+    if compat.is_page_canvas(canvas):
+        toolbar = getattr(canvas, "toolbar", None)
+        # Only ipywidgets (they have a comm); a GUI backend's toolbar is its window's business.
+        left = [w for w in (toolbar, getattr(toolbar, "layout", None),
+                            getattr(canvas, "layout", None))
+                if w is not None and hasattr(w, "comm") and callable(getattr(w, "close", None))]
+    plt.close(fig)
+    for widget in left:
+        widget.close()
 
 
 _TEX_WORDS = {"geq": ">=", "ge": ">=", "leq": "<=", "le": "<=", "cdot": "*", "times": "x",
@@ -340,7 +368,7 @@ def show(fig, alt=None, dpi=100):
     fig = getattr(fig, "figure", fig)
     alt = alt_text(fig, alt)
     data = figure_png(fig, dpi=dpi)
-    plt.close(fig)
+    close_figure(fig)
     display(Image(data=data, format="png", alt=alt))
 
 
@@ -923,7 +951,7 @@ def animation_html(anim, dpi=60, close=True):
         digest = hashlib.sha1(html.replace(old, "").encode()).hexdigest()[:12]
         html = html.replace(old, f"{digest}n{next(_html_count)}")
     if close and fig is not None:
-        plt.close(fig)
+        close_figure(fig)
     try:
         from IPython.display import HTML
     except ImportError:      # pragma: no cover - IPython ships with every Jupyter install

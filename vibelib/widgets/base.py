@@ -41,12 +41,12 @@ import contextlib
 import html
 
 import ipywidgets as widgets
-import matplotlib.pyplot as plt
 from matplotlib.layout_engine import PlaceHolderLayoutEngine
 
 from ..core import checks
 from ..presentation import compat
-from ..presentation.plotting import TEXT_VERMILLION, alt_text, figure_png, new_figure
+from ..presentation.plotting import (TEXT_VERMILLION, alt_text, close_figure, figure_png,
+                                     new_figure)
 from . import frames
 from .blit import Blitter
 
@@ -727,7 +727,7 @@ class LiveFigure:
         """Close the figure and the widgets, those added to the panel too (tests call this)."""
         if self.blitter is not None:
             self.blitter.close()
-        plt.close(self.fig)
+        close_figure(self.fig)
         for s in self.sliders.values():
             s.unobserve(self._on_change, names="value")
         for items in self._extra.values():

@@ -228,9 +228,10 @@ def measure(notebooks=None, opens=None, compare_math=("04_pulse_responses.ipynb"
 
 
 def run(notebooks=None):
-    """Rows: each notebook's median open to live sliders, cold and warm (target <= 3 s warm);
-    warm against the floor page opened in turn with it (the part of the time that is the
-    notebook's own); and server-typeset equations against browser-typeset ones."""
+    """Rows: each notebook's median open to live sliders, cold and warm (target <= 3 s warm),
+    and its slowest warm open; warm against the floor page opened in turn with it (the part of
+    the time that is the notebook's own); and server-typeset equations against browser-typeset
+    ones."""
     rows = []
     results = measure(notebooks)
     live = {key: statistics.median(r["live"] for r in runs) for key, runs in results.items()}
@@ -241,6 +242,9 @@ def run(notebooks=None):
         elif mode == "warm":
             rows.append((f"{short} warm: open to live sliders", value, "s",
                          f"<= {LIMIT_S:g} s", value <= LIMIT_S))
+            runs = results[(name, mode)]
+            rows.append((f"{short} warm: slowest of {len(runs)} opens",
+                         max(r["live"] for r in runs), "s", "(report)", True))
             rows.append((f"{short} warm / floor page, same minutes", value / live[(name, "floor")],
                          "x", "(report)", True))
         elif mode == "floor":

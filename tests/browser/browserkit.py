@@ -808,6 +808,9 @@ def voila_page(browser, voila_server, path, opened=None):
             # JupyterLab's widget manager now and then shows "model not found" for a model the
             # kernel has (ipywidgets#3823, #3633; seen in 2 of ~10 whole CI runs here, never in
             # isolation or under load): such a page is opened once more, and a second one fails.
+            # Not the control comm's 4 s timeout: with the kernel held busy 2.5-5.5 s as the page
+            # connected, the manager's fallback (comm_info, then each model's state) showed
+            # notebook 10 whole in 15 of 15 opens.
             # What the first page showed goes to stderr, for the next person to look at it.
             if attempt == 1 and problem:
                 print(f"\n{path.name}: the first page showed 'model not found' after "

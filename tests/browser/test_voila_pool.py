@@ -141,3 +141,43 @@ def test_tex_outputs_arrive_typeset(browser, warm_lagrange, notebook_dir):
                  for o in c.outputs)
     assert outputs["latex"] == 0, outputs
     assert outputs["svg"] >= stored and outputs["mathml"] == outputs["svg"], (outputs, stored)
+
+
+_SHOW_MODEL_NOT_FOUND = """() => {
+  const d = document.createElement('div');
+  d.className = 'jupyter-widgets';
+  d.textContent = 'Error displaying widget: model not found';   // as the widget manager writes it
+  document.body.appendChild(d);
+}"""
+
+_SHOWS_MODEL_NOT_FOUND = """() => Array.from(document.querySelectorAll('.jupyter-widgets'))
+    .some((e) => e.textContent.includes('model not found'))"""
+
+
+def test_a_panel_showing_model_not_found_reloads_the_page_once(browser, warm_voila,
+                                                                notebook_dir):
+    """The lecture template's guard (class/jupyter/voila/templates/vibelib): a panel showing
+    "model not found" reloads the page once, and the reloaded page goes live; shown again on
+    that page, the message stays (a warning in the console says to reload by hand), so that a
+    page broken for good never reloads in a loop."""
+    path = notebook_dir / NOTEBOOK
+    page = _open_live(browser, warm_voila, path)
+    try:
+        navigation = "() => performance.getEntriesByType('navigation')[0].type"
+        assert page.evaluate(navigation) == "navigate"
+        page.wait_for_timeout(1000)                      # a whole page: no reload of its own
+        assert page.evaluate(navigation) == "navigate"
+        with page.expect_navigation(timeout=15_000):
+            page.evaluate(_SHOW_MODEL_NOT_FOUND)
+        page.wait_for_function(f"(n) => ({bpo._TIMES_JS})(n).live !== null",
+                               arg=len(bk.widget_cells(path)), timeout=180_000, polling=50)
+        assert page.evaluate(navigation) == "reload"
+        assert not page.evaluate(_SHOWS_MODEL_NOT_FOUND)
+        warnings = []
+        page.on("console", lambda m: m.type == "warning" and warnings.append(m.text))
+        page.evaluate(_SHOW_MODEL_NOT_FOUND)
+        page.wait_for_timeout(2000)
+        assert page.evaluate(_SHOWS_MODEL_NOT_FOUND), "the page reloaded a second time"
+        assert any("reload the page by hand" in w for w in warnings), warnings
+    finally:
+        bk.close_page(page, unload=True)

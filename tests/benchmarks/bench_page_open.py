@@ -9,8 +9,8 @@ started twice on a free port of 127.0.0.1: with ``--pool=0`` (cold: every page s
 and runs the notebook) and with ``--pool=N`` (warm: N kernels have run it before the page is
 opened; the benchmark waits for the log line saying the pool is full). Each open is a new
 browser context (no cache), closed before the next; two opens of the floor page (below), not
-counted, come first, since a browser just started is slower at its first pages. Measured on the page's own clock, from the
-start of navigation:
+counted, come first, since a browser just started is slower at its first pages. Measured on
+the page's own clock, from the start of navigation:
 
 * ``first byte``: the server began sending the page (cold: after the kernel started);
 * ``html``: the whole page received (cold: every cell executed);

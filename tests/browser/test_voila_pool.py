@@ -34,6 +34,12 @@ def _warm_server(notebook_dir, name):
     return bpo.SuiteVoila(path, pool=1)
 
 
+def _wait_live(page, path):
+    """Wait until every live panel of the notebook at ``path`` is drawn on ``page``."""
+    page.wait_for_function(f"(n) => ({bpo._TIMES_JS})(n).live !== null",
+                           arg=len(bk.widget_cells(path)), timeout=180_000, polling=50)
+
+
 def _open_live(browser, server, path, requests=None):
     """A page of ``server`` with every live panel drawn (each request's URL appended to
     ``requests``); the caller closes it."""
@@ -42,8 +48,7 @@ def _open_live(browser, server, path, requests=None):
         page.on("request", lambda r: requests.append(r.url))
     try:
         page.goto(server.base + "/", wait_until="commit", timeout=120_000)
-        page.wait_for_function(f"(n) => ({bpo._TIMES_JS})(n).live !== null",
-                               arg=len(bk.widget_cells(path)), timeout=180_000, polling=50)
+        _wait_live(page, path)
     except Exception:
         bk.close_page(page, unload=True)
         raise
@@ -169,8 +174,7 @@ def test_a_panel_showing_model_not_found_reloads_the_page_once(browser, warm_voi
         assert page.evaluate(navigation) == "navigate"
         with page.expect_navigation(timeout=15_000):
             page.evaluate(_SHOW_MODEL_NOT_FOUND)
-        page.wait_for_function(f"(n) => ({bpo._TIMES_JS})(n).live !== null",
-                               arg=len(bk.widget_cells(path)), timeout=180_000, polling=50)
+        _wait_live(page, path)
         assert page.evaluate(navigation) == "reload"
         assert not page.evaluate(_SHOWS_MODEL_NOT_FOUND)
         warnings = []

@@ -18,6 +18,10 @@ outputs'), not in the visitor's browser;
 The page asks no other site for anything: Voila's lab template links Font Awesome from a CDN,
 which Voila's own styles already bundle, so ``class/jupyter/voila/templates/vibelib`` drops them.
 The same template reloads a page once if a panel shows "model not found" (README, "In a lecture").
+
+Responses are gzipped for browsers that accept it, each static file once per server
+(``class/voila_gzip.py``; ``VIBELIB_VOILA_GZIP=0`` turns it off): notebook 04's page is 6.4 MB
+as Voila sends it and 2.0 MB gzipped, for each student on a classroom's shared Wi-Fi.
 """
 
 import os
@@ -50,6 +54,10 @@ voila_pool.install()               # a visitor never queues behind a refill (voi
 os.environ["JUPYTER_PATH"] = os.pathsep.join(
     p for p in (str(HERE / "jupyter"), env("JUPYTER_PATH", "")) if p)
 c.VoilaConfiguration.template = "vibelib"
+
+import voila_gzip  # noqa: E402
+if env("VIBELIB_VOILA_GZIP", "1") != "0":
+    voila_gzip.install()           # static files compressed once per server (voila_gzip.py)
 
 import voila_math  # noqa: E402
 if env("VIBELIB_VOILA_SERVER_MATH", "1") != "0":

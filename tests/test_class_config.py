@@ -127,6 +127,23 @@ def test_lab_overrides_turn_the_news_question_off():
     assert data["@jupyterlab/apputils-extension:notification"]["fetchNews"] == "false"
 
 
+def test_the_jupyter_server_gzips_in_the_venv_and_the_image():
+    """class/jupyter_server_config.json turns tornado's gzip on; ./suite copies it where the
+    venv's Jupyter server reads it (sys.prefix/etc/jupyter: a conf.d file would only be read
+    for its extensions) and the image puts it in /usr/local (the image's sys.prefix)."""
+    import json
+    data = json.loads((CLASS / "jupyter_server_config.json").read_text())
+    assert data == {"ServerApp": {"tornado_settings": {"compress_response": True}}}
+    suite = (REPO / "suite").read_text()
+    assert "server_config=$venv/etc/jupyter/jupyter_server_config.json" in suite
+    docker = (CLASS / "z2jh" / "Dockerfile").read_text()
+    assert re.search(r"^COPY class/jupyter_server_config\.json "
+                     r"/usr/local/etc/jupyter/jupyter_server_config\.json$", docker, re.M)
+    # jupyter_server reads it from there: its config paths start at sys.prefix/etc/jupyter.
+    import jupyter_core.paths
+    assert str(pathlib.Path(sys.prefix) / "etc" / "jupyter") in jupyter_core.paths.jupyter_config_path()
+
+
 def _pins(text):
     return [line.strip() for line in text.splitlines()
             if line.strip() and not line.lstrip().startswith("#")]

@@ -21,9 +21,11 @@ RUN python -m pip install --no-cache-dir -r environment.txt \
     && python -m pip check
 
 # The notebooks every student gets a copy of (copied into the home at the server's first start
-# by the chart's lifecycle hook, see values.yaml), and JupyterLab without the news question.
+# by the chart's lifecycle hook, see values.yaml), JupyterLab without the news question, and a
+# server that gzips what it sends (as ./suite sets up its own).
 COPY notebooks ./notebooks
 COPY class/lab-overrides.json /usr/local/share/jupyter/lab/settings/overrides.json
+COPY class/jupyter_server_config.json /usr/local/etc/jupyter/jupyter_server_config.json
 
 USER 1000
 WORKDIR /home/jovyan

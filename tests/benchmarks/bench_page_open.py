@@ -3,6 +3,7 @@
     .venv/bin/python tests/benchmarks/run.py page_open
     .venv/bin/python tests/benchmarks/bench_page_open.py [NOTEBOOK ...]    # some only
     .venv/bin/python tests/benchmarks/bench_page_open.py --sizing          # memory, CPU
+    .venv/bin/python tests/benchmarks/bench_page_open.py --transfer [NOTEBOOK ...]  # bytes sent
 
 For each widget notebook (found as the browser tests find them), ``./suite voila NOTEBOOK`` is
 started twice on a free port of 127.0.0.1: with ``--pool=0`` (cold: every page starts a kernel
@@ -113,9 +114,14 @@ class SuiteVoila:
         self.log_path.unlink(missing_ok=True)
 
 
-def open_once(browser, server, n_panels):
-    """One page open: the phases (s from navigation start), the page closed after."""
+def open_once(browser, server, n_panels, sent=None):
+    """One page open: the phases (s from navigation start), the page closed after. The size of
+    each response as it came over the wire (compressed or not) is appended to ``sent``."""
     page = bk.new_page(browser)
+    if sent is not None:
+        cdp = page.context.new_cdp_session(page)
+        cdp.send("Network.enable")
+        cdp.on("Network.loadingFinished", lambda event: sent.append(event["encodedDataLength"]))
     try:
         page.goto(server.base + "/", wait_until="commit", timeout=120_000)
         page.wait_for_function(f"(n) => ({_TIMES_JS})(n).live !== null", arg=n_panels,
@@ -324,6 +330,105 @@ def sizing(notebook="04_pulse_responses.ipynb", drags=20):
     return out
 
 
+# --------------------------------------------------------------------------------------------
+# Bytes sent per page, gzipped or not (class/voila_gzip.py, class/jupyter_server_config.json)
+# --------------------------------------------------------------------------------------------
+
+def _cpu_seconds(pid):
+    import psutil
+    times = psutil.Process(pid).cpu_times()
+    return times.user + times.system
+
+
+def transfer(notebooks=None, opens=2):
+    """Bytes a page sends and the CPU its server spends on it, gzipped against plain.
+
+    Each widget notebook's warm page is served twice in the same minutes, by ``./suite voila``
+    (gzip, each static file compressed once) and with ``VIBELIB_VOILA_GZIP=0``, and opened
+    ``opens`` times from each in turn. Returns {(notebook, mode): [(MB sent, server CPU s,
+    live s) per open]}; the first gzipped open is the one that fills the server's cache. Then
+    JupyterLab opening notebook 04, with the suite's ``compress_response`` and without.
+    """
+    from playwright.sync_api import sync_playwright
+    directory = bk.notebook_dir()
+    notebooks = notebooks or bk.widget_notebooks(directory)
+    out = {}
+
+    def one(browser, server, n_panels, pid):
+        sent, cpu = [], _cpu_seconds(pid)
+        times = open_once(browser, server, n_panels, sent)
+        return sum(sent) / 1e6, _cpu_seconds(pid) - cpu, times["live"]
+
+    with sync_playwright() as pw:
+        browser = bk.launch_chromium(pw)
+        try:
+            for name in notebooks:
+                path = directory / name
+                n_panels = len(bk.widget_cells(path))
+                servers = {}
+                try:
+                    servers["gzip"] = SuiteVoila(path, opens)
+                    servers["plain"] = SuiteVoila(path, opens, env={"VIBELIB_VOILA_GZIP": "0"})
+                    for _ in range(opens):
+                        for mode, server in servers.items():
+                            out.setdefault((name, mode), []).append(
+                                one(browser, server, n_panels, server.proc.pid))
+                finally:
+                    for server in servers.values():
+                        server.stop()
+                for mode in servers:
+                    print(f"  {name} {mode}: " + "; ".join(
+                        "%.2f MB, server %.2f CPU-s, live %.2f s" % r for r in out[(name, mode)]),
+                        flush=True)
+            out.update(_lab_transfer(browser))
+        finally:
+            browser.close()
+    return out
+
+
+def _lab_transfer(browser, notebook="04_pulse_responses.ipynb"):
+    """JupyterLab opening ``notebook`` (until its first cell shows), gzipped and plain."""
+    import tempfile
+    root = bk.copy_notebooks(bk.notebook_dir(), pathlib.Path(tempfile.mkdtemp()) / "notebooks")
+    out = {}
+    for mode, args in (("gzip", ()), ("plain", (
+            '--ServerApp.tornado_settings={"compress_response": False}',))):
+        server = bk.Server("lab", root, extra_args=args)
+        try:
+            page, sent = bk.new_page(browser), []
+            cdp = page.context.new_cdp_session(page)
+            cdp.send("Network.enable")
+            cdp.on("Network.loadingFinished", lambda e: sent.append(e["encodedDataLength"]))
+            cpu = _cpu_seconds(server.proc.pid)
+            page.goto(server.url(f"/lab/tree/{notebook}"), timeout=120_000)
+            page.wait_for_selector(".jp-Notebook .jp-Cell", timeout=120_000)
+            page.wait_for_timeout(2000)              # the rest of the page's requests
+            out[("JupyterLab, " + notebook, mode)] = [
+                (sum(sent) / 1e6, _cpu_seconds(server.proc.pid) - cpu, float("nan"))]
+            bk.close_page(page)
+        finally:
+            server.stop()
+    return out
+
+
+def transfer_rows(notebooks=None):
+    """Rows: MB sent per page gzipped and plain, their ratio, and the server's CPU per open."""
+    rows = []
+    results = transfer(notebooks)
+    for (name, mode), runs in results.items():
+        short = name.removesuffix(".ipynb")
+        mb, cpu, _ = runs[-1]
+        rows.append((f"{short} {mode}: MB sent per page", mb, "MB", "(report)", True))
+        rows.append((f"{short} {mode}: server CPU per page", cpu, "s", "(report)", True))
+        if mode == "gzip" and len(runs) > 1:
+            rows.append((f"{short} gzip: server CPU, first page", runs[0][1],
+                         "s", "(report)", True))
+        if mode == "plain":
+            ratio = results[(name, "gzip")][-1][0] / mb
+            rows.append((f"{short} gzip / plain bytes", ratio, "x", "< 0.5", ratio < 0.5))
+    return rows
+
+
 if __name__ == "__main__":
     # A kill ends the run through sys.exit, so that atexit stops the servers it started.
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(1))
@@ -331,6 +436,8 @@ if __name__ == "__main__":
         for key, value in sizing().items():
             print(f"  {key:40s} {value}")
     else:
-        for row in run(sys.argv[1:] or None):
+        transfer_mode = sys.argv[1:2] == ["--transfer"]
+        names = sys.argv[2 if transfer_mode else 1:] or None
+        for row in (transfer_rows if transfer_mode else run)(names):
             print(f"  {row[0]:58s} {row[1]:10.3g} {row[2]:5s} target {row[3]:10s} "
                   f"{'ok' if row[4] else 'MISSED'}")

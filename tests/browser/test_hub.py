@@ -299,6 +299,13 @@ def test_students_log_in_with_their_own_passwords_and_run_a_notebook(hub, pages)
         assert (home / "notebooks" / "00_overview.ipynb").exists()
         st = home.stat()
         assert st.st_uid == pwd.getpwnam(hub.prefix + name).pw_uid and st.st_mode & 0o077 == 0
+        # The student's server gzips JupyterLab's scripts (class/jupyter_server_config.json),
+        # through the hub's proxy.
+        main = page.evaluate("() => Array.from(document.scripts, s => s.src)"
+                             ".find(u => /\\/static\\/lab\\/main\\.[0-9a-f]+\\.js/.test(u))")
+        response = page.request.get(main, headers={"Accept-Encoding": "gzip"})
+        assert response.ok and response.headers.get("content-encoding") == "gzip", \
+            (main, response.status, response.headers)
     for name in STUDENTS:
         page = pages[name]
         _run_all(page, "00_overview.ipynb")

@@ -11,6 +11,7 @@ hour), so once its kernel is taken, a visitor must get a kernel of their own at 
 """
 
 import pathlib
+import re
 import sys
 
 import nbformat
@@ -40,12 +41,14 @@ def _wait_live(page, path):
                            arg=len(bk.widget_cells(path)), timeout=180_000, polling=50)
 
 
-def _open_live(browser, server, path, requests=None):
+def _open_live(browser, server, path, requests=None, responses=None):
     """A page of ``server`` with every live panel drawn (each request's URL appended to
-    ``requests``); the caller closes it."""
+    ``requests``, each response to ``responses``); the caller closes it."""
     page = bk.new_page(browser)
     if requests is not None:
         page.on("request", lambda r: requests.append(r.url))
+    if responses is not None:
+        page.on("response", lambda r: responses.append(r))
     try:
         page.goto(server.base + "/", wait_until="commit", timeout=120_000)
         _wait_live(page, path)
@@ -76,9 +79,10 @@ def test_page_opens_from_the_warm_pool(browser, warm_voila, notebook_dir):
 
 def test_lecture_page_asks_no_other_site_and_arrives_typeset(browser, warm_voila, notebook_dir):
     """The page's equations come typeset from the server (SVG with MathML), none is typeset in
-    the browser, and every request the page makes goes to the suite's own server."""
-    requests = []
-    page = _open_live(browser, warm_voila, notebook_dir / NOTEBOOK, requests)
+    the browser, every request the page makes goes to the suite's own server, and its page,
+    scripts and styles arrive gzipped (class/voila_gzip.py)."""
+    requests, responses = [], []
+    page = _open_live(browser, warm_voila, notebook_dir / NOTEBOOK, requests, responses)
     try:
         math = page.evaluate("""() => ({
             svg: document.querySelectorAll('mjx-container[jax="SVG"] > svg').length,
@@ -100,6 +104,11 @@ def test_lecture_page_asks_no_other_site_and_arrives_typeset(browser, warm_voila
     elsewhere = [u for u in requests
                  if not u.startswith((warm_voila.base, "data:", "blob:", "about:"))]
     assert not elsewhere, elsewhere
+    text = [(r.url, r.headers.get("content-encoding")) for r in responses
+            if r.status == 200 and r.url.startswith(warm_voila.base) and re.match(
+                r"(text/(html|css)|(application|text)/javascript)", r.headers.get("content-type", ""))]
+    assert len(text) >= 20 and text[0][0].rstrip("/") == warm_voila.base, text[:3]
+    assert [u for u, encoding in text if encoding != "gzip"] == [], text
 
 
 def test_a_visitor_past_the_pool_gets_their_own_kernel_at_once(browser, warm_voila, notebook_dir):

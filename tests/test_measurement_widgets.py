@@ -91,7 +91,7 @@ def test_rig_estimates_are_those_of_its_tests_in_any_order():
         assert _close(frf.H2[:, band], H2[:, band], 1e-9), (noise, averages)
         np.testing.assert_allclose(frf.coherence[:, band], coh[:, band], atol=1e-9)
         np.testing.assert_allclose(frf.force_spectrum, Gff, rtol=1e-9, atol=1e-12 * Gff.max())
-    assert len(rig._noise) <= rig._KEPT
+    assert 1 <= rig.kept_noise_spectra <= rig.KEPT
 
 
 def test_frf_explorer_shows_the_tests_estimates_and_blits():

@@ -95,8 +95,8 @@ def test_mode_panels_show_each_shape_once():
         assert same_up_to_sign(y, V[:, j])
         assert y[np.argmax(np.abs(y))] > 0                   # the suite's sign convention
         assert f"{w[j]:.4f} rad/s" in ax.get_title()
-    assert fig._supylabel.get_text().endswith("(kg$^{-1/2}$)")
-    assert fig._supxlabel.get_text() == "mass number"
+    assert fig.get_supylabel().endswith("(kg$^{-1/2}$)")
+    assert fig.get_supxlabel() == "mass number"
     # Mode j changes sign j-1 times along the chain (the notebook's question).
     for j in range(6):
         assert np.count_nonzero(np.diff(np.sign(V[:, j]))) == j
@@ -459,7 +459,7 @@ def test_mode_explorer_restyles_modes_that_share_a_colour():
         st = style(8)
         assert st["color"] == style(0)["color"] and st["linestyle"] != style(0)["linestyle"]
         want = Line2D([], [], linestyle=st["linestyle"]).get_linestyle()
-        for line in (w.shape_line, w._shape_legend.legend_handles[1]):
+        for line in (w.shape_line, w.shape_line.axes.get_legend().legend_handles[1]):
             assert line.get_linestyle() == want and line.get_marker() == st["marker"]
     finally:
         w.close()

@@ -158,15 +158,22 @@ def test_pulse_map_reads_the_displacement_under_the_pointer():
         p.close()
 
 
-def test_pulse_map_image_is_remade_only_when_it_changes():
+def test_pulse_map_image_is_remade_only_when_it_changes(monkeypatch):
+    import matplotlib.image as mimage
+    made = []                           # matplotlib's own screen images, one per making
+    plain = mimage.AxesImage.make_image
+    monkeypatch.setattr(mimage.AxesImage, "make_image",
+                        lambda self, *a, **k: made.append(self) or plain(self, *a, **k))
     p = ww.pulse_explorer(n=60, width=3.0, time=5.0)
     try:
         p.fig.canvas.draw()
-        made = p.artists.image._made
+        assert made.count(p.artists.image) == 1
         p.sliders["time"].value = 6.0
-        assert p.artists.image._made is made               # a time move: the same pixels
+        p.fig.canvas.draw()
+        assert made.count(p.artists.image) == 1            # a time move: the same pixels
         p.sliders["width"].value = 2.0
-        assert p.artists.image._made is not made            # a new run: made again
+        p.fig.canvas.draw()
+        assert made.count(p.artists.image) == 2            # a new run: made again
         assert_same_picture(p.fig)
     finally:
         p.close()

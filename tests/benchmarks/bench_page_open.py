@@ -48,7 +48,9 @@ TARGET_S, LIMIT_S = 2.0, 3.0
 #: What class/voila_pool.py logs when a pool kernel has run the whole notebook.
 WARM_LOG = "is warm: it ran the notebook in"
 
-_TIMES_JS = r"""
+#: In the page, given the number of live panels: the phases of its open (ms from navigation,
+#: null until reached), ``live`` once every panel has its sliders and every figure is drawn.
+TIMES_JS = r"""
 (n) => {
   const t = performance.getEntriesByType('navigation')[0];
   const figures = Array.from(document.querySelectorAll('.jupyter-matplotlib-canvas-div canvas'))
@@ -124,9 +126,9 @@ def open_once(browser, server, n_panels, sent=None):
         cdp.on("Network.loadingFinished", lambda event: sent.append(event["encodedDataLength"]))
     try:
         page.goto(server.base + "/", wait_until="commit", timeout=120_000)
-        page.wait_for_function(f"(n) => ({_TIMES_JS})(n).live !== null", arg=n_panels,
+        page.wait_for_function(f"(n) => ({TIMES_JS})(n).live !== null", arg=n_panels,
                                timeout=180_000, polling=20)
-        times = page.evaluate(_TIMES_JS, n_panels)
+        times = page.evaluate(TIMES_JS, n_panels)
     finally:
         bk.close_page(page, unload=True)
     return {k: (v / 1000.0 if v else float("nan")) for k, v in times.items()}

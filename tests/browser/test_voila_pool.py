@@ -37,7 +37,7 @@ def _warm_server(notebook_dir, name):
 
 def _wait_live(page, path):
     """Wait until every live panel of the notebook at ``path`` is drawn on ``page``."""
-    page.wait_for_function(f"(n) => ({bpo._TIMES_JS})(n).live !== null",
+    page.wait_for_function(f"(n) => ({bpo.TIMES_JS})(n).live !== null",
                            arg=len(bk.widget_cells(path)), timeout=180_000, polling=50)
 
 

@@ -343,13 +343,20 @@ class ImpactRig:
     system : System
     """
 
-    _KEPT = 8          # noise spectra kept (seed, hits, pad), the most recently used
+    #: Noise spectra kept, one set per (seed, hits, pad), the most recently used: enough for a
+    #: slider on the noise or the hits to move back and forth without a new FFT.
+    KEPT = 8
 
     def __init__(self, t, unit_force, unit_response, at, masses, system):
         self.t, self.unit_force, self.unit_response = t, unit_force, unit_response
         self.at, self.masses, self.system = at, masses, system
         self._clean = {}               # pad -> spectra of the noise-free records
         self._noise = {}               # (seed, averages, pad) -> gains and noise spectra
+
+    @property
+    def kept_noise_spectra(self):
+        """How many sets of noise spectra the rig keeps now (at most :attr:`KEPT`)."""
+        return len(self._noise)
 
     def _draws(self, seed, averages):
         """The hits' gains (per N of amplitude) and the unit noises, in the order drawn."""
@@ -433,7 +440,7 @@ class ImpactRig:
             unit_gains, noise_f, noise_x = self._draws(seed, averages)
             drawn = (unit_gains, np.fft.rfft(noise_f, n=nfft, axis=-1),
                      np.fft.rfft(noise_x, n=nfft, axis=-1))
-            while len(self._noise) >= self._KEPT:
+            while len(self._noise) >= self.KEPT:
                 self._noise.pop(next(iter(self._noise)))
         self._noise[key] = drawn                 # the most recent last
         unit_gains, N_f, N_x = drawn

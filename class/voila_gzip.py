@@ -5,8 +5,8 @@ rest its HTML) and 2.0 MB gzipped. Over a classroom's shared Wi-Fi, 200 students
 1.3 GB uncompressed. Tornado's ``compress_response`` compresses every response anew, which for
 the scripts costs the server about 0.2 s of CPU per page, the same bytes for every visitor.
 :class:`CachedGZipContentEncoding` keeps the gzipped body of every response that carries an
-ETag (tornado's static files: a hash of the file's content; any other GET: a hash of the
-body) and sends it again to the next browser asking for the same path and version, so only each
+ETag (tornado's static files: a hash of the file's content; a GET answered in one piece: a
+hash of the body) and sends it again to the next browser asking for the same path and version, so only each
 page's own HTML is compressed per visit.
 
 Voila applies its ``tornado_settings`` after it has built the tornado Application, too late for
@@ -30,15 +30,17 @@ class CachedGZipContentEncoding(tornado.web.GZipContentEncoding):
 
     Notes
     -----
-    The cache is keyed by path, ETag, modification time and length: an ETag names the content,
-    and since tornado computes a static file's only once per server, a file changed on disk
-    gets a new key from the other two (the time to the second). It holds at most :attr:`MAX_CACHE_BYTES` of compressed bodies, the least
-    recently sent dropped first; bodies over :attr:`MAX_BODY_BYTES` are compressed per request.
+    The cache is keyed by path, ETag, modification time and length. An ETag names the content,
+    but tornado computes a static file's hash only once per server, so a file changed on disk
+    gets its new key from the other two (the time to the second). The cache holds at most
+    :attr:`MAX_CACHE_BYTES` of compressed bodies, the least recently sent dropped first; bodies
+    over :attr:`MAX_BODY_BYTES` are compressed per request and not kept.
     """
 
     MAX_CACHE_BYTES = 32 << 20
     MAX_BODY_BYTES = 8 << 20
-    #: (path, etag, last-modified, length) -> gzipped body, least recently sent first; shared by all requests.
+    #: (path, etag, last-modified, length) -> gzipped body, least recently sent first; shared
+    #: by all requests (tornado serves them from one thread).
     cache = collections.OrderedDict()
 
     def __init__(self, request):

@@ -104,9 +104,10 @@ def test_lecture_page_asks_no_other_site_and_arrives_typeset(browser, warm_voila
     elsewhere = [u for u in requests
                  if not u.startswith((warm_voila.base, "data:", "blob:", "about:"))]
     assert not elsewhere, elsewhere
+    textual = re.compile(r"(text/(html|css)|(application|text)/javascript)")
     text = [(r.url, r.headers.get("content-encoding")) for r in responses
-            if r.status == 200 and r.url.startswith(warm_voila.base) and re.match(
-                r"(text/(html|css)|(application|text)/javascript)", r.headers.get("content-type", ""))]
+            if r.status == 200 and r.url.startswith(warm_voila.base)
+            and textual.match(r.headers.get("content-type", ""))]
     assert len(text) >= 20 and text[0][0].rstrip("/") == warm_voila.base, text[:3]
     assert [u for u, encoding in text if encoding != "gzip"] == [], text
 

@@ -1,13 +1,13 @@
 """Gzipped lecture pages, each static file compressed once per server (``./suite voila``).
 
-A lecture page is 6.4 MB as Voila sends it (notebook 04: 5.2 MB of scripts and styles, the
-rest its HTML) and 2.0 MB gzipped. Over a classroom's shared Wi-Fi, 200 students opening it is
-1.3 GB uncompressed. Tornado's ``compress_response`` compresses every response anew, which for
-the scripts costs the server about 0.2 s of CPU per page, the same bytes for every visitor.
-:class:`CachedGZipContentEncoding` keeps the gzipped body of every response that carries an
-ETag (tornado's static files: a hash of the file's content; a GET answered in one piece: a
-hash of the body) and sends it again to the next browser asking for the same path and version, so only each
-page's own HTML is compressed per visit.
+A lecture page is 6.4 MB as Voila sends it (notebook 04: 5.2 MB of scripts and styles, the rest
+its HTML) and 2.0 MB gzipped. Over a classroom's shared Wi-Fi, 200 students opening it is 1.3 GB
+uncompressed. Tornado's ``compress_response`` compresses every response anew, which for the
+scripts costs the server about 0.2 s of CPU per page, the same bytes for every visitor.
+:class:`CachedGZipContentEncoding` keeps the gzipped body of every response that carries an ETag
+(tornado's static files: a hash of the file's content; a GET answered in one piece: a hash of
+the body) and sends it again to the next browser asking for the same path and version, so only
+each page's own HTML is compressed per visit.
 
 Voila applies its ``tornado_settings`` after it has built the tornado Application, too late for
 a transform, so :func:`install` wraps ``Voila.init_settings``, whose dictionary becomes the
@@ -102,7 +102,7 @@ class CachedGZipContentEncoding(tornado.web.GZipContentEncoding):
 
 
 def gzipped(init_settings):
-    """``init_settings`` of a Voila app whose Application gzips with :class:`CachedGZipContentEncoding`.
+    """Voila's ``init_settings``, its Application gzipping (:class:`CachedGZipContentEncoding`).
 
     Parameters
     ----------

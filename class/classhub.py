@@ -101,6 +101,22 @@ def closed_parent(path):
     return None
 
 
+def unreachable_python(python):
+    """Why the students could not run ``python`` (a sentence saying what to do), or None.
+
+    Parameters
+    ----------
+    python : str or path-like
+        The interpreter of the students' servers and kernels.
+    """
+    closed = closed_parent(python)
+    if closed is None:
+        return None
+    return (f"{python} ({os.path.realpath(python)}) is inside {closed}, which other users "
+            "cannot enter, so no student's server could start: make the suite's .venv from a "
+            "system python (rm -rf .venv; PYTHON=/usr/bin/python3 ./suite hub --install)")
+
+
 class RosterFirstUseAuthenticator(FirstUseAuthenticator):
     """FirstUseAuthenticator that refuses a name off the roster before it touches the password
     store (the parent would store a password for any name, then the hub refuses the login)."""
@@ -304,12 +320,9 @@ class StudentSpawner(LocalProcessSpawner):
     def check_reachable(self):
         """Refuse (RuntimeError) when the server's interpreter lies in a directory that other
         users cannot enter (a pyenv under /root): the student's server could not start."""
-        closed = closed_parent(self.cmd[0])
-        if closed is not None:
-            raise RuntimeError(
-                f"{self.cmd[0]} ({os.path.realpath(self.cmd[0])}) is inside {closed}, which "
-                "other users cannot enter: make the suite's .venv from a system python "
-                "(rm -rf .venv; PYTHON=/usr/bin/python3 ./suite lab)")
+        why = unreachable_python(self.cmd[0])
+        if why is not None:
+            raise RuntimeError(why)
 
     async def start(self):
         self.check_reachable()

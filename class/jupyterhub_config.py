@@ -20,8 +20,8 @@ VIBELIB_HUB_VENV            the environment of the students' servers and kernels
 The students' servers run the suite's own environment (``.venv``): its interpreter must be
 reachable by unprivileged users, i.e. made from a system python (``/usr/bin/python3``, what a
 fresh machine and CI have), not from a pyenv under ``/root`` (mode 0700);
-``PYTHON=/usr/bin/python3 ./suite lab`` makes the venv from that one. The spawner refuses to
-start a server with a message saying so when it is not. ``VIBELIB_HUB_VENV`` exists for the tests
+``PYTHON=/usr/bin/python3 ./suite hub --install`` makes the venv from that one. The hub refuses
+to start, with a message saying so, when it is not (and the spawner too, should it change). ``VIBELIB_HUB_VENV`` exists for the tests
 on such a machine (they build a venv of the system python that imports the suite's packages).
 """
 
@@ -75,6 +75,11 @@ c.StudentSpawner.home_base = env("VIBELIB_HUB_HOMES", "/home")
 c.StudentSpawner.notebooks_source = str(REPO / "notebooks")
 venv = pathlib.Path(env("VIBELIB_HUB_VENV", str(REPO / ".venv")))
 c.Spawner.cmd = [str(venv / "bin" / "python"), "-m", "jupyterhub.singleuser"]
+# Refused now, not at the first student's login (a 500 in the room). SystemExit, since
+# JupyterHub logs an exception raised by its config file and starts without the config.
+why = classhub.unreachable_python(c.Spawner.cmd[0])
+if why is not None:
+    sys.exit(f"./suite hub: {why}")
 c.Spawner.notebook_dir = "~/notebooks"
 c.Spawner.default_url = "/lab"
 c.Spawner.mem_limit = env("VIBELIB_HUB_MEM_LIMIT", "1G")

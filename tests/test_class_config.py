@@ -68,8 +68,9 @@ def _load(path, env, monkeypatch, argv=None):
 
 def test_hub_config(tmp_path, monkeypatch):
     roster = _roster(tmp_path, "ada instructor\nalice\nbob\n")
-    c = _load(CLASS / "jupyterhub_config.py",
-              {"VIBELIB_HUB_ROSTER": str(roster), "VIBELIB_HUB_STATE": str(tmp_path / "s")},
+    c = _load(CLASS / "jupyterhub_config.py",   # /usr/bin: a python every user reaches
+              {"VIBELIB_HUB_ROSTER": str(roster), "VIBELIB_HUB_STATE": str(tmp_path / "s"),
+               "VIBELIB_HUB_VENV": "/usr"},
               monkeypatch)
     assert c.JupyterHub.ip == "127.0.0.1" and c.JupyterHub.hub_ip == "127.0.0.1"
     assert c.JupyterHub.port == 8000
@@ -85,6 +86,24 @@ def test_hub_config(tmp_path, monkeypatch):
     culler = c.JupyterHub.services[0]
     assert "jupyterhub_idle_culler" in culler["command"] and "--timeout=3600" in culler["command"]
     assert any("cull_idle_timeout" in a for a in c.Spawner.args)
+
+
+def test_hub_refuses_to_start_with_a_python_students_cannot_reach(tmp_path, monkeypatch):
+    """Said at the start, not by a 500 at the first student's login."""
+    roster = _roster(tmp_path, "alice\n")
+    closed = tmp_path / "closed"
+    venv = closed / "venv"
+    (venv / "bin").mkdir(parents=True)
+    closed.chmod(0o700)
+    with pytest.raises(SystemExit) as stop:
+        _load(CLASS / "jupyterhub_config.py",
+              {"VIBELIB_HUB_ROSTER": str(roster), "VIBELIB_HUB_STATE": str(tmp_path / "s"),
+               "VIBELIB_HUB_VENV": str(venv)}, monkeypatch)
+    message = str(stop.value)
+    found = classhub.closed_parent(venv / "bin" / "python")
+    assert found is not None and closed.is_relative_to(found)
+    assert message.startswith("./suite hub: ") and f"is inside {found}," in message
+    assert "PYTHON=/usr/bin/python3 ./suite hub --install" in message
 
 
 def test_closed_parent(tmp_path):

@@ -31,12 +31,44 @@ import sys
 c = get_config()  # noqa: F821  (traitlets gives config files this function)
 env = os.environ.get
 
+
+def setting(name, default, kind=int, least=0, what="a whole number"):
+    """The environment's ``name`` as ``kind`` (at least ``least``), or the server stops, saying
+    why: SystemExit, since Voila logs an exception raised by its config file and then serves
+    without the config (no pool, no template, tracebacks shown).
+
+    Parameters
+    ----------
+    name : str
+        The environment variable.
+    default : str
+        Its value when it is not set.
+    kind : type
+        ``int`` or ``float``.
+    least : number
+        The smallest value allowed.
+    what : str
+        What the value must be, for the message.
+    """
+    text = env(name, default)
+    try:
+        value = kind(text)
+    except ValueError:
+        value = None
+    if value is None or not value >= least or value == float("inf"):
+        option = " (--pool)" if name == "VIBELIB_VOILA_POOL" else ""
+        sys.exit(f"./suite voila: {name}{option} must be {what} of {least} or more, "
+                 f"got {text!r}")
+    return value
+
+
 single = len(sys.argv) > 1 and any(a.endswith(".ipynb") for a in sys.argv[1:])
-pool = int(env("VIBELIB_VOILA_POOL", "2" if single else "1"))
+pool = setting("VIBELIB_VOILA_POOL", "2" if single else "1")
 c.VoilaConfiguration.preheat_kernel = pool > 0
-c.VoilaConfiguration.default_pool_size = max(pool, 0)
-c.VoilaKernelManager.fill_delay = float(env("VIBELIB_VOILA_FILL_DELAY", "20"))
-idle = int(env("VIBELIB_VOILA_IDLE_TIMEOUT", "900"))
+c.VoilaConfiguration.default_pool_size = pool
+c.VoilaKernelManager.fill_delay = setting("VIBELIB_VOILA_FILL_DELAY", "20", float,
+                                          what="a number of seconds")
+idle = setting("VIBELIB_VOILA_IDLE_TIMEOUT", "900", what="a whole number of seconds")
 c.MappingKernelManager.cull_idle_timeout = idle
 c.MappingKernelManager.cull_interval = max(min(idle // 4, 60), 5)
 c.MappingKernelManager.cull_connected = False

@@ -127,6 +127,30 @@ def test_voila_pool_config(monkeypatch):
     assert c.VoilaConfiguration.preheat_kernel is False
 
 
+@pytest.mark.parametrize("name, value", [
+    ("VIBELIB_VOILA_POOL", "abc"), ("VIBELIB_VOILA_POOL", "-1"), ("VIBELIB_VOILA_POOL", "2.5"),
+    ("VIBELIB_VOILA_FILL_DELAY", "nan"), ("VIBELIB_VOILA_FILL_DELAY", "inf"),
+    ("VIBELIB_VOILA_IDLE_TIMEOUT", "15min")])
+def test_voila_config_stops_on_a_bad_setting(monkeypatch, name, value):
+    """A bad value stops the server with a sentence naming it (Voila would log an exception
+    and serve without the config: no pool, no template, tracebacks shown)."""
+    with pytest.raises(SystemExit) as stop:
+        _load(CLASS / "voila.py", {name: value}, monkeypatch, ["voila", "x.ipynb"])
+    assert str(stop.value).startswith(f"./suite voila: {name}") and repr(value) in str(stop.value)
+
+
+def test_suite_voila_refuses_a_bad_pool_before_serving():
+    import subprocess
+    run = subprocess.run([str(REPO / "suite"), "voila", "--no-browser", "--pool", "abc"],
+                         capture_output=True, text=True, timeout=300)
+    assert run.returncode != 0
+    assert "VIBELIB_VOILA_POOL (--pool) must be a whole number of 0 or more, got 'abc'" \
+        in run.stderr, run.stderr[-2000:]
+    run = subprocess.run([str(REPO / "suite"), "voila", "--pool"], capture_output=True,
+                         text=True, timeout=300)
+    assert run.returncode == 2 and "--pool needs a number" in run.stderr, run.stderr
+
+
 def test_voila_page_template_and_server_math(monkeypatch):
     """The lecture page: the vibelib template (found through JUPYTER_PATH) and equations typeset on
     the server, unless VIBELIB_VOILA_SERVER_MATH=0."""

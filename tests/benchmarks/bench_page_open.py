@@ -81,8 +81,10 @@ class SuiteVoila:
         # The pool holds a kernel for every open: no refill (a whole notebook run) competes with one.
         env = dict(os.environ, VIBELIB_VOILA_FILL_DELAY="3600", **(env or {}))
         self.proc = subprocess.Popen(
-            [str(bk.REPO / "suite"), "voila", str(notebook), f"--pool={pool}", "--no-browser",
-             f"--port={self.port}", "--Voila.ip=127.0.0.1", "--Voila.port_retries=0"],
+            # The notebook after the options and "--pool N" spaced: ./suite takes both.
+            [str(bk.REPO / "suite"), "voila", "--no-browser", f"--port={self.port}",
+             "--Voila.ip=127.0.0.1", "--Voila.port_retries=0", "--pool", str(pool),
+             str(notebook)],
             cwd=str(bk.REPO), env=env, stdout=self._log, stderr=subprocess.STDOUT,
             stdin=subprocess.DEVNULL, start_new_session=True)
         atexit.register(self.stop)     # its own session: not ended with the benchmark otherwise

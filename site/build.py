@@ -14,8 +14,8 @@ What the pages get that a plain ``jupyter nbconvert --to html`` does not (issue 
 * live figures (ipywidgets) as the still image stored beside the widget view, with its alt text
   (the ``alt`` of the ``image/png`` output metadata); a widget output without a stored image
   shows a note instead of ``VBox(...)``;
-* alt text on every image; matplotlib's JavaScript animations keep playing, their icon font
-  (fetched from a CDN by matplotlib) replaced by the site's own glyphs;
+* alt text on every image; matplotlib's JavaScript animations keep playing (their buttons are
+  drawn with glyphs by ``vibelib.plotting.animation_html``, not an icon font from a CDN);
 * nothing fetched from another site (no require.js, widget embedder, mermaid, MathJax or
   font from a CDN): the pages work offline;
 * colours of code, prompts and stored outputs with enough contrast (WCAG AA), landmarks, a skip
@@ -57,13 +57,6 @@ NOTEBOOK_NAME = re.compile(r"^(\d\d)_[A-Za-z0-9_]+\.ipynb$")
 WIDGET_REPR = re.compile(r"^\s*(VBox|HBox|Box|GridBox|Output|Canvas|interactive|Tab|Accordion)\(")
 NBCONVERT_DEFAULT_ALT = "No description has been provided for this image"
 
-# matplotlib's JavaScript animation player uses Font Awesome 4 icon classes; the site draws
-# them with plain glyphs instead of fetching the font from a CDN.
-ANIMATION_ICONS = {
-    "fa-minus": "\u2212", "fa-plus": "+", "fa-fast-backward": "\u21e4",
-    "fa-fast-forward": "\u21e5", "fa-step-backward": "\u25c2", "fa-step-forward": "\u25b8",
-    "fa-play": "\u25b6", "fa-pause": "\u2016",
-}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -299,11 +292,6 @@ def postprocess(page_html, pages_on_site, missing_alt):
         for slider in anim.select("input[type=range]"):
             if not slider.get("aria-label"):
                 slider["aria-label"] = "Animation frame"
-        for icon in anim.select("i.fa"):
-            icon["aria-hidden"] = "true"
-            for cls in icon.get("class", []):
-                if cls in ANIMATION_ICONS:
-                    icon.string = ANIMATION_ICONS[cls]
         for form in anim.find_all("form"):
             if not form.get("aria-label"):
                 form["aria-label"] = "When the animation ends"

@@ -307,6 +307,16 @@ def test_animation_html_deterministic_and_small():
     assert 'checked' in html[0].split('value="reflect"')[1][:80]
     assert len(html[0]) < 150_000
     assert plt.get_fignums() == []                            # the still figure was closed
+    # The buttons are glyphs, not Font Awesome from a CDN (blank offline): fails if matplotlib's
+    # player changes its markup.
+    assert "font-awesome" not in html[0] and "<link" not in html[0]
+    assert 'class="fa' not in html[0] and "https://" not in html[0]
+    buttons = re.findall(r'<button title="([^"]+)"[^>]*>\s*<span class="vl-anim-icon" '
+                         r'aria-hidden="true"[^>]*>([^<]+)</span></button>', html[0])
+    assert buttons == [
+        ("Decrease speed", "\u2212"), ("First frame", "\u21e4"), ("Previous frame", "\u25c2"),
+        ("Play backwards", "\u25c0"), ("Pause", "\u2016"), ("Play", "\u25b6"),
+        ("Next frame", "\u25b8"), ("Last frame", "\u21e5"), ("Increase speed", "+")], buttons
 
 
 # ---------------------------------------------------------------------------------- still images

@@ -194,3 +194,13 @@ def test_template_drops_the_cdn_links_of_the_lab_template():
     for link in links:
         assert f"replace('{link}', '')" in ours
     assert "html_head_js_mermaidjs" in ours
+    # The notebook list: base/page.html's CDN link, dropped from Voila's lab tree page.
+    templates = candidate.parents[1]                      # voila/templates
+    base_page = (templates / "base" / "page.html").read_text()
+    links = re.findall(r'<link rel="stylesheet" href="https://[^"]+"[^>]*/>', base_page)
+    assert links, "Voila's base page has no CDN link any more: drop tree-lab.html's filter"
+    tree = (CLASS / "jupyter" / "voila" / "templates" / "vibelib" / "tree-lab.html").read_text()
+    for link in links:
+        assert f"replace('{link}', '')" in tree
+    assert "{% include 'voila/templates/lab/tree-lab.html' %}" in tree
+    assert (templates / "lab" / "tree-lab.html").exists()

@@ -130,6 +130,37 @@ def test_a_visitor_past_the_pool_gets_their_own_kernel_at_once(browser, warm_voi
     assert times["live"] < 150.0, times
 
 
+def test_the_notebook_list_and_an_animation_ask_no_other_site(browser, browser_available,
+                                                              notebook_dir):
+    """``./suite voila`` without a notebook: the list (Voila's tree page, whose base template links
+    Font Awesome 4 from a CDN outside any block) and notebook 02 from it, whose mode animation is
+    matplotlib's player (which links Font Awesome from another CDN). Every request goes to the
+    suite's own server, and the player's buttons show glyphs (vibelib.plotting)."""
+    name = "02_natural_frequencies_and_modes.ipynb"
+    if not (notebook_dir / name).exists():
+        pytest.skip(f"{name} is not in {notebook_dir}")
+    server = bpo.SuiteVoila(notebook_dir, pool=0)
+    requests = []
+    page = bk.new_page(browser)
+    page.on("request", lambda r: requests.append(r.url))
+    try:
+        page.goto(server.base + "/", wait_until="domcontentloaded", timeout=120_000)
+        page.get_by_text(name.removesuffix(".ipynb")).first.wait_for(timeout=60_000)
+        page.goto(f"{server.base}/voila/render/{name}", wait_until="commit", timeout=120_000)
+        bk.wait_voila_ready(page, len(bk.widget_cells(notebook_dir / name)))
+        buttons = page.evaluate("""() => Array.from(
+            document.querySelectorAll('.anim-buttons button'),
+            (b) => [b.getAttribute('aria-label'), b.innerText.trim()])""")
+    finally:
+        bk.close_page(page, unload=True)
+        server.stop()
+    elsewhere = [u for u in requests
+                 if not u.startswith((server.base, "data:", "blob:", "about:"))]
+    assert not elsewhere, elsewhere
+    assert len(buttons) == 9 and all(label and text for label, text in buttons), buttons
+    assert ["Play", "\u25b6"] in buttons and ["Pause", "\u2016"] in buttons, buttons
+
+
 @pytest.fixture(scope="module")
 def warm_lagrange(browser_available, notebook_dir):
     server = _warm_server(notebook_dir, "01_lagrange_equations.ipynb")

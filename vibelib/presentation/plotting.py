@@ -908,6 +908,48 @@ def animate_mode(system, modal, mode, frames=40, amplitude=None, figsize=None,
 
 _html_count = itertools.count(1)
 
+#: Glyphs for the buttons of matplotlib's JavaScript animation player, which draws them with Font
+#: Awesome 4 icons from a CDN: blank offline, and a request to another site from every page
+#: showing an animation. :func:`animation_html` puts these in their place.
+ANIMATION_ICONS = {
+    "fa-minus": "\u2212", "fa-plus": "+", "fa-fast-backward": "\u21e4",
+    "fa-fast-forward": "\u21e5", "fa-step-backward": "\u25c2", "fa-step-forward": "\u25b8",
+    "fa-play": "\u25b6", "fa-pause": "\u2016",
+}
+_ICON_FONT_LINK = re.compile(r'<link rel="stylesheet"\s+href="[^"]*font-awesome[^"]*">\s*')
+_ICON = re.compile(r'<i class="fa ([^"]*)"></i>')
+
+
+def _glyph(found):
+    classes = found.group(1).split()
+    glyph = next((ANIMATION_ICONS[c] for c in classes if c in ANIMATION_ICONS), None)
+    if glyph is None:
+        return found.group(0)
+    if "fa-flip-horizontal" in classes and glyph == ANIMATION_ICONS["fa-play"]:
+        glyph = "\u25c0"                                         # play backwards
+    return (f'<span class="vl-anim-icon" aria-hidden="true" '
+            f'style="font-size:16px;line-height:1">{glyph}</span>')
+
+
+def player_without_icon_font(html):
+    """matplotlib's animation player ``html`` drawing its buttons with :data:`ANIMATION_ICONS`
+    instead of Font Awesome from a CDN (the buttons keep their titles and ARIA labels).
+
+    Parameters
+    ----------
+    html : str
+        What ``Animation.to_jshtml()`` returned.
+
+    Examples
+    --------
+    >>> html = ('<link rel="stylesheet" href="https://cdn.example/font-awesome.min.css">'
+    ...         '<button title="Play"><i class="fa fa-play"></i></button>')
+    >>> print(player_without_icon_font(html))  # doctest: +NORMALIZE_WHITESPACE
+    <button title="Play"><span class="vl-anim-icon" aria-hidden="true"
+    style="font-size:16px;line-height:1">▶</span></button>
+    """
+    return _ICON.sub(_glyph, _ICON_FONT_LINK.sub("", html))
+
 
 def animation_html(anim, dpi=60, close=True):
     """A self-contained HTML player for ``anim`` (an ``IPython.display.HTML`` when available).
@@ -916,7 +958,9 @@ def animation_html(anim, dpi=60, close=True):
     small. For an animation from :func:`animate_mode` with an even number of frames only half a
     period is stored, played in "reflect" mode (the same motion, since ``cos`` is symmetric).
     matplotlib names the player with a random id; it is replaced by a hash of the frames plus a
-    counter, so a notebook run from the top gives the same HTML every time.
+    counter, so a notebook run from the top gives the same HTML every time. The buttons are drawn
+    with plain glyphs (:func:`player_without_icon_font`), so the player asks no other site for
+    anything and its buttons show offline too.
 
     Parameters
     ----------
@@ -950,6 +994,7 @@ def animation_html(anim, dpi=60, close=True):
         old = found.group(1)
         digest = hashlib.sha1(html.replace(old, "").encode()).hexdigest()[:12]
         html = html.replace(old, f"{digest}n{next(_html_count)}")
+    html = player_without_icon_font(html)
     if close and fig is not None:
         close_figure(fig)
     try:

@@ -27,6 +27,7 @@ group under the hub's own memory cgroup. Where neither can be written (a contain
 delegation) the limit is not enforced and the hub log says so at each start.
 """
 
+import asyncio
 import os
 import pathlib
 import pwd
@@ -159,11 +160,15 @@ class MemoryCgroup:
         return int((self.path / name).read_text().split()[0])
 
     def remove(self):
-        """Remove the group (the kernel allows it once its processes are gone)."""
+        """Remove the group (the kernel allows it once its processes are gone): True when it is
+        gone, False while a process is still in it."""
         try:
             self.path.rmdir()
+        except FileNotFoundError:
+            return True
         except OSError:
-            pass
+            return False
+        return True
 
     def __repr__(self):
         return f"MemoryCgroup({str(self.path)!r}, version={self.version})"
@@ -341,7 +346,15 @@ class StudentSpawner(LocalProcessSpawner):
     async def stop(self, now=False):
         await super().stop(now=now)
         if self.cgroup is not None:
-            self.cgroup.remove()            # empty once every process of the student is gone
+            # The server has exited; its kernels may take a moment more, and until they have,
+            # the group cannot be removed (it was left behind when tried only once).
+            for _ in range(50):
+                if self.cgroup.remove():
+                    break
+                await asyncio.sleep(0.1)
+            else:
+                self.log.warning("memory cgroup %s not removed: a process of %s is still in it",
+                                 self.cgroup.path, self.system_user)
 
     cgroup = None
 

@@ -67,6 +67,11 @@ c.Authenticator.admin_users = instructors
 c.FirstUseAuthenticator.dbm_path = str(state / "passwords.dbm")
 c.FirstUseAuthenticator.create_users = True     # only roster names get this far (see classhub)
 c.FirstUseAuthenticator.min_password_length = 8
+# The login page says what the first login does: nothing else tells a student.
+c.JupyterHub.template_vars = {"announcement_login": (
+    "First time here? Log in with your name from the class list and choose a password "
+    f"(at least {c.FirstUseAuthenticator.min_password_length} characters): it becomes yours, "
+    "and you need it every time after.")}
 
 # -- each student a Unix user with their own copy of the notebooks ------------------------------
 c.JupyterHub.spawner_class = classhub.StudentSpawner

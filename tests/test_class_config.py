@@ -86,6 +86,7 @@ def test_hub_config(tmp_path, monkeypatch):
     culler = c.JupyterHub.services[0]
     assert "jupyterhub_idle_culler" in culler["command"] and "--timeout=3600" in culler["command"]
     assert any("cull_idle_timeout" in a for a in c.Spawner.args)
+    assert "choose a password" in c.JupyterHub.template_vars["announcement_login"]
 
 
 def test_hub_refuses_to_start_with_a_python_students_cannot_reach(tmp_path, monkeypatch):

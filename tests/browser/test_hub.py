@@ -23,6 +23,7 @@ import json
 import os
 import pathlib
 import pwd
+import re
 import secrets
 import shutil
 import signal
@@ -214,6 +215,9 @@ def test_off_roster_and_short_password_refused(hub, browser):
     try:
         _login(page, hub, "mallory", "a-long-enough-password")
         assert _refused(page), f"a name off the roster got in: {page.url}"
+        # The login page tells a student that their first login chooses the password.
+        note = page.locator(".announcement").inner_text()
+        assert "choose a password" in note and "at least 8 characters" in note, note
         _login(page, hub, STUDENTS[0], "short")
         assert _refused(page), "a first password shorter than 8 characters was accepted"
     finally:
@@ -360,7 +364,11 @@ def test_a_student_cannot_read_another_students_files(hub, pages):
 
 def test_edits_survive_a_hub_restart_and_the_password_is_needed(hub, browser):
     ann = STUDENTS[0]
+    groups = re.findall(r"memory limit for \S+: \d+ bytes \(cgroup v\d, (\S+)\)",
+                        hub.log(200_000))
     hub.stop()
+    # The hub's stop stopped each student's server and removed their memory cgroup.
+    assert [g for g in groups if os.path.exists(g)] == [], groups
     hub.start()
     page = bk.new_page(browser)
     try:

@@ -360,7 +360,7 @@ class StudentSpawner(LocalProcessSpawner):
 
 
 if __name__ == "__main__":
-    # python3 class/classhub.py ROSTER: the roster as the Helm values' Authenticator block.
+    # .venv/bin/python class/classhub.py ROSTER: the roster as the Helm values' Authenticator block.
     import sys
     names, admins = read_roster(sys.argv[1])
     print("hub:\n  config:\n    Authenticator:\n      allowed_users:")

@@ -4,7 +4,7 @@
 #   helm upgrade --install vibes jupyterhub/jupyterhub --namespace vibes --create-namespace \
 #        --values class/z2jh/values.yaml
 # The roster goes in hub.config.Authenticator (allowed_users, admin_users): every name of the
-# roster file, instructors also in admin_users. `python3 class/classhub.py roster.txt` prints
+# roster file, instructors also in admin_users. `.venv/bin/python class/classhub.py roster.txt` prints
 # this block from a roster file.
 hub:
   config:

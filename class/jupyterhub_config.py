@@ -80,8 +80,8 @@ c.StudentSpawner.home_base = env("VIBELIB_HUB_HOMES", "/home")
 c.StudentSpawner.notebooks_source = str(REPO / "notebooks")
 venv = pathlib.Path(env("VIBELIB_HUB_VENV", str(REPO / ".venv")))
 c.Spawner.cmd = [str(venv / "bin" / "python"), "-m", "jupyterhub.singleuser"]
-# Refused now, not at the first student's login (a 500 in the room). SystemExit, since
-# JupyterHub logs an exception raised by its config file and starts without the config.
+# Refused now, not at the first student's login (a 500 in the room); SystemExit, so that the
+# instructor reads one sentence rather than a traceback.
 why = classhub.unreachable_python(c.Spawner.cmd[0])
 if why is not None:
     sys.exit(f"./suite hub: {why}")

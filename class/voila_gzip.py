@@ -50,7 +50,7 @@ class CachedGZipContentEncoding(tornado.web.GZipContentEncoding):
         self.accepts_gzip = "gzip" in request.headers.get("Accept-Encoding", "")
         self.replaying = False      # the whole cached body went with the first chunk
         self.key = None             # set while a body being compressed is kept for the cache
-        self.parts = []
+        self.parts, self.size = [], 0
 
     def transform_first_chunk(self, status_code, headers, chunk, finishing):
         """Send the cached gzipped body if there is one, otherwise compress and keep it."""
@@ -90,8 +90,8 @@ class CachedGZipContentEncoding(tornado.web.GZipContentEncoding):
         if self.key is None:
             return
         self.parts.append(chunk)
-        size = sum(map(len, self.parts))
-        if size > self.MAX_BODY_BYTES:
+        self.size += len(chunk)
+        if self.size > self.MAX_BODY_BYTES:
             self.key, self.parts = None, []
         elif finishing:
             self.cache[self.key] = b"".join(self.parts)

@@ -152,6 +152,27 @@ def test_suite_voila_refuses_a_bad_pool_before_serving():
     assert run.returncode == 2 and "--pool needs a number" in run.stderr, run.stderr
 
 
+def test_voila_config_gzips_unless_turned_off(monkeypatch):
+    """class/voila.py installs class/voila_gzip.py (idempotent), unless VIBELIB_VOILA_GZIP=0."""
+    import voila.app
+    import voila_gzip
+    current = voila.app.Voila.init_settings
+    plain = getattr(current, "__wrapped__", current)   # an earlier test may have loaded it
+    monkeypatch.setattr(voila.app.Voila, "init_settings", plain)
+    argv = ["voila", "x.ipynb"]
+    _load(CLASS / "voila.py", {"VIBELIB_VOILA_GZIP": "0"}, monkeypatch, argv)
+    assert voila.app.Voila.init_settings is plain
+    _load(CLASS / "voila.py", {"VIBELIB_VOILA_GZIP": "1"}, monkeypatch, argv)
+    wrapped = voila.app.Voila.init_settings
+    assert wrapped.gzipped and wrapped.__wrapped__ is plain
+    _load(CLASS / "voila.py", {}, monkeypatch, argv)
+    assert voila.app.Voila.init_settings is wrapped          # idempotent
+    # What Voila hands tornado.web.Application: its own settings and the transform.
+    settings = voila_gzip.gzipped(lambda self: {"static_path": "/s"})(None)
+    assert settings == {"static_path": "/s",
+                        "transforms": [voila_gzip.CachedGZipContentEncoding]}
+
+
 def test_voila_page_template_and_server_math(monkeypatch):
     """The lecture page: the vibelib template (found through JUPYTER_PATH) and equations typeset on
     the server, unless VIBELIB_VOILA_SERVER_MATH=0."""
@@ -179,7 +200,8 @@ def test_the_jupyter_server_gzips_in_the_venv_and_the_image():
     data = json.loads((CLASS / "jupyter_server_config.json").read_text())
     assert data == {"ServerApp": {"tornado_settings": {"compress_response": True}}}
     suite = (REPO / "suite").read_text()
-    assert "server_config=$venv/etc/jupyter/jupyter_server_config.json" in suite
+    assert ('install_file class/jupyter_server_config.json '
+            '"$venv/etc/jupyter/jupyter_server_config.json"') in suite
     docker = (CLASS / "z2jh" / "Dockerfile").read_text()
     assert re.search(r"^COPY class/jupyter_server_config\.json "
                      r"/usr/local/etc/jupyter/jupyter_server_config\.json$", docker, re.M)

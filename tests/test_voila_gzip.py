@@ -10,7 +10,6 @@ import asyncio
 import gzip
 import os
 import pathlib
-import runpy
 import sys
 import threading
 import urllib.error
@@ -147,31 +146,3 @@ def test_the_cache_is_bounded(server, monkeypatch):
     status, _, body = fetch(base + "/static/main.js")
     assert status == 200 and gzip.decompress(body) == SCRIPT
     assert "/static/main.js" not in [key[0] for key in cls.cache]
-
-
-def test_voila_config_installs_it_unless_turned_off(monkeypatch):
-    import voila.app
-    current = voila.app.Voila.init_settings
-    plain = getattr(current, "__wrapped__", current)   # test_class_config may have loaded it
-    monkeypatch.setattr(voila.app.Voila, "init_settings", plain)
-
-    def load(env):
-        monkeypatch.setenv("JUPYTER_PATH", os.environ.get("JUPYTER_PATH", ""))
-        for k, v in env.items():
-            monkeypatch.setenv(k, v)
-        monkeypatch.setattr(sys, "argv", ["voila", "x.ipynb"])
-        config = type("Config", (dict,), {"__getattr__": lambda s, n: s.setdefault(n, config())})
-        c = config()
-        runpy.run_path(str(CLASS / "voila.py"), init_globals={"get_config": lambda: c})
-
-    load({"VIBELIB_VOILA_GZIP": "0"})
-    assert voila.app.Voila.init_settings is plain
-    load({"VIBELIB_VOILA_GZIP": "1"})
-    wrapped = voila.app.Voila.init_settings
-    assert wrapped.gzipped and wrapped.__wrapped__ is plain
-    load({})
-    assert voila.app.Voila.init_settings is wrapped          # idempotent
-    # What Voila hands tornado.web.Application: its own settings and the transform.
-    settings = voila_gzip.gzipped(lambda self: {"static_path": "/s"})(None)
-    assert settings == {"static_path": "/s",
-                        "transforms": [voila_gzip.CachedGZipContentEncoding]}

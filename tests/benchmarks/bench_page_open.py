@@ -118,14 +118,20 @@ class SuiteVoila:
         self.log_path.unlink(missing_ok=True)
 
 
+def count_bytes(page, sent):
+    """Append to ``sent`` the size of each response ``page`` receives, as it came over the wire
+    (compressed or not; the DevTools protocol's encodedDataLength)."""
+    cdp = page.context.new_cdp_session(page)
+    cdp.send("Network.enable")
+    cdp.on("Network.loadingFinished", lambda event: sent.append(event["encodedDataLength"]))
+
+
 def open_once(browser, server, n_panels, sent=None):
-    """One page open: the phases (s from navigation start), the page closed after. The size of
-    each response as it came over the wire (compressed or not) is appended to ``sent``."""
+    """One page open: the phases (s from navigation start), the page closed after; the bytes of
+    its responses appended to ``sent`` (:func:`count_bytes`)."""
     page = bk.new_page(browser)
     if sent is not None:
-        cdp = page.context.new_cdp_session(page)
-        cdp.send("Network.enable")
-        cdp.on("Network.loadingFinished", lambda event: sent.append(event["encodedDataLength"]))
+        count_bytes(page, sent)
     try:
         page.goto(server.base + "/", wait_until="commit", timeout=120_000)
         page.wait_for_function(f"(n) => ({TIMES_JS})(n).live !== null", arg=n_panels,
@@ -358,10 +364,10 @@ def transfer(notebooks=None, opens=2):
     notebooks = notebooks or bk.widget_notebooks(directory)
     out = {}
 
-    def one(browser, server, n_panels, pid):
-        sent, cpu = [], _cpu_seconds(pid)
+    def one(browser, server, n_panels):
+        sent, cpu = [], _cpu_seconds(server.proc.pid)
         times = open_once(browser, server, n_panels, sent)
-        return sum(sent) / 1e6, _cpu_seconds(pid) - cpu, times["live"]
+        return sum(sent) / 1e6, _cpu_seconds(server.proc.pid) - cpu, times["live"]
 
     with sync_playwright() as pw:
         browser = bk.launch_chromium(pw)
@@ -376,7 +382,7 @@ def transfer(notebooks=None, opens=2):
                     for _ in range(opens):
                         for mode, server in servers.items():
                             out.setdefault((name, mode), []).append(
-                                one(browser, server, n_panels, server.proc.pid))
+                                one(browser, server, n_panels))
                 finally:
                     for server in servers.values():
                         server.stop()
@@ -400,9 +406,7 @@ def _lab_transfer(browser, notebook="04_pulse_responses.ipynb"):
         server = bk.Server("lab", root, extra_args=args)
         try:
             page, sent = bk.new_page(browser), []
-            cdp = page.context.new_cdp_session(page)
-            cdp.send("Network.enable")
-            cdp.on("Network.loadingFinished", lambda e: sent.append(e["encodedDataLength"]))
+            count_bytes(page, sent)
             cpu = _cpu_seconds(server.proc.pid)
             page.goto(server.url(f"/lab/tree/{notebook}"), timeout=120_000)
             page.wait_for_selector(".jp-Notebook .jp-Cell", timeout=120_000)

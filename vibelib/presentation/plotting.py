@@ -42,9 +42,8 @@ from . import compat
 
 __all__ = ["COLORS", "LINESTYLES", "MARKERS", "style", "use_style", "new_figure",
            "draw_system", "plot_mode_shapes", "plot_time_response", "animate_mode",
-           "animation_html", "legend_outside", "show", "close_figure", "figure_png",
-           "describe_figure",
-           "alt_text", "TEXT_VERMILLION", "TEXT_GREEN", "TIME_LABEL", "DISPLACEMENT_LABEL", "SHAPE_LABEL"]
+           "animation_html", "player_without_icon_font", "ANIMATION_ICONS", "legend_outside",
+           "show", "close_figure", "figure_png", "describe_figure", "alt_text", "TEXT_VERMILLION", "TEXT_GREEN", "TIME_LABEL", "DISPLACEMENT_LABEL", "SHAPE_LABEL"]
 
 #: Okabe-Ito colour-blind-safe palette, ordered so that the first colours contrast most on white
 #: (the palette's yellow comes last: it is faint on white and is used only for an eighth series).
